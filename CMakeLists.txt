@@ -26,6 +26,23 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# ---- libFuzzer targets (fuzz/, scripts/fuzz.sh; preset fuzz): clang only --------------------
+# Every target is instrumented for coverage and ASan + UBSan; the fuzz executables link
+# libFuzzer. toml++ is compiled in (header-only) instead of its shared library, so that its
+# parser is instrumented too. Targets named in fuzz/ resolve at generate time.
+option(LIGHTLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
+if(LIGHTLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LIGHTLAB_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  set_target_properties(PkgConfig::TOMLPP PROPERTIES INTERFACE_COMPILE_OPTIONS ""
+                        INTERFACE_COMPILE_DEFINITIONS "TOML_HEADER_ONLY=1" INTERFACE_LINK_LIBRARIES "")
+  add_subdirectory(fuzz)
+endif()
+
 # ---- core: no GL, no window ----------------------------------------------------------------
 add_library(lightlab_core STATIC
   src/core/Normals.cpp
@@ -37,6 +54,7 @@ add_library(lightlab_core STATIC
   src/core/SceneState.cpp
   src/core/Input.cpp
   src/core/RayCast.cpp
+  src/core/Text.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
 target_link_libraries(lightlab_core PUBLIC glm::glm)
@@ -89,6 +107,7 @@ target_link_libraries(lightlab_render PUBLIC lightlab_core PkgConfig::EPOXY)
 add_library(lightlab_platform STATIC
   src/platform/EglContext.cpp
   src/platform/GlfwWindow.cpp
+  src/platform/MemoryLimit.cpp
 )
 target_link_libraries(lightlab_platform PUBLIC lightlab_core PkgConfig::EPOXY glfw)
 

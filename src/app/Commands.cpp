@@ -2,6 +2,7 @@
 
 #include "core/Input.h"
 #include "core/RayCast.h"
+#include "core/Text.h"
 #include "io/MeshFile.h"
 #include "io/PatternFile.h"
 #include "io/Png.h"
@@ -19,12 +20,44 @@
 namespace lightlab::app {
 namespace {
 
-std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
+// A path for a message: absolute, with control characters escaped.
+std::string absolute(const std::string& path) {
+    return core::escaped(std::filesystem::absolute(path).lexically_normal().string(), core::MESSAGE_LIMIT / 2);
+}
 
 std::string describe(float v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.4g", double(v));
     return text;
+}
+
+std::string megabytes(std::size_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB"; }
+
+// The memory the object's mesh takes (vertices and indices), for messages before and after.
+std::size_t meshBytes(const core::SceneState& s) {
+    if (s.effectiveObject() == core::ObjectKind::Cube) return 0;
+    const std::size_t stacks = std::size_t(s.effectiveStacks()), slices = std::size_t(s.effectiveSlices());
+    return (stacks + 1) * (slices + 1) * sizeof(core::Vertex) + core::revolutionTriangleCount(int(stacks), int(slices)) * 12;
+}
+
+// Runs `work`; out of memory there becomes one line saying what ran out and what to do.
+template <class Work>
+auto withMemory(const std::string& what, std::size_t bytes, const std::string& advice, Work work) {
+    try {
+        return work();
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error("out of memory " + what + (bytes ? " (about " + megabytes(bytes) + ")" : "") + "; " +
+                                 advice);
+    }
+}
+
+std::string meshAdvice(const core::SceneState& s) {
+    return "try smaller --stacks and --slices (now " + std::to_string(s.effectiveStacks()) + " and " +
+           std::to_string(s.effectiveSlices()) + ")";
+}
+
+std::string pictureAdvice(const core::SceneState& s) {
+    return "try a smaller --width and --height (now " + std::to_string(s.width) + " x " + std::to_string(s.height) + ")";
 }
 
 // Renders the state headless into an image (what `lightlab render` writes); `driver` gets
@@ -34,9 +67,11 @@ core::Image renderHeadless(const core::SceneState& state, std::string* driver = 
     render::Renderer renderer;
     render::Framebuffer framebuffer(state.width, state.height);
     framebuffer.bind();
-    renderer.render(state, state.width, state.height);
+    withMemory("building and drawing the " + std::string(core::objectName(state.effectiveObject())), meshBytes(state),
+               meshAdvice(state), [&] { renderer.render(state, state.width, state.height); });
     if (driver) *driver = render::Renderer::contextDescription();
-    return render::readPixels(state.width, state.height);
+    return withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
+                      pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
 }
 
 std::string triple(glm::vec3 v, int decimals = 3) {
@@ -46,12 +81,25 @@ std::string triple(glm::vec3 v, int decimals = 3) {
     return text;
 }
 
-// The next free lightlab-screenshot-NNN.png in dir.
-std::string nextScreenshotPath(const std::string& dir) {
-    for (int n = 1;; ++n) {
-        char name[64];
-        std::snprintf(name, sizeof name, "lightlab-screenshot-%03d.png", n);
-        const std::filesystem::path p = std::filesystem::path(dir) / name;
+// A colour as pattern files write it: "#rrggbb".
+std::string hexColor(glm::vec3 c) {
+    char text[16];
+    std::snprintf(text, sizeof text, "#%02x%02x%02x", unsigned(core::toUnorm8(c.r)), unsigned(core::toUnorm8(c.g)),
+                  unsigned(core::toUnorm8(c.b)));
+    return text;
+}
+
+// The next free lightlab-screenshot-NNN.png in dir; with -o FILE, FILE first, then FILE's stem
+// numbered (shot.png, shot-002.png, ...), so that no screenshot overwrites another.
+std::string nextScreenshotPath(const std::string& dir, const std::string& output) {
+    const std::filesystem::path first = output;
+    if (!output.empty() && !std::filesystem::exists(first)) return output;
+    for (int n = output.empty() ? 1 : 2;; ++n) {
+        char number[16];
+        std::snprintf(number, sizeof number, "%03d", n);
+        const std::filesystem::path p =
+            output.empty() ? std::filesystem::path(dir) / ("lightlab-screenshot-" + std::string(number) + ".png")
+                           : first.parent_path() / (first.stem().string() + "-" + number + first.extension().string());
         if (!std::filesystem::exists(p)) return p.string();
     }
 }
@@ -69,7 +117,7 @@ std::string windowTitle(const core::SceneState& s) {
         if (s.effectiveObject() != core::ObjectKind::Hugelschaffer) title += " D " + describe(float(e.effectiveD4()));
         if (!s.eggPreset.empty()) title += " (" + s.eggPreset + ")";
     }
-    if (s.ornament()) title += " | pattern " + s.patternName;
+    if (s.ornament()) title += " | pattern " + core::escaped(s.patternName);
     return title;
 }
 
@@ -124,7 +172,7 @@ int runView(const CommandLine& c) {
                 drawFrame(width, height);
                 glReadBuffer(GL_BACK);
                 const core::Image image = render::readPixels(width, height);
-                const std::string path = c.output.empty() ? nextScreenshotPath(c.screenshotDir) : c.output;
+                const std::string path = nextScreenshotPath(c.screenshotDir, c.output);
                 try {
                     io::writePng(path, image);
                     std::cout << "lightlab: saved screenshot " << absolute(path) << std::endl;
@@ -158,7 +206,8 @@ int runRender(const CommandLine& c) {
 
 int runExport(const CommandLine& c) {
     const core::MeshParams params = core::meshParams(c.state);
-    core::Mesh mesh = core::makeObjectMesh(params);
+    core::Mesh mesh = withMemory("building the " + std::string(core::objectName(params.object)) + " mesh",
+                                 meshBytes(c.state), meshAdvice(c.state), [&] { return core::makeObjectMesh(params); });
     const io::MeshFormat format = *io::meshFormatFromPath(c.output);  // checked with the options
     io::MeshFileOptions options{c.scale, nullptr};
     core::Image texture;
@@ -167,15 +216,18 @@ int runExport(const CommandLine& c) {
         if (format == io::MeshFormat::Glb) {
             // A glTF takes the ornament as a texture (and then no vertex colours), crisp at any
             // tessellation: 2048 texels around, 1024 along, finer than the window shows an egg.
-            texture = core::bakeOrnamentTexture(*ornament, core::objectProfile(params), params.color, length, 2048, 1024);
+            texture = withMemory("baking the ornament's texture", std::size_t(2048) * 1024 * 4, "free some memory", [&] {
+                return core::bakeOrnamentTexture(*ornament, core::objectProfile(params), params.color, length, 2048, 1024);
+            });
             options.texture = &texture;
         } else {
             core::bakeOrnament(mesh, *ornament, length);  // the other formats: vertex colours
         }
     }
     if (mesh.triangleCount() > 1'000'000)  // seconds of work: say so before it starts
-        std::cerr << "lightlab: writing " << mesh.triangleCount() << " triangles to " << c.output << " ..." << std::endl;
-    io::writeMesh(c.output, mesh, format, options);
+        std::cerr << "lightlab: writing " << mesh.triangleCount() << " triangles to " << absolute(c.output) << " ..." << std::endl;
+    withMemory("writing " + core::quoted(c.output), 0, meshAdvice(c.state),
+               [&] { io::writeMesh(c.output, mesh, format, options); });
     std::cout << "lightlab: wrote " << absolute(c.output) << " (" << core::objectName(params.object) << ", "
               << mesh.vertices.size() << " vertices, " << mesh.triangleCount() << " triangles";
     if (c.scale != 1.0) std::cout << ", scaled by " << c.scale;
@@ -209,7 +261,12 @@ int runProbe(const CommandLine& c) {
               << "  normal n          object " << triple(hit->objectNormal) << " -> world (normal matrix) "
               << triple(e.worldNormal) << "\n"
               << "  C_m (material)    " << triple(e.materialColor);
-    if (e.ornamentLayer >= 0) std::cout << "  (ornament layer " << e.ornamentLayer + 1 << " of the pattern " << s.patternName << ")";
+    if (e.ornamentLayer >= 0) {
+        const core::Motif& motif = s.pattern.layers[std::size_t(e.ornamentLayer)];
+        std::cout << "  (" << io::motifKindName(motif.kind) << ", motif " << e.ornamentLayer + 1 << " of "
+                  << s.pattern.layers.size() << " in the pattern " << core::escaped(s.patternName) << ", dye "
+                  << hexColor(motif.color) << ")";
+    }
     else if (s.ornament()) std::cout << "  (no ornament here: the background dye)";
     std::cout << "\n  C_l (light)       " << triple(light.color) << "\n"
               << "  A_l (ambient)     " << light.ambient << "\n";

@@ -1,6 +1,7 @@
 #include "app/Options.h"
 
 #include "core/EggPresets.h"
+#include "core/Text.h"
 #include "core/Shapes.h"
 #include "io/MeshFile.h"
 #include "io/PatternFile.h"
@@ -14,40 +15,64 @@
 #include <glm/geometric.hpp>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <set>
 #include <sstream>
 #include <vector>
 
 namespace lightlab::app {
 namespace {
 
-std::string got(const std::string& text) { return ", got '" + text + "'"; }
+std::string got(const std::string& text) { return ", got " + core::quoted(text); }
 
-// Reads a whole string as one finite number (no trailing characters).
+// A plain decimal number: digits with an optional sign, point and exponent. Hexadecimal
+// ("0x10", "0x1p3"), "inf", "nan" and spaces are not numbers a user means here.
+bool isDecimal(const std::string& t) {
+    std::size_t i = 0, digits = 0;
+    const auto digit = [&](std::size_t k) { return k < t.size() && std::isdigit(static_cast<unsigned char>(t[k])); };
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    while (digit(i)) ++i, ++digits;
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        while (digit(i)) ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        if (!digit(i)) return false;
+        while (digit(i)) ++i;
+    }
+    return i == t.size();
+}
+
+// Reads a whole string as one finite decimal number.
 std::optional<double> toNumber(const std::string& text) {
-    if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+    if (!isDecimal(text)) return std::nullopt;
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (!std::isfinite(v)) return std::nullopt;
     return v;
+}
+
+std::string number(double v) {
+    std::ostringstream text;
+    text << v;
+    return text.str();
 }
 
 float numberIn(const std::string& option, const std::string& text, double lo, double hi) {
     const auto v = toNumber(text);
-    if (!v || *v < lo || *v > hi) {
-        std::ostringstream range;
-        range << option << " must be a number in [" << lo << ", " << hi << "]" << got(text);
-        throw UsageError(range.str());
-    }
+    if (!v || *v < lo || *v > hi)
+        throw UsageError(option + " must be a number in [" + number(lo) + ", " + number(hi) + "]" + got(text));
     return float(*v);
 }
 
-double positive(const std::string& option, const std::string& text, double hi) {
+// A size: at least lo, so that a float holds it and the mesh does not collapse to a point; kept
+// in double as written (the egg's profile is evaluated in double).
+double sizeIn(const std::string& option, const std::string& text, double lo, double hi) {
     const auto v = toNumber(text);
-    if (!v || *v <= 0.0 || *v > hi) {
-        std::ostringstream range;
-        range << option << " must be a number > 0 and at most " << hi << got(text);
-        throw UsageError(range.str());
-    }
+    if (!v || *v < lo || *v > hi)
+        throw UsageError(option + " must be a number in [" + number(lo) + ", " + number(hi) + "]" + got(text));
     return *v;
 }
 
@@ -59,7 +84,7 @@ int integerIn(const std::string& option, const std::string& text, int lo, int hi
     return int(*v);
 }
 
-std::optional<glm::vec3> toTriple(const std::string& text) {
+std::optional<glm::dvec3> toTriple(const std::string& text) {
     std::vector<double> values;
     std::size_t start = 0;
     for (;;) {
@@ -71,29 +96,30 @@ std::optional<glm::vec3> toTriple(const std::string& text) {
         start = comma + 1;
     }
     if (values.size() != 3) return std::nullopt;
-    return glm::vec3(float(values[0]), float(values[1]), float(values[2]));
+    return glm::dvec3(values[0], values[1], values[2]);
 }
 
 std::optional<std::pair<int, int>> toPair(const std::string& text) {
     const std::size_t comma = text.find(',');
     if (comma == std::string::npos) return std::nullopt;
-    const auto x = toNumber(text.substr(0, comma)), y = toNumber(text.substr(comma + 1));
-    if (!x || !y || *x != std::floor(*x) || *y != std::floor(*y) || std::abs(*x) > 1e6 || std::abs(*y) > 1e6)
+    const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
+    const auto x = toNumber(xs), y = toNumber(ys);
+    if (!x || !y || (xs + ys).find_first_of(".eE") != std::string::npos || std::abs(*x) > 1e6 || std::abs(*y) > 1e6)
         return std::nullopt;
     return std::pair<int, int>(int(*x), int(*y));
 }
 
 glm::vec3 colorTriple(const std::string& option, const std::string& text) {
     const auto v = toTriple(text);
-    if (!v || glm::any(glm::lessThan(*v, glm::vec3(0.0f))) || glm::any(glm::greaterThan(*v, glm::vec3(1.0f))))
+    if (!v || glm::any(glm::lessThan(*v, glm::dvec3(0.0))) || glm::any(glm::greaterThan(*v, glm::dvec3(1.0))))
         throw UsageError(option + " must be R,G,B with each a number in [0, 1]" + got(text));
-    return *v;
+    return glm::vec3(*v);
 }
 
 glm::vec3 direction(const std::string& option, const std::string& text) {
     const auto v = toTriple(text);
-    // Normalised in double: a tiny but non-zero float vector would underflow when squared.
-    const glm::dvec3 d = v ? glm::dvec3(*v) : glm::dvec3(0.0);
+    // Normalised in double: a tiny but non-zero vector would underflow when squared in float.
+    const glm::dvec3 d = v ? *v / std::max({std::abs(v->x), std::abs(v->y), std::abs(v->z), 1e-300}) : glm::dvec3(0.0);
     const double length = glm::length(d);
     if (!v || !(length > 0.0) || !std::isfinite(length))
         throw UsageError(option + " must be X,Y,Z, three numbers not all zero" + got(text));
@@ -113,72 +139,135 @@ bool endsWithIgnoringCase(const std::string& text, const std::string& suffix) {
                       [](char a, char b) { return std::tolower((unsigned char)a) == std::tolower((unsigned char)b); });
 }
 
+// The commands an option belongs to; given to another, CLI11 leaves it over and the message says
+// where it belongs.
+enum : unsigned { VIEW = 1, RENDER = 2, EXPORT = 4, PROBE = 8, ALL = 15 };
+constexpr const char* COMMAND_NAMES[] = {"view", "render", "export", "probe"};
+
 // Every option is read as text and checked after CLI11 has split the command line, so that each
 // error names its option and the range it allows in one line.
 struct OptionSpec {
     const char* name;
+    const char* value;  // how --help shows its value
     const char* help;
+    unsigned commands = ALL;
 };
 const OptionSpec OPTIONS[] = {
-    {"--stage", "ambient | diffuse | ellipsoid | pisanka (default diffuse)"},
-    {"--object", "cube | ellipsoid | hugelschaffer | universal-egg | pisanka: overrides the stage's object"},
-    {"--ambient", "A_l, the ambient light, 0..1 (default 0.5)"},
-    {"--light-color", "C_l as R,G,B, each 0..1 (default 1,1,1)"},
-    {"--light-dir", "L as X,Y,Z, not all zero; normalised (default 0,-1,0)"},
-    {"--object-color", "C_m as R,G,B, each 0..1 (default: the stage's)"},
-    {"--rotate-x", "rot_x in degrees (default 0)"},
-    {"--rotate-y", "rot_y in degrees (default 0)"},
-    {"--egg-a", "MakeEgg's a, half the length along X, > 0 (default 1.3)"},
-    {"--egg-b", "MakeEgg's b, the largest radius, > 0 (default 0.7)"},
-    {"--egg-preset", "an egg shape by name: hen | guillemot | ostrich | ural-owl | pear (illustrative; docs/eggs.md)"},
-    {"--egg-length", "L, the egg's length along X, > 0 (default 2.6)"},
-    {"--egg-breadth", "B, its largest diameter, > 0 (default 1.9)"},
-    {"--egg-shift", "w, how far the widest point lies towards the blunt end, in [0, L/2) (default 0.15)"},
-    {"--egg-d4", "D, the diameter at L/4 from the pointed end (universal egg; default: Hugelschaffer's)"},
-    {"--pattern", "the pisanka's ornament: a preset (classic, hutsul, bukovina, lemko, opole, podlasie, sorbian) "
-                  "or a .toml file (docs/patterns.md)"},
-    {"--stacks", "segments along X, 3..4096 (default 50; eggs 96)"},
-    {"--slices", "segments around X, 3..4096 (default 10; eggs 96)"},
-    {"--normals", "flat (per quad, eq. 7-12) | smooth (analytic) (default flat; eggs smooth)"},
-    {"--scale", "export: positions times this, > 0 (default 1; 10 prints a 2.6-unit egg 26 mm long in STL)"},
-    {"--width", "picture or window width in pixels, 16..8192 (default 800)"},
-    {"--height", "picture or window height in pixels, 16..8192 (default 600)"},
-    {"--zoom", "narrows the field of view for close-ups, 1..10 (default 1: 45 degrees)"},
-    {"-o,--output", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default lightlab.obj); "
-                    "window: the file F12 saves"},
-    {"--at", "probe: the pixel X,Y to explain, from the top-left corner (default: the centre)"},
-    {"--screenshot-dir", "window: the folder F12 saves numbered screenshots into (default: the current folder)"},
+    {"--stage", "S", "ambient | diffuse | ellipsoid | pisanka (default diffuse)"},
+    {"--object", "O", "cube | ellipsoid | hugelschaffer | universal-egg | pisanka: overrides the stage's object"},
+    {"--ambient", "A", "A_l, the ambient light, 0..1 (default 0.5)"},
+    {"--light-color", "R,G,B", "C_l, each 0..1 (default 1,1,1)"},
+    {"--light-dir", "X,Y,Z", "L, the direction the light travels, not all zero; normalised (default 0,-1,0)"},
+    {"--object-color", "R,G,B", "C_m, each 0..1 (default: the stage's)"},
+    {"--rotate-x", "DEG", "rot_x in degrees, -36000..36000 (default 0)"},
+    {"--rotate-y", "DEG", "rot_y in degrees, -36000..36000 (default 0)"},
+    {"--egg-a", "A", "the ellipsoid's a, half its length along X, 0.001..100 (default 1.3)"},
+    {"--egg-b", "B", "the ellipsoid's b, its largest radius, 0.001..100 (default 0.7)"},
+    {"--egg-preset", "NAME", "an egg shape: hen | guillemot | ostrich | ural-owl | pear (docs/eggs.md)"},
+    {"--egg-length", "L", "the egg's length along X, 0.001..1000 (default 2.6)"},
+    {"--egg-breadth", "B", "its largest diameter, 0.001..1000 (default 1.9)"},
+    {"--egg-shift", "W", "how far the widest point lies towards the blunt end, in [0, L/2) (default 0.15)"},
+    {"--egg-d4", "D", "the diameter at L/4 from the pointed end (universal egg and pisanka; default: Hugelschaffer's)"},
+    {"--pattern", "P", "the pisanka's ornament: a preset (classic, hutsul, bukovina, lemko, opole, podlasie, sorbian) "
+                       "or a .toml file (docs/patterns.md)"},
+    {"--stacks", "N", "segments along X, 3..4096 (default 50; eggs 96)"},
+    {"--slices", "N", "segments around X, 3..4096 (default 10; eggs 96)"},
+    {"--normals", "M", "flat (per quad, eq. 7-12) | smooth (analytic) (default flat; eggs smooth)"},
+    {"--width", "W", "picture or window width in pixels, 16..8192 (default 800)"},
+    {"--height", "H", "picture or window height in pixels, 16..8192 (default 600)"},
+    {"--zoom", "Z", "narrows the field of view for close-ups, 1..10 (default 1: 45 degrees)"},
+    {"--scale", "S", "positions times S, 0.000001..1000000 (default 1; 10 makes a 2.6-unit egg 26 mm long in STL)",
+     EXPORT},
+    {"-o,--output", "FILE", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default "
+                            "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it)",
+     VIEW | RENDER | EXPORT},
+    {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
+    {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
+};
+struct FlagSpec {
+    const char* name;
+    const char* help;
+};
+const FlagSpec FLAGS[] = {
+    {"--two-sided", "use |A_d| as eq. 3 writes it, instead of max(0, A_d)"},
+    {"--no-axes", "do not draw the axes"},
 };
 
+// The option names as typed ("-o,--output" is typed "--output" or "-o").
+std::vector<std::string> spellings(const char* name) {
+    std::vector<std::string> out;
+    std::string all = name;
+    for (std::size_t start = 0; start <= all.size();) {
+        const std::size_t comma = std::min(all.find(',', start), all.size());
+        out.push_back(all.substr(start, comma - start));
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::string commandsOf(unsigned mask) {
+    std::string list;
+    for (unsigned i = 0; i < 4; ++i)
+        if (mask & (1u << i)) list += (list.empty() ? "" : mask == (VIEW | RENDER | EXPORT) && i == 2 ? " and " : ", ") +
+                                      std::string(COMMAND_NAMES[i]);
+    return list;
+}
+
+// The options of one command (the window's on the top level too), as text.
 class RawOptions {
 public:
-    explicit RawOptions(CLI::App& app) {
+    RawOptions(CLI::App& app, unsigned command) {
         for (const OptionSpec& spec : OPTIONS) {
-            std::string& value = mValues[spec.name];
-            mOptions[spec.name] = app.add_option(spec.name, value, spec.help);
+            if (!(spec.commands & command)) continue;
+            mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], spec.help)->type_name(spec.value);
         }
-        app.add_flag("--two-sided", mTwoSided, "use |A_d| as eq. 3 writes it, instead of max(0, A_d)");
-        app.add_flag("--no-axes", mNoAxes, "do not draw the axes");
+        for (const FlagSpec& spec : FLAGS) mFlags[spec.name] = app.add_flag(spec.name, spec.help);
     }
-    // The option's text when it was given (even as an empty string), else nothing.
-    std::optional<std::string> operator[](const std::string& name) const {
-        if (mOptions.at(name)->count() == 0) return std::nullopt;
+    std::optional<std::string> value(const std::string& name) const {
+        const auto at = mOptions.find(name);
+        if (at == mOptions.end() || at->second->count() == 0) return std::nullopt;
         return mValues.at(name);
     }
-    bool twoSided() const { return mTwoSided; }
-    bool noAxes() const { return mNoAxes; }
+    bool flag(const std::string& name) const { return mFlags.at(name)->count() > 0; }
+    // The options given here, by their table name.
+    std::vector<std::string> given() const {
+        std::vector<std::string> names;
+        for (const auto& [name, option] : mOptions)
+            if (option->count() > 0) names.push_back(name);
+        for (const auto& [name, option] : mFlags)
+            if (option->count() > 0) names.push_back(name);
+        return names;
+    }
 
 private:
     std::map<std::string, std::string> mValues;
-    std::map<std::string, CLI::Option*> mOptions;
-    bool mTwoSided = false, mNoAxes = false;
+    std::map<std::string, CLI::Option*> mOptions, mFlags;
+};
+
+// The command's options, then those given on the top level before the command.
+class Given {
+public:
+    Given(const RawOptions& command, const RawOptions* top) : mCommand(command), mTop(top) {}
+    std::optional<std::string> operator[](const std::string& name) const {
+        if (auto v = mCommand.value(name)) return v;
+        return mTop ? mTop->value(name) : std::nullopt;
+    }
+    bool flag(const std::string& name) const { return mCommand.flag(name) || (mTop && mTop->flag(name)); }
+    bool has(const std::string& name) const {
+        return FLAG_NAMES.count(name) ? flag(name) : bool((*this)[name]);
+    }
+
+private:
+    static inline const std::set<std::string> FLAG_NAMES{"--two-sided", "--no-axes"};
+    const RawOptions& mCommand;
+    const RawOptions* mTop;
 };
 
 // The egg: a preset's proportions at --egg-length, then each parameter given overrides; the
 // result must be a valid egg (core::eggProblem), whichever object is drawn.
-void interpretEgg(const RawOptions& o, core::SceneState& s) {
+void interpretEgg(const Given& o, core::SceneState& s) {
     const auto length = o["--egg-length"];
-    if (length) s.egg.length = positive("--egg-length", *length, 1e6);
+    if (length) s.egg.length = sizeIn("--egg-length", *length, 0.001, 1000.0);
     if (auto v = o["--egg-preset"]) {
         const core::EggPreset* preset = core::findEggPreset(*v);
         if (!preset) {
@@ -189,17 +278,14 @@ void interpretEgg(const RawOptions& o, core::SceneState& s) {
         s.egg = core::scaledEgg(*preset, s.egg.length);
         s.eggPreset = preset->name;
     }
-    if (auto v = o["--egg-breadth"]) s.egg.breadth = positive("--egg-breadth", *v, 1e6);
+    if (auto v = o["--egg-breadth"]) s.egg.breadth = sizeIn("--egg-breadth", *v, 0.001, 1000.0);
     if (auto v = o["--egg-shift"]) {
         const auto w = toNumber(*v);
-        if (!w || *w < 0 || *w >= s.egg.length / 2) {
-            std::ostringstream text;
-            text << "--egg-shift must be a number in [0, L/2) = [0, " << s.egg.length / 2 << ")" << got(*v);
-            throw UsageError(text.str());
-        }
+        if (!w || *w < 0 || *w >= s.egg.length / 2)
+            throw UsageError("--egg-shift must be a number in [0, L/2) = [0, " + number(s.egg.length / 2) + ")" + got(*v));
         s.egg.shift = *w;
     }
-    if (auto v = o["--egg-d4"]) s.egg.d4 = positive("--egg-d4", *v, 1e6);
+    if (auto v = o["--egg-d4"]) s.egg.d4 = sizeIn("--egg-d4", *v, 0.001, 1000.0);
     if (auto problem = core::eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4)) {
         const std::string option = problem->parameter == "length"    ? "--egg-length"
                                    : problem->parameter == "breadth" ? "--egg-breadth"
@@ -209,7 +295,56 @@ void interpretEgg(const RawOptions& o, core::SceneState& s) {
     }
 }
 
-CommandLine interpret(Command command, const RawOptions& o) {
+// Notes for options that change nothing in what this command makes (the window is left out: its
+// keys can switch to a stage or object where they act).
+std::vector<std::string> unusedOptions(Command command, const Given& o, const core::SceneState& s) {
+    using core::ObjectKind;
+    std::vector<std::string> notes;
+    if (command == Command::View) return notes;
+    const ObjectKind object = s.effectiveObject();
+    const std::string the = "the " + std::string(core::objectName(object));
+    auto unused = [&](std::initializer_list<const char*> names, const std::string& why) {
+        std::string list;
+        for (const char* n : names)
+            if (o.has(n)) list += (list.empty() ? "" : ", ") + std::string(n);
+        if (!list.empty()) notes.push_back(list + " changes nothing here: " + why);
+    };
+    if (object != ObjectKind::Pisanka) unused({"--pattern"}, the + " has no ornament (it decorates the pisanka)");
+    if (object != ObjectKind::Ellipsoid) unused({"--egg-a", "--egg-b"}, "they shape the ellipsoid, not " + the);
+    if (!s.isEgg())
+        unused({"--egg-preset", "--egg-length", "--egg-breadth", "--egg-shift", "--egg-d4"},
+               "they shape the eggs (hugelschaffer, universal-egg, pisanka), not " + the);
+    else if (object == ObjectKind::Hugelschaffer)
+        unused({"--egg-d4"}, "Hugelschaffer's egg has no D (the universal egg and the pisanka do)");
+    if (object == ObjectKind::Cube)
+        unused({"--stacks", "--slices", "--normals"}, "the cube has six flat faces, whatever they say");
+    if (command == Command::Export) {
+        unused({"--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
+                "--two-sided", "--no-axes"},
+               "export writes the object's shape and colours, not a picture");
+    } else if (s.lightingModel() == core::LightingModel::Ambient) {
+        unused({"--light-dir", "--two-sided"}, "the ambient stage's eq. 1 has no light direction");
+    }
+    return notes;
+}
+
+void checkOutput(Command command, const std::string& text) {
+    const std::filesystem::path path(text);
+    const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
+    if (command == Command::Export) {
+        if (!named || !io::meshFormatFromPath(path)) throw UsageError("-o must name a .obj, .ply, .stl or .glb file" + got(text));
+    } else if (!named || !endsWithIgnoringCase(text, ".png")) {
+        throw UsageError("-o must name a .png file" + got(text));
+    }
+    const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+    std::error_code error;
+    if (!std::filesystem::is_directory(dir, error))
+        throw UsageError("-o: the folder " + core::quoted(dir.string()) + " does not exist: create it first (mkdir -p " +
+                         core::quoted(dir.string()) + ") or name a file in another folder");
+    if (std::filesystem::is_directory(path, error)) throw UsageError("-o names a folder, not a file" + got(text));
+}
+
+CommandLine interpret(Command command, const Given& o) {
     CommandLine c;
     c.command = command;
     core::SceneState& s = c.state;
@@ -223,38 +358,31 @@ CommandLine interpret(Command command, const RawOptions& o) {
     if (auto v = o["--object-color"]) s.objectColor = colorTriple("--object-color", *v);
     if (auto v = o["--rotate-x"]) s.rotateX = numberIn("--rotate-x", *v, -36000.0, 36000.0);
     if (auto v = o["--rotate-y"]) s.rotateY = numberIn("--rotate-y", *v, -36000.0, 36000.0);
-    if (auto v = o["--egg-a"]) s.eggA = positive("--egg-a", *v, 100.0);
-    if (auto v = o["--egg-b"]) s.eggB = positive("--egg-b", *v, 100.0);
+    if (auto v = o["--egg-a"]) s.eggA = sizeIn("--egg-a", *v, 0.001, 100.0);
+    if (auto v = o["--egg-b"]) s.eggB = sizeIn("--egg-b", *v, 0.001, 100.0);
     interpretEgg(o, s);
     if (auto v = o["--pattern"]) {
         try {
             io::Pattern pattern = io::loadPattern(*v);
-            for (const std::string& note : pattern.notes) std::cerr << "lightlab: note: --pattern " << *v << ": " << note << "\n";
+            for (const std::string& note : pattern.notes) c.notes.push_back("--pattern " + core::quoted(*v) + ": " + note);
             s.pattern = std::move(pattern.ornament);
             s.patternName = pattern.name;
         } catch (const io::PatternError& e) {
             throw UsageError("--pattern " + std::string(e.what()));
         }
     }
-    if (auto v = o["--scale"]) c.scale = positive("--scale", *v, 1e6);
+    if (auto v = o["--scale"]) c.scale = sizeIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--stacks"]) s.stacks = integerIn("--stacks", *v, MIN_SEGMENTS, MAX_SEGMENTS);
     if (auto v = o["--slices"]) s.slices = integerIn("--slices", *v, MIN_SEGMENTS, MAX_SEGMENTS);
     if (auto v = o["--normals"]) s.normals = named<NormalMode>("--normals", *v, parseNormals, "flat, smooth");
     if (auto v = o["--width"]) s.width = integerIn("--width", *v, MIN_SIZE, MAX_SIZE);
     if (auto v = o["--height"]) s.height = integerIn("--height", *v, MIN_SIZE, MAX_SIZE);
     if (auto v = o["--zoom"]) s.zoom = numberIn("--zoom", *v, MIN_ZOOM, MAX_ZOOM);
-    s.twoSided = o.twoSided();
-    s.axes = !o.noAxes();
+    s.twoSided = o.flag("--two-sided");
+    s.axes = !o.flag("--no-axes");
 
     if (auto v = o["-o,--output"]) {
-        const std::filesystem::path path(*v);
-        const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
-        if (command == Command::Export) {
-            if (!named || !io::meshFormatFromPath(path))
-                throw UsageError("-o must name a .obj, .ply, .stl or .glb file" + got(*v));
-        } else if (!named || !endsWithIgnoringCase(*v, ".png")) {
-            throw UsageError("-o must name a .png file" + got(*v));
-        }
+        checkOutput(command, *v);
         c.output = *v;
     } else if (command != Command::View) {
         c.output = command == Command::Export ? "lightlab.obj" : "lightlab.png";
@@ -270,31 +398,82 @@ CommandLine interpret(Command command, const RawOptions& o) {
         c.probeY = xy->second;
     }
     c.screenshotDir = o["--screenshot-dir"].value_or(".");
-    if (c.screenshotDir.empty()) throw UsageError("--screenshot-dir must name a folder, got ''");
+    std::error_code error;
+    if (c.screenshotDir.empty() || !std::filesystem::is_directory(c.screenshotDir, error))
+        throw UsageError("--screenshot-dir must name an existing folder" + got(c.screenshotDir));
+    for (std::string& note : unusedOptions(command, o, s)) c.notes.push_back(std::move(note));
     return c;
+}
+
+// The closest of `known` to `written`, when it is close enough to be a likely typo.
+std::optional<std::string> nearest(const std::string& written, const std::vector<std::string>& known) {
+    std::optional<std::string> best;
+    std::size_t bestDistance = std::max<std::size_t>(2, written.size() / 3) + 1;
+    for (const std::string& k : known)
+        if (const std::size_t d = core::editDistance(written, k); d < bestDistance) best = k, bestDistance = d;
+    return best;
+}
+
+// What CLI11 left over (allow_extras): an unknown option, one of another command, a misspelt
+// command or a stray argument, said with what was probably meant.
+[[noreturn]] void leftOver(const std::string& arg, Command command, bool commandGiven) {
+    const std::string where = commandGiven ? std::string(COMMAND_NAMES[int(command)]) : "lightlab";
+    const std::string help = commandGiven ? "lightlab " + where + " --help" : "lightlab --help";
+    if (arg.size() > 1 && arg[0] == '-') {
+        const std::string name = arg.substr(0, arg.find('='));
+        std::vector<std::string> here;
+        for (const OptionSpec& spec : OPTIONS)
+            for (const std::string& spelling : spellings(spec.name)) {
+                if (spelling == name)
+                    throw UsageError(name + " is not an option of " + where + ": it is for " + commandsOf(spec.commands) +
+                                     " (see " + help + ")");
+                if (spec.commands & (1u << int(command))) here.push_back(spelling);
+            }
+        for (const FlagSpec& spec : FLAGS) here.emplace_back(spec.name);
+        here.emplace_back("--help");
+        const auto guess = nearest(name, here);
+        throw UsageError("unknown option " + core::quoted(name) + (guess ? " (did you mean " + *guess + "?)" : "") +
+                         "; see " + help);
+    }
+    if (!commandGiven) {
+        const std::vector<std::string> commands{"view", "render", "export", "probe", "help"};
+        const auto guess = nearest(arg, commands);
+        throw UsageError("unknown command " + core::quoted(arg) + (guess ? " (did you mean " + *guess + "?)" : "") +
+                         "; the commands are view, render, export, probe and help");
+    }
+    const std::string hint = std::filesystem::path(arg).has_extension() ? " (to name the file, write -o " + core::quoted(arg) + ")" : "";
+    throw UsageError("unexpected argument " + core::quoted(arg) + " after " + where + hint + "; see " + help);
 }
 
 }  // namespace
 
 std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
-                 "\"Basics of the OpenGL lighting model\".\n"
+                 "\"Basics of the OpenGL lighting model\" (docs/lab.md).\n"
                  "With no command it opens the window; render draws headless into a PNG; export writes the "
-                 "object as OBJ, PLY, STL or glTF binary.",
+                 "object as OBJ, PLY, STL or glTF binary; probe explains one pixel.",
                  "lightlab"};
     app.set_version_flag("--version", "lightlab 0.1.0");
-    RawOptions raw(app);
-    CLI::App* view = app.add_subcommand("view", "open the window (the default)");
-    CLI::App* render = app.add_subcommand("render", "draw the scene headless (EGL) into a PNG (-o)");
-    CLI::App* exporter =
-        app.add_subcommand("export", "write the object to a mesh file (-o): .obj, .ply, .stl or .glb, by extension");
-    CLI::App* probe = app.add_subcommand(
-        "probe", "explain one pixel (--at X,Y): the surface point, its normal and every term of the equations, "
-                 "beside the pixel lightlab renders");
-    for (CLI::App* sub : {view, render, exporter, probe}) {
-        sub->fallthrough();
-        sub->footer("Every option of 'lightlab --help' applies here too.");
+    app.allow_extras();
+    RawOptions top(app, VIEW);
+    CLI::App* subcommands[4] = {
+        app.add_subcommand("view", "open the window (the default)"),
+        app.add_subcommand("render", "draw the scene headless (EGL) into a PNG (-o)"),
+        app.add_subcommand("export", "write the object to a mesh file (-o): .obj, .ply, .stl or .glb, by extension"),
+        app.add_subcommand("probe", "explain one pixel (--at X,Y): the surface point, its normal and every term of the "
+                                    "equations, beside the pixel lightlab renders"),
+    };
+    std::vector<std::unique_ptr<RawOptions>> raw;
+    for (unsigned i = 0; i < 4; ++i) {
+        subcommands[i]->allow_extras();
+        raw.push_back(std::make_unique<RawOptions>(*subcommands[i], 1u << i));
     }
+    CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
+    std::string topic;
+    help->add_option("command", topic, "view, render, export or probe")->type_name("COMMAND");
+    subcommands[1]->footer("Example:\n  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png");
+    subcommands[2]->footer("Example:\n  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl");
+    subcommands[3]->footer("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250");
     app.footer(
         "Examples:\n"
         "  lightlab                                        the window (keys: arrows, F1/F2, 1-4, N, O, E, P, F12, Esc)\n"
@@ -302,6 +481,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         "  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png\n"
         "  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl\n"
         "  lightlab probe --stage diffuse --rotate-y 30 --at 400,250\n"
+        "  lightlab help render                            the options of one command\n"
         "Exit status: 0 success, 2 a usage error (one line naming the option), 1 a runtime failure.");
     app.require_subcommand(0, 1);
     try {
@@ -311,15 +491,38 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             app.exit(e, std::cout, std::cerr);
             return std::nullopt;
         }
-        std::string what = e.what();
-        std::replace(what.begin(), what.end(), '\n', ' ');
-        throw UsageError(what + " (see lightlab --help)");
+        throw UsageError(std::string(e.what()) + " (see lightlab --help)");
     }
-    const Command command = render->parsed()     ? Command::Render
-                            : exporter->parsed() ? Command::Export
-                            : probe->parsed()    ? Command::Probe
-                                                 : Command::View;
-    return interpret(command, raw);
+    if (help->parsed()) {
+        if (topic.empty()) {
+            std::cout << app.help();
+            return std::nullopt;
+        }
+        for (CLI::App* sub : subcommands)
+            if (sub->get_name() == topic) {
+                std::cout << sub->help();
+                return std::nullopt;
+            }
+        const auto guess = nearest(topic, {"view", "render", "export", "probe"});
+        throw UsageError("help: unknown command " + core::quoted(topic) + (guess ? " (did you mean " + *guess + "?)" : "") +
+                         "; the commands are view, render, export and probe");
+    }
+    int index = 0;
+    for (int i = 0; i < 4; ++i)
+        if (subcommands[i]->parsed()) index = i;
+    const Command command = Command(index);
+    const bool commandGiven = subcommands[index]->parsed();
+    if (commandGiven && !subcommands[index]->remaining().empty())
+        leftOver(subcommands[index]->remaining().front(), command, true);
+    if (!app.remaining().empty()) leftOver(app.remaining().front(), command, false);
+    // Options given before the command belong to the window; those the command lacks are refused.
+    if (commandGiven)
+        for (const std::string& name : top.given())
+            for (const OptionSpec& spec : OPTIONS)
+                if (spec.name == name && !(spec.commands & (1u << index)))
+                    throw UsageError(spellings(spec.name).back() + " is not an option of " + COMMAND_NAMES[index] +
+                                     ": it is for " + commandsOf(spec.commands));
+    return interpret(command, Given(*raw[std::size_t(index)], commandGiven ? &top : nullptr));
 }
 
 }  // namespace lightlab::app

@@ -1,10 +1,12 @@
 #pragma once
 // The command line shared by `lightlab [view]`, `lightlab render` and `lightlab export`.
 #include "core/SceneState.h"
+#include "core/Text.h"
 
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace lightlab::app {
 
@@ -17,11 +19,15 @@ struct CommandLine {
     std::string screenshotDir;  // view: where F12 saves when -o is not given
     double scale = 1.0;         // export: positions times this
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
+    // Remarks that are no error, for stderr: options that change nothing in what this command
+    // makes, a pattern's dyes out of wax-resist order.
+    std::vector<std::string> notes;
 };
 
 // A usage error: one line naming the option and what it allows; the program exits 2.
+// The message is made one printable line (core::oneLine) whatever the user typed.
 struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    explicit UsageError(const std::string& message) : std::runtime_error(core::oneLine(message)) {}
 };
 
 // The parsed command line, or nothing when --help or --version printed what was asked

@@ -1,9 +1,21 @@
 // lightlab: the window (default), `render` (headless PNG), `export` (mesh files), `probe` (one pixel explained).
-// Exit status: 0 success, 2 usage error (one line naming the option), 1 runtime failure.
+// Exit status: 0 success, 2 usage error (one line naming the option), 1 runtime failure (one line
+// saying what failed and what to do). No exception leaves main.
 #include "app/Commands.h"
 #include "app/Options.h"
+#include "core/Text.h"
 
 #include <iostream>
+#include <new>
+
+namespace {
+
+int fail(int status, const std::string& message) {
+    std::cerr << "lightlab: " << lightlab::core::oneLine(message) << std::endl;
+    return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace lightlab::app;
@@ -11,10 +23,14 @@ int main(int argc, char** argv) {
     try {
         commandLine = parseCommandLine(argc, argv);
     } catch (const UsageError& e) {
-        std::cerr << "lightlab: " << e.what() << std::endl;
-        return 2;
+        return fail(2, e.what());
+    } catch (const std::bad_alloc&) {
+        return fail(1, "out of memory reading the command line and its files; free some memory or raise ulimit -v");
+    } catch (const std::exception& e) {
+        return fail(1, e.what());
     }
     if (!commandLine) return 0;
+    for (const std::string& note : commandLine->notes) std::cerr << "lightlab: note: " << lightlab::core::oneLine(note) << "\n";
     try {
         switch (commandLine->command) {
             case Command::View: return runView(*commandLine);
@@ -22,9 +38,12 @@ int main(int argc, char** argv) {
             case Command::Export: return runExport(*commandLine);
             case Command::Probe: return runProbe(*commandLine);
         }
+    } catch (const std::bad_alloc&) {
+        return fail(1, "out of memory; try smaller --stacks, --slices, --width or --height, or raise ulimit -v");
     } catch (const std::exception& e) {
-        std::cerr << "lightlab: " << e.what() << std::endl;
-        return 1;
+        return fail(1, e.what());
+    } catch (...) {
+        return fail(1, "an unexpected failure");
     }
     return 1;
 }

@@ -1,51 +1,196 @@
 #include "io/AtomicFile.h"
 
+#include "core/Text.h"
+
+#include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace lightlab::io {
+namespace {
+
+// The temporary file of the fallback, for the signal handler: a fixed buffer, as a handler may
+// touch nothing else.
+char gTempPath[4096];
+std::atomic<bool> gTempLive{false};
+constexpr int CLEANUP_SIGNALS[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void removeTempAndDie(int signal) {
+    if (gTempLive.load()) unlink(gTempPath);
+    std::signal(signal, SIG_DFL);
+    raise(signal);
+}
+
+// Removes the temporary file if a cleanup signal arrives while it exists.
+class TempGuard {
+public:
+    explicit TempGuard(const std::string& path) {
+        if (path.size() >= sizeof gTempPath) return;
+        std::memcpy(gTempPath, path.c_str(), path.size() + 1);
+        gTempLive.store(true);
+        for (std::size_t i = 0; i < std::size(CLEANUP_SIGNALS); ++i) {
+            struct sigaction action {};
+            action.sa_handler = removeTempAndDie;
+            sigemptyset(&action.sa_mask);
+            sigaction(CLEANUP_SIGNALS[i], &action, &mPrevious[i]);
+        }
+        mArmed = true;
+    }
+    ~TempGuard() {
+        if (!mArmed) return;
+        for (std::size_t i = 0; i < std::size(CLEANUP_SIGNALS); ++i) sigaction(CLEANUP_SIGNALS[i], &mPrevious[i], nullptr);
+        gTempLive.store(false);
+    }
+    TempGuard(const TempGuard&) = delete;
+    TempGuard& operator=(const TempGuard&) = delete;
+
+private:
+    struct sigaction mPrevious[std::size(CLEANUP_SIGNALS)] {};
+    bool mArmed = false;
+};
+
+// Holds SIGINT, SIGTERM and SIGHUP back for the few system calls that give the file its name.
+class SignalsHeld {
+public:
+    SignalsHeld() {
+        sigset_t set;
+        sigemptyset(&set);
+        for (int s : CLEANUP_SIGNALS) sigaddset(&set, s);
+        sigprocmask(SIG_BLOCK, &set, &mPrevious);
+    }
+    ~SignalsHeld() { sigprocmask(SIG_SETMASK, &mPrevious, nullptr); }
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+private:
+    sigset_t mPrevious;
+};
+
+std::string shortTempName(const std::filesystem::path& dir) {
+    static std::mt19937 random{std::random_device{}()};
+    char name[32];
+    std::snprintf(name, sizeof name, ".lightlab-%08x", unsigned(random()));
+    return (dir / name).string();
+}
+
+// Names the unnamed file `fd`: straight at the target when it does not exist, else under a
+// temporary name renamed over the target (replacing it atomically). Returns 0 or an errno.
+int nameUnnamedFile(int fd, const std::filesystem::path& dir, const std::filesystem::path& target) {
+    const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+    auto link = [&](const std::string& to) {
+        if (linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, to.c_str(), AT_SYMLINK_FOLLOW) == 0) return 0;
+        int e = errno;
+        if (e == ENOENT && access("/proc/self/fd", F_OK) != 0) {  // no /proc: the other way (needs privilege)
+            if (linkat(fd, "", AT_FDCWD, to.c_str(), AT_EMPTY_PATH) == 0) return 0;
+            e = errno;
+        }
+        return e;
+    };
+    const SignalsHeld held;
+    int e = link(target.string());
+    if (e != EEXIST) return e;
+    for (int attempt = 0; attempt < 16; ++attempt) {
+        const std::string temp = shortTempName(dir);
+        e = link(temp);
+        if (e == EEXIST) continue;
+        if (e != 0) return e;
+        if (std::rename(temp.c_str(), target.c_str()) != 0) {
+            e = errno;
+            unlink(temp.c_str());
+            return e;
+        }
+        return 0;
+    }
+    return EEXIST;
+}
+
+}  // namespace
+
+std::string writeFailureReason(int error, const std::filesystem::path& target) {
+    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    const std::string folder = core::quoted(dir.string());
+    switch (error) {
+        case ENOENT: return "the folder " + folder + " does not exist: create it first, or write elsewhere";
+        case ENOTDIR: return "a part of " + folder + " is not a folder: write elsewhere";
+        case EACCES:
+        case EPERM: return "permission denied in the folder " + folder + ": write into a folder of your own";
+        case EROFS: return "the folder " + folder + " is on a read-only file system: write elsewhere";
+        case ENOSPC:
+        case EDQUOT: return "the disk is full: free some space, or write elsewhere";
+        case EISDIR: return "it is a folder: name a file";
+        case ENAMETOOLONG: return "the name is too long for the file system: choose a shorter one";
+        case EFBIG: return "the file is too large for this file system: write elsewhere, or make it smaller";
+        case EIO: return "an input/output error on the disk: write elsewhere";
+        default: return std::strerror(error);
+    }
+}
 
 void writeFileAtomically(const std::filesystem::path& target, const std::function<void(std::FILE*)>& write) {
-    auto failure = [&](const std::string& reason) {
-        return std::runtime_error("cannot write " + target.string() + ": " + reason);
+    auto failure = [&](int error) {
+        return std::runtime_error("cannot write " + core::quoted(target.string()) + ": " + writeFailureReason(error, target));
     };
-    if (target.filename().empty()) throw failure("the path names no file");
+    if (target.filename().empty()) throw std::runtime_error("cannot write " + core::quoted(target.string()) + ": the path names no file");
     const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-    std::string temp = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-    const int fd = mkstemp(temp.data());
-    if (fd < 0) throw failure(std::strerror(errno));
+    struct stat existing {};
+    if (stat(target.c_str(), &existing) == 0 && S_ISDIR(existing.st_mode)) throw failure(EISDIR);
+
+    const char* forced = std::getenv("LIGHTLAB_NO_TMPFILE");
+    const bool tryUnnamed = !(forced && std::string(forced) == "1");
+    int fd = tryUnnamed ? open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666) : -1;
+    const bool unnamed = fd >= 0;
+    std::string temp;
+    if (!unnamed) {
+        if (tryUnnamed && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) throw failure(errno);
+        for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
+            temp = shortTempName(dir);
+            fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+            if (fd < 0 && errno != EEXIST) throw failure(errno);
+        }
+        if (fd < 0) throw failure(EEXIST);
+    }
+    const TempGuard guard(temp);  // inert for an unnamed file
+    auto discard = [&] {
+        if (!unnamed) unlink(temp.c_str());
+    };
     std::FILE* file = fdopen(fd, "wb");
     if (!file) {
         const int e = errno;
         ::close(fd);
-        std::remove(temp.c_str());
-        throw failure(std::strerror(e));
+        discard();
+        throw failure(e);
     }
     try {
         write(file);
-        if (std::fflush(file) != 0 || std::ferror(file)) throw failure(std::strerror(errno));
+        if (std::fflush(file) != 0 || std::ferror(file)) throw failure(errno ? errno : EIO);
     } catch (...) {
         std::fclose(file);
-        std::remove(temp.c_str());
+        discard();
         throw;
+    }
+    if (unnamed) {
+        const int e = nameUnnamedFile(fd, dir, target);
+        std::fclose(file);
+        if (e != 0) throw failure(e);
+        return;
     }
     if (std::fclose(file) != 0) {
         const int e = errno;
-        std::remove(temp.c_str());
-        throw failure(std::strerror(e));
+        discard();
+        throw failure(e);
     }
-    // mkstemp makes the file 0600; a picture or a mesh is for everyone to read, as umask allows.
-    const mode_t mask = umask(0);
-    umask(mask);
-    chmod(temp.c_str(), 0666 & ~mask);
+    const SignalsHeld held;
     if (std::rename(temp.c_str(), target.c_str()) != 0) {
         const int e = errno;
-        std::remove(temp.c_str());
-        throw failure(std::strerror(e));
+        discard();
+        throw failure(e);
     }
 }
 

@@ -1,6 +1,7 @@
 #include "io/MeshFile.h"
 
 #include "core/Lighting.h"
+#include "core/Text.h"
 #include "io/AtomicFile.h"
 #include "io/Png.h"
 
@@ -78,7 +79,8 @@ private:
     void put(const void* data, std::size_t size) {
         // Stop at the first short write rather than pushing the rest of a large mesh at a full disk.
         if (size > 0 && std::fwrite(data, 1, size, mFile) != size)
-            throw std::runtime_error("cannot write " + mPath.string() + ": " + std::strerror(errno));
+            throw std::runtime_error("cannot write " + core::quoted(mPath.string()) + ": " +
+                                     writeFailureReason(errno ? errno : EIO, mPath));
     }
 
     std::FILE* mFile;

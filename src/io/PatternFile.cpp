@@ -2,25 +2,50 @@
 
 #include "io/EmbeddedPatterns.h"
 
+#include "core/Text.h"
+
+#include <cerrno>
+#include <cctype>
 #include <cmath>
-#include <fstream>
+#include <cstring>
+#include <fcntl.h>
 #include <optional>
 #include <sstream>
+#include <sys/stat.h>
 #include <toml++/toml.h>
+#include <unistd.h>
 
 namespace lightlab::io {
 namespace {
 
 using core::MotifKind;
 
-enum class Check { Any, Positive, Unit, Count, NonNegativeInteger, NonZero };
+// What a key allows, checked in float (the type the shader and the CPU reference use): a number
+// that is finite as a double but not as a float, or that a float rounds to 0, is refused.
+struct Range {
+    double lo, hi;
+    bool whole = false;       // a whole number
+    bool openBelow = false;   // lo itself is not allowed
+    bool nonZero = false;     // 0 is not allowed
+    const char* text = "";
+};
+// Fractions of the egg's length or of a turn (widths, amplitudes), distances on the shell in object
+// units (radii, needles), phases in turns, counts around.
+const Range UNIT{0, 1, false, false, false, "a number in [0, 1]"};
+const Range FRACTION{0, 1, false, true, false, "a number > 0 and at most 1"};
+const Range HEIGHT{-1, 1, false, false, true, "a number in [-1, 1] other than 0"};
+const Range DISTANCE{0, 100, false, true, false, "a number > 0 and at most 100"};
+const Range PHASE{-1000, 1000, false, false, false, "a number in [-1000, 1000]"};
+const Range COUNT{1, 1e6, true, false, false, "a whole number in [1, 1000000]"};
+const Range POINTS{2, 1000, true, false, false, "a whole number in [2, 1000]"};
+const Range SEED{0, 16777216, true, false, false, "a whole number in [0, 16777216]"};
 
 // Where a key's value goes: slots 0-3 are Motif::params, 4-7 Motif::extra; widths are written as
 // full widths in the file and stored as the half widths the motifs test against.
 struct Key {
     const char* name;
     int slot;
-    Check check;
+    const Range* range;
     std::optional<float> byDefault = std::nullopt;
     float scale = 1.0f;
 };
@@ -34,37 +59,31 @@ struct KindSpec {
 
 const std::vector<KindSpec>& kinds() {
     static const std::vector<KindSpec> KINDS = {
-        {"band", MotifKind::Band, {{"s", 0, Check::Unit}, {"width", 1, Check::Positive, {}, 0.5f}}},
+        {"band", MotifKind::Band, {{"s", 0, &UNIT}, {"width", 1, &FRACTION, {}, 0.5f}}},
         {"meridians", MotifKind::Meridians,
-         {{"count", 0, Check::Count}, {"width", 1, Check::Positive, {}, 0.5f}, {"from", 2, Check::Unit, 0.0f},
-          {"to", 3, Check::Unit, 1.0f}}},
+         {{"count", 0, &COUNT}, {"width", 1, &FRACTION, {}, 0.5f}, {"from", 2, &UNIT, 0.0f}, {"to", 3, &UNIT, 1.0f}}},
         {"zigzag", MotifKind::Zigzag,
-         {{"s", 0, Check::Unit}, {"amplitude", 1, Check::Positive}, {"count", 2, Check::Count},
-          {"width", 3, Check::Positive, {}, 0.5f}}},
+         {{"s", 0, &UNIT}, {"amplitude", 1, &FRACTION}, {"count", 2, &COUNT}, {"width", 3, &FRACTION, {}, 0.5f}}},
         {"wave", MotifKind::Wave,
-         {{"s", 0, Check::Unit}, {"amplitude", 1, Check::Positive}, {"count", 2, Check::Count},
-          {"width", 3, Check::Positive, {}, 0.5f}}},
-        {"dots", MotifKind::Dots,
-         {{"s", 0, Check::Unit}, {"count", 1, Check::Count}, {"radius", 2, Check::Positive}, {"phase", 3, Check::Any, 0.0f}}},
+         {{"s", 0, &UNIT}, {"amplitude", 1, &FRACTION}, {"count", 2, &COUNT}, {"width", 3, &FRACTION, {}, 0.5f}}},
+        {"dots", MotifKind::Dots, {{"s", 0, &UNIT}, {"count", 1, &COUNT}, {"radius", 2, &DISTANCE}, {"phase", 3, &PHASE, 0.0f}}},
         {"wolf-teeth", MotifKind::WolfTeeth,
-         {{"s", 0, Check::Unit}, {"height", 1, Check::NonZero}, {"count", 2, Check::Count}, {"phase", 3, Check::Any, 0.0f}}},
+         {{"s", 0, &UNIT}, {"height", 1, &HEIGHT}, {"count", 2, &COUNT}, {"phase", 3, &PHASE, 0.0f}}},
         {"meander", MotifKind::Meander,
-         {{"s", 0, Check::Unit}, {"height", 1, Check::Positive}, {"count", 2, Check::Count},
-          {"width", 3, Check::Positive, {}, 0.5f}}},
+         {{"s", 0, &UNIT}, {"height", 1, &FRACTION}, {"count", 2, &COUNT}, {"width", 3, &DISTANCE, {}, 0.5f}}},
         {"star", MotifKind::Star,
-         {{"s", 0, Check::Unit}, {"count", 1, Check::Count}, {"radius", 2, Check::Positive}, {"points", 3, Check::Count},
-          {"inner", 4, Check::Unit, 0.4f}, {"phase", 5, Check::Any, 0.0f}}},
+         {{"s", 0, &UNIT}, {"count", 1, &COUNT}, {"radius", 2, &DISTANCE}, {"points", 3, &POINTS},
+          {"inner", 4, &UNIT, 0.4f}, {"phase", 5, &PHASE, 0.0f}}},
         {"rosette", MotifKind::Rosette,
-         {{"s", 0, Check::Unit}, {"count", 1, Check::Count}, {"radius", 2, Check::Positive}, {"petals", 3, Check::Count},
-          {"phase", 4, Check::Any, 0.0f}, {"heart", 5, Check::Unit, 0.25f}}},
+         {{"s", 0, &UNIT}, {"count", 1, &COUNT}, {"radius", 2, &DISTANCE}, {"petals", 3, &COUNT},
+          {"phase", 4, &PHASE, 0.0f}, {"heart", 5, &UNIT, 0.25f}}},
         {"pine", MotifKind::PineBranch,
-         {{"from", 0, Check::Unit}, {"to", 1, Check::Unit}, {"count", 2, Check::Count},
-          {"width", 3, Check::Positive, {}, 0.5f}, {"phase", 4, Check::Any, 0.0f}, {"needle", 5, Check::Positive},
-          {"spacing", 6, Check::Positive}},
+         {{"from", 0, &UNIT}, {"to", 1, &UNIT}, {"count", 2, &COUNT}, {"width", 3, &DISTANCE, {}, 0.5f},
+          {"phase", 4, &PHASE, 0.0f}, {"needle", 5, &DISTANCE}, {"spacing", 6, &DISTANCE}},
          true},
         {"scatter", MotifKind::Scatter,
-         {{"from", 0, Check::Unit}, {"to", 1, Check::Unit}, {"count", 2, Check::Count}, {"radius", 3, Check::Positive},
-          {"seed", 4, Check::NonNegativeInteger, 0.0f}, {"rows", 5, Check::Count}},
+         {{"from", 0, &UNIT}, {"to", 1, &UNIT}, {"count", 2, &COUNT}, {"radius", 3, &DISTANCE}, {"seed", 4, &SEED, 0.0f},
+          {"rows", 5, &COUNT}},
          true},
     };
     return KINDS;
@@ -76,29 +95,36 @@ std::string kindList() {
     return list;
 }
 
-const char* checkText(Check c) {
-    switch (c) {
-        case Check::Any: return "a number";
-        case Check::Positive: return "a number > 0";
-        case Check::Unit: return "a number in [0, 1]";
-        case Check::Count: return "a whole number >= 1";
-        case Check::NonNegativeInteger: return "a whole number >= 0";
-        case Check::NonZero: return "a number other than 0";
-    }
-    return "a number";
+bool passes(const Range& r, double v) {
+    const float f = float(v);
+    if (!std::isfinite(v) || !std::isfinite(f)) return false;
+    if (f != 0.0f && !std::isnormal(f)) return false;  // a float too small to hold it
+    if (r.openBelow ? !(f > r.lo) : !(f >= r.lo)) return false;
+    if (f > r.hi || (r.nonZero && f == 0.0f)) return false;
+    return !r.whole || v == std::floor(v);
 }
 
-bool passes(Check c, double v) {
-    if (!std::isfinite(v)) return false;
-    switch (c) {
-        case Check::Any: return true;
-        case Check::Positive: return v > 0;
-        case Check::Unit: return v >= 0 && v <= 1;
-        case Check::Count: return v >= 1 && v == std::floor(v) && v <= 1e6;
-        case Check::NonNegativeInteger: return v >= 0 && v == std::floor(v) && v <= 4294967295.0;
-        case Check::NonZero: return v != 0;
+// A value as the message echoes it: a number as written back, anything else by its type.
+std::string describe(const toml::node& node) {
+    if (const auto v = node.value<double>(); v && node.is_number()) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.9g", *v);
+        return text;
     }
-    return false;
+    if (const auto* text = node.as_string()) return "the string " + core::quoted(text->get());
+    if (node.is_boolean()) return node.value_or(false) ? "true" : "false";
+    if (node.is_array()) return "an array";
+    if (node.is_table()) return "a table";
+    return "a date or time";
+}
+
+// ", did you mean 'x'?" when a known word is close to what was written.
+std::string suggestion(std::string_view written, const std::vector<std::string_view>& known) {
+    std::string_view best;
+    std::size_t bestDistance = std::max<std::size_t>(2, written.size() / 3) + 1;
+    for (std::string_view k : known)
+        if (const std::size_t d = core::editDistance(written, k); d < bestDistance) best = k, bestDistance = d;
+    return best.empty() ? "" : " (did you mean '" + std::string(best) + "'?)";
 }
 
 class Reader {
@@ -107,44 +133,62 @@ public:
 
     [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
         std::ostringstream text;
-        text << mSource << ":" << where.begin.line << ":" << where.begin.column << ": " << what;
+        text << core::escaped(mSource, 200) << ":" << where.begin.line << ":" << where.begin.column << ": " << what;
         throw PatternError(text.str());
     }
 
     glm::vec3 color(const toml::node& node, const std::string& what) const {
+        const std::string forms = " must be \"#rrggbb\" (six hex digits) or [r, g, b] with each in [0, 1]";
         if (const auto* text = node.as_string()) {
             const std::string& s = text->get();
             unsigned value = 0;
-            if (s.size() == 7 && s[0] == '#' && std::sscanf(s.c_str() + 1, "%6x", &value) == 1 &&
-                s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos)
+            if (s.size() == 7 && s[0] == '#' && s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos &&
+                std::sscanf(s.c_str() + 1, "%6x", &value) == 1)
                 return glm::vec3(float((value >> 16) & 255), float((value >> 8) & 255), float(value & 255)) / 255.0f;
-        } else if (const auto* array = node.as_array(); array && array->size() == 3) {
-            glm::vec3 c;
-            bool ok = true;
-            for (int i = 0; i < 3; ++i) {
-                const auto v = (*array)[std::size_t(i)].value<double>();
-                ok = ok && v && *v >= 0 && *v <= 1;
-                if (ok) c[i] = float(*v);
-            }
-            if (ok) return c;
+            fail(node.source(), what + forms + ", got " + core::quoted(s));
         }
-        fail(node.source(), what + " must be \"#rrggbb\" or [r, g, b] with each in [0, 1]");
+        const auto* array = node.as_array();
+        if (!array) fail(node.source(), what + forms + ", got " + describe(node));
+        if (array->size() != 3)
+            fail(node.source(), what + forms + ", got an array of " + std::to_string(array->size()) + " values");
+        glm::vec3 c;
+        static const char* const NAMES[] = {"red", "green", "blue"};
+        for (std::size_t i = 0; i < 3; ++i) {
+            const toml::node& component = (*array)[i];
+            const auto v = component.value<double>();
+            if (!v || !component.is_number() || !(*v >= 0 && *v <= 1))
+                fail(component.source(), what + ": component " + std::to_string(i + 1) + " (" + NAMES[i] +
+                                             ") must be a number in [0, 1], got " + describe(component));
+            c[int(i)] = float(*v);
+        }
+        return c;
     }
 
     core::Motif motif(const toml::table& t, const std::string& where, const glm::vec3& color) const {
+        const toml::node* kindNode = t.get("kind");
         const auto kindName = t["kind"].value<std::string>();
-        if (!kindName) fail(t.source(), where + ": 'kind' must be one of " + kindList());
+        if (!kindNode) fail(t.source(), where + ": 'kind' is missing: it must be one of " + kindList());
+        if (!kindName || !kindNode->is_string())
+            fail(kindNode->source(), where + ": 'kind' must be one of " + kindList() + ", got " + describe(*kindNode));
         const KindSpec* spec = nullptr;
-        for (const KindSpec& k : kinds())
+        std::vector<std::string_view> kindNames;
+        for (const KindSpec& k : kinds()) {
+            kindNames.push_back(k.name);
             if (*kindName == k.name) spec = &k;
-        if (!spec) fail(t.get("kind")->source(), where + ": 'kind' must be one of " + kindList() + ", got '" + *kindName + "'");
+        }
+        if (!spec)
+            fail(kindNode->source(), where + ": 'kind' must be one of " + kindList() + ", got " + core::quoted(*kindName) +
+                                         suggestion(*kindName, kindNames));
         const std::string here = where + " (" + spec->name + ")";
         std::string allowed = "kind";
-        for (const Key& k : spec->keys) allowed += std::string(", ") + k.name;
+        std::vector<std::string_view> keyNames{"kind"};
+        for (const Key& k : spec->keys) allowed += std::string(", ") + k.name, keyNames.push_back(k.name);
         for (const auto& [key, value] : t) {
             bool known = key.str() == "kind";
             for (const Key& k : spec->keys) known = known || key.str() == k.name;
-            if (!known) fail(key.source(), here + ": unknown key '" + std::string(key.str()) + "' (expected " + allowed + ")");
+            if (!known)
+                fail(key.source(), here + ": unknown key " + core::quoted(key.str()) + suggestion(key.str(), keyNames) +
+                                       ", expected " + allowed);
         }
         core::Motif m;
         m.kind = spec->kind;
@@ -154,12 +198,12 @@ public:
             const toml::node* node = t.get(k.name);
             double v = 0;
             if (!node) {
-                if (!k.byDefault) fail(t.source(), here + ": '" + k.name + "' is missing: it must be " + checkText(k.check));
+                if (!k.byDefault) fail(t.source(), here + ": '" + k.name + "' is missing: it must be " + k.range->text);
                 v = *k.byDefault;
             } else {
                 const auto number = node->value<double>();
-                if (!number || !node->is_number() || !passes(k.check, *number))
-                    fail(node->source(), here + ": '" + k.name + "' must be " + checkText(k.check));
+                if (!number || !node->is_number() || !passes(*k.range, *number))
+                    fail(node->source(), here + ": '" + k.name + "' must be " + k.range->text + ", got " + describe(*node));
                 v = *number;
             }
             slots[k.slot] = float(v) * k.scale;
@@ -177,28 +221,37 @@ public:
         try {
             root = toml::parse(text, mSource);
         } catch (const toml::parse_error& e) {
-            fail(e.source(), std::string(e.description()));
+            fail(e.source(), std::string(e.description()) + unclosedBracketHint(text, e.source()));
         }
+        static const std::vector<std::string_view> TOP{"name", "description", "background", "layer"};
         for (const auto& [key, value] : root)
             if (key.str() != "name" && key.str() != "description" && key.str() != "background" && key.str() != "layer")
-                fail(key.source(), "unknown key '" + std::string(key.str()) +
-                                         "' (expected name, description, background and [[layer]] tables)");
+                fail(key.source(), "unknown key " + core::quoted(key.str()) + suggestion(key.str(), TOP) +
+                                       ", expected name, description, background and [[layer]] tables");
         Pattern p;
+        for (const char* key : {"name", "description"})
+            if (const toml::node* node = root.get(key); node && !node->is_string())
+                fail(node->source(), std::string("'") + key + "' must be a string, got " + describe(*node));
         p.name = root["name"].value_or(std::string());
         p.description = root["description"].value_or(std::string());
         const toml::node* background = root.get("background");
         if (!background) fail(root.source(), "'background' is missing: the last dye's colour, \"#rrggbb\" or [r, g, b]");
         p.ornament.background = color(*background, "'background'");
+        const toml::node* layerNode = root.get("layer");
+        if (layerNode && layerNode->is_table())
+            fail(layerNode->source(), "'[layer]' is a single table: write [[layer]], with two brackets, for each layer");
         const toml::array* layers = root["layer"].as_array();
         if (!layers || layers->empty()) fail(root.source(), "no [[layer]] tables: a pattern needs at least one layer");
         int layerNumber = 0;
-        for (const toml::node& layerNode : *layers) {
+        for (const toml::node& node : *layers) {
             const std::string where = "layer " + std::to_string(++layerNumber);
-            const toml::table* layer = layerNode.as_table();
-            if (!layer) fail(layerNode.source(), where + " must be a table");
+            const toml::table* layer = node.as_table();
+            if (!layer) fail(node.source(), where + " must be a table");
+            static const std::vector<std::string_view> LAYER_KEYS{"color", "motifs"};
             for (const auto& [key, value] : *layer)
                 if (key.str() != "color" && key.str() != "motifs")
-                    fail(key.source(), where + ": unknown key '" + std::string(key.str()) + "' (expected color, motifs)");
+                    fail(key.source(), where + ": unknown key " + core::quoted(key.str()) +
+                                           suggestion(key.str(), LAYER_KEYS) + ", expected color, motifs");
             const toml::node* c = layer->get("color");
             if (!c) fail(layer->source(), where + ": 'color' is missing");
             const glm::vec3 layerColor = color(*c, where + ": 'color'");
@@ -218,6 +271,36 @@ public:
     }
 
 private:
+    // toml++ reports an array left open by the next table header it cannot read as a value; say
+    // which '[' is not closed instead.
+    static std::string unclosedBracketHint(std::string_view text, const toml::source_region& where) {
+        std::vector<std::pair<std::size_t, std::size_t>> open;  // line and column of each unclosed '['
+        std::size_t line = 1, column = 0;
+        char quote = 0;
+        bool comment = false;
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            const char ch = text[i];
+            ++column;
+            if (line > where.begin.line || (line == where.begin.line && column >= where.begin.column)) break;
+            if (ch == '\n') {
+                ++line, column = 0, comment = false;
+                if (quote == '"' || quote == '\'') quote = 0;  // a one-line string ends with its line
+                continue;
+            }
+            if (comment) continue;
+            if (quote) {
+                if (ch == '\\' && quote == '"') ++i, ++column;
+                else if (ch == quote) quote = 0;
+            } else if (ch == '#') comment = true;
+            else if (ch == '"' || ch == '\'') quote = ch;
+            else if (ch == '[') open.emplace_back(line, column);
+            else if (ch == ']' && !open.empty()) open.pop_back();
+        }
+        if (open.empty() || open.back().first >= where.begin.line) return "";
+        return " (the '[' at line " + std::to_string(open.back().first) + ", column " + std::to_string(open.back().second) +
+               " is not closed: a ']' is missing)";
+    }
+
     std::string mSource;
 };
 
@@ -240,6 +323,14 @@ void noteDyeOrder(Pattern& p) {
 
 }  // namespace
 
+std::string_view motifKindName(core::MotifKind kind) {
+    for (const KindSpec& k : kinds())
+        if (k.kind == kind) return k.name;
+    return "motif";
+}
+
+PatternError::PatternError(const std::string& message) : std::runtime_error(core::oneLine(message)) {}
+
 Pattern parsePattern(std::string_view text, const std::string& source) {
     Pattern p = Reader(source).pattern(text);
     noteDyeOrder(p);
@@ -247,28 +338,86 @@ Pattern parsePattern(std::string_view text, const std::string& source) {
 }
 
 std::vector<std::string> patternPresetNames() {
-    std::vector<std::string> names{"classic"};
+    std::vector<std::string> names{"classic"};  // the default first, then the others as embedded
     for (std::string_view file : embeddedPatternNames())
-        if (file.ends_with(SUFFIX)) names.emplace_back(file.substr(0, file.size() - SUFFIX.size()));
+        if (file.ends_with(SUFFIX) && file != "classic.toml") names.emplace_back(file.substr(0, file.size() - SUFFIX.size()));
     return names;
 }
 
+namespace {
+
+bool endsWithToml(std::string_view name) {
+    if (name.size() < SUFFIX.size()) return false;
+    for (std::size_t i = 0; i < SUFFIX.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(name[name.size() - SUFFIX.size() + i])) != SUFFIX[i]) return false;
+    return true;
+}
+
+std::string kindOfFile(mode_t mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+// The whole file, refusing at once (never blocking) anything that is not a regular file of at
+// most MAX_PATTERN_BYTES.
+std::string readPatternFile(const std::string& path) {
+    const std::string name = core::quoted(path);
+    auto refuse = [&](const std::string& why) { return PatternError("cannot read " + name + ": " + why); };
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) {
+        const int e = errno;
+        if (e == ENOENT) throw refuse("there is no such file");
+        if (e == EACCES) throw refuse("permission denied");
+        throw refuse(std::strerror(e));
+    }
+    if (!S_ISREG(st.st_mode)) throw refuse("it is " + kindOfFile(st.st_mode) + ", not a pattern file");
+    auto tooLarge = [&](std::uintmax_t size) {
+        return refuse("it is " + std::to_string(size) + " bytes; a pattern file may be at most " +
+                      std::to_string(MAX_PATTERN_BYTES) + " bytes");
+    };
+    if (std::uintmax_t(st.st_size) > MAX_PATTERN_BYTES) throw tooLarge(std::uintmax_t(st.st_size));
+    const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) throw refuse(errno == EACCES ? std::string("permission denied") : std::strerror(errno));
+    std::string text;
+    try {
+        if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) throw refuse("it changed into something that is not a regular file");
+        char buffer[65536];
+        for (;;) {
+            const ssize_t n = read(fd, buffer, sizeof buffer);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) throw refuse(std::strerror(errno));
+            if (n == 0) break;
+            text.append(buffer, std::size_t(n));
+            if (text.size() > MAX_PATTERN_BYTES) throw tooLarge(text.size());
+        }
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    ::close(fd);
+    return text;
+}
+
+}  // namespace
+
 Pattern loadPattern(const std::string& presetOrFile) {
-    if (presetOrFile == "classic") return {"classic", "white and yellow on red: bands, zigzag, wolf teeth, dots", core::defaultOrnament()};
     if (const char* text = embeddedPattern(presetOrFile + std::string(SUFFIX))) {
         Pattern p = parsePattern(text, "patterns/" + presetOrFile + std::string(SUFFIX));
         p.name = presetOrFile;
         return p;
     }
     std::string presets;
-    for (const std::string& n : patternPresetNames()) presets += (presets.empty() ? "" : ", ") + n;
-    if (!std::string_view(presetOrFile).ends_with(SUFFIX))
-        throw PatternError("must be a preset (" + presets + ") or a .toml file, got '" + presetOrFile + "'");
-    std::ifstream in(presetOrFile, std::ios::binary);
-    if (!in) throw PatternError("cannot read " + presetOrFile + " (presets: " + presets + ")");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    Pattern p = parsePattern(ss.str(), presetOrFile);
+    std::vector<std::string> names = patternPresetNames();
+    for (const std::string& n : names) presets += (presets.empty() ? "" : ", ") + n;
+    if (!endsWithToml(presetOrFile)) {
+        const std::vector<std::string_view> known(names.begin(), names.end());
+        throw PatternError("must be a preset (" + presets + ") or a .toml file, got " + core::quoted(presetOrFile) +
+                           suggestion(presetOrFile, known));
+    }
+    Pattern p = parsePattern(readPatternFile(presetOrFile), presetOrFile);
     if (p.name.empty()) p.name = std::filesystem::path(presetOrFile).stem().string();
     return p;
 }

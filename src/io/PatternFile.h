@@ -19,9 +19,13 @@
 namespace lightlab::io {
 
 // An error in a pattern: "SOURCE:LINE:COLUMN: what was expected".
+// The message is made one printable line (core::oneLine) whatever the file held.
 struct PatternError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    explicit PatternError(const std::string& message);
 };
+
+// The largest pattern file read; anything larger is refused before it is read.
+constexpr std::size_t MAX_PATTERN_BYTES = 1 << 20;
 
 struct Pattern {
     std::string name;
@@ -35,11 +39,15 @@ struct Pattern {
 // Parses TOML text; `source` names it in errors. Throws PatternError.
 Pattern parsePattern(std::string_view text, const std::string& source);
 
+// A motif kind's name as pattern files write it ("dots", "wolf-teeth", ...).
+std::string_view motifKindName(core::MotifKind kind);
+
 // The preset names ("classic", then patterns/*.toml without the extension).
 std::vector<std::string> patternPresetNames();
 
-// A preset by name, or a .toml file by path; throws PatternError (an unknown name, an unreadable
-// file, or an error in it).
+// A preset by name, or a .toml (or .TOML) file by path; throws PatternError (an unknown name, a
+// path that is not a regular file of at most MAX_PATTERN_BYTES, an unreadable file, or an error in
+// it). A FIFO or a device is refused without being opened for reading.
 Pattern loadPattern(const std::string& presetOrFile);
 
 }  // namespace lightlab::io

@@ -1,7 +1,9 @@
 #include "io/Png.h"
 
+#include "core/Text.h"
 #include "io/AtomicFile.h"
 
+#include <cerrno>
 #include <png.h>
 #include <stdexcept>
 
@@ -48,11 +50,12 @@ void writePng(const std::filesystem::path& path, const core::Image& image) {
     try {
         bytes = encodePng(image);
     } catch (const std::exception& e) {
-        throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
+        throw std::runtime_error("cannot write " + core::quoted(path.string()) + ": " + e.what());
     }
     writeFileAtomically(path, [&](std::FILE* file) {
         if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size())
-            throw std::runtime_error("cannot write " + path.string() + ": the disk took only part of it");
+            throw std::runtime_error("cannot write " + core::quoted(path.string()) + ": " +
+                                     writeFailureReason(errno ? errno : EIO, path));
     });
 }
 

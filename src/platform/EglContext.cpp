@@ -1,5 +1,7 @@
 #include "platform/EglContext.h"
 
+#include "platform/MemoryLimit.h"
+
 #include <cstring>
 #include <epoxy/egl.h>
 #include <stdexcept>
@@ -35,6 +37,7 @@ EGLDisplay openDisplay() {
 }  // namespace
 
 EglContext::EglContext() {
+    checkAddressSpaceForGl();
     EGLDisplay display = openDisplay();
     if (display == EGL_NO_DISPLAY) throw std::runtime_error(std::string("no EGL display") + HINT);
     EGLint major = 0, minor = 0;

@@ -1,5 +1,7 @@
 #include "platform/GlfwWindow.h"
 
+#include "platform/MemoryLimit.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <epoxy/gl.h>
@@ -39,6 +41,7 @@ GlfwWindow* owner(GLFWwindow* w) { return static_cast<GlfwWindow*>(glfwGetWindow
 }  // namespace
 
 GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
+    checkAddressSpaceForGl();
     glfwSetErrorCallback([](int, const char* description) { gLastError = description; });
     if (!glfwInit())
         throw std::runtime_error("cannot open a window: no display (" + gLastError +

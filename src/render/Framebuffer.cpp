@@ -1,5 +1,6 @@
 #include "render/Framebuffer.h"
 
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -7,17 +8,24 @@
 namespace lightlab::render {
 
 Framebuffer::Framebuffer(int width, int height) : mWidth(width), mHeight(height) {
+    while (glGetError() != GL_NO_ERROR) {
+    }
     glBindRenderbuffer(GL_RENDERBUFFER, mColor.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, mDepth.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    const GLenum error = glGetError();
     glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, mColor.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, mDepth.id());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("offscreen framebuffer of " + std::to_string(width) + " x " + std::to_string(height) +
-                                 " is incomplete (status 0x" + std::to_string(status) + ")");
+    if (error == GL_NO_ERROR && status == GL_FRAMEBUFFER_COMPLETE) return;
+    const std::size_t mib = (std::size_t(width) * std::size_t(height) * 8) >> 20;
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", unsigned(error != GL_NO_ERROR ? error : status));
+    throw std::runtime_error("out of memory: the driver cannot make the " + std::to_string(width) + " x " +
+                             std::to_string(height) + " offscreen picture (about " + std::to_string(mib) +
+                             " MiB; GL " + code + "); try a smaller --width and --height");
 }
 
 void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id()); }

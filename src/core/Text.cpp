@@ -1,0 +1,109 @@
+#include "core/Text.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+namespace lightlab::core {
+namespace {
+
+// The length of the UTF-8 sequence starting at text[i] and its code point, or 0 when the bytes
+// there are not valid UTF-8 (overlong forms, surrogates and truncated sequences included).
+std::size_t decode(std::string_view text, std::size_t i, char32_t& code) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char b = byte(i);
+    if (b < 0x80) {
+        code = b;
+        return 1;
+    }
+    std::size_t n = 0;
+    char32_t min = 0;
+    if ((b & 0xE0) == 0xC0) n = 2, code = b & 0x1F, min = 0x80;
+    else if ((b & 0xF0) == 0xE0) n = 3, code = b & 0x0F, min = 0x800;
+    else if ((b & 0xF8) == 0xF0) n = 4, code = b & 0x07, min = 0x10000;
+    else return 0;
+    if (i + n > text.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k) {
+        if ((byte(i + k) & 0xC0) != 0x80) return 0;
+        code = (code << 6) | (byte(i + k) & 0x3F);
+    }
+    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+    return n;
+}
+
+}  // namespace
+
+namespace {
+
+std::string escape(std::string_view text, std::size_t limit, bool backslash) {
+    std::string out;
+    std::size_t shown = 0, i = 0;
+    for (; i < text.size() && shown < limit; ++shown) {
+        char32_t code = 0;
+        const std::size_t n = decode(text, i, code);
+        char buffer[16];
+        if (n == 0) {
+            std::snprintf(buffer, sizeof buffer, "\\x%02x", static_cast<unsigned char>(text[i]));
+            out += buffer;
+            i += 1;
+            continue;
+        }
+        if (code == '\n') out += "\\n";
+        else if (code == '\t') out += "\\t";
+        else if (code == '\r') out += "\\r";
+        else if (code == '\\' && backslash) out += "\\\\";
+        else if (code < 0x20 || code == 0x7F) {
+            std::snprintf(buffer, sizeof buffer, "\\x%02x", unsigned(code));
+            out += buffer;
+        } else if ((code >= 0x80 && code <= 0x9F) || code == 0x2028 || code == 0x2029 || (code >= 0x202A && code <= 0x202E) ||
+                   (code >= 0x2066 && code <= 0x2069)) {
+            // C1 controls (0x9b is a terminal's CSI), line separators and bidirectional overrides.
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", unsigned(code));
+            out += buffer;
+        } else {
+            out.append(text.substr(i, n));
+        }
+        i += n;
+    }
+    if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
+    return out;
+}
+
+}  // namespace
+
+std::string escaped(std::string_view text, std::size_t limit) { return escape(text, limit, true); }
+
+std::string quoted(std::string_view text) {
+    std::string out(1, '\'');
+    out += escaped(text);
+    out += '\'';
+    return out;
+}
+
+std::string oneLine(std::string_view message) {
+    // Backslashes stay as they are: the values in the message were escaped already.
+    std::string line = escape(message, MESSAGE_LIMIT, false);
+    if (line.size() > MESSAGE_LIMIT) {  // escapes make it longer than the characters it shows
+        std::size_t cut = MESSAGE_LIMIT - 4;
+        while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
+        line = line.substr(0, cut) + " ...";
+    }
+    return line;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+}  // namespace lightlab::core

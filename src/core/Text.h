@@ -1,0 +1,31 @@
+#pragma once
+// Text that came from a user (an option's value, a file's name, a key in a pattern file), made
+// safe to echo in a one-line message: control characters (newlines, terminal escapes, C1 codes)
+// and bytes that are not UTF-8 are written as escapes, and a long value is cut.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace lightlab::core {
+
+// The most characters of one echoed value that a message shows (then "... (N bytes)").
+constexpr std::size_t ECHO_LIMIT = 60;
+// The longest message lightlab prints in one line.
+constexpr std::size_t MESSAGE_LIMIT = 1000;
+
+// `text` with every control character and invalid byte escaped (\n, \t, \x1b, \u009b, \\), cut
+// after `limit` characters with "... (N bytes)".
+std::string escaped(std::string_view text, std::size_t limit = ECHO_LIMIT);
+
+// escaped(text) between single quotes: how every message echoes a user's value.
+std::string quoted(std::string_view text);
+
+// A whole message made one printable line of at most MESSAGE_LIMIT bytes (control characters
+// escaped, backslashes left as they are): the last guard before stderr, for text from libraries
+// that may echo input raw.
+std::string oneLine(std::string_view message);
+
+// The Levenshtein distance between two words (for "did you mean ...?").
+std::size_t editDistance(std::string_view a, std::string_view b);
+
+}  // namespace lightlab::core

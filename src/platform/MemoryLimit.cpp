@@ -1,0 +1,20 @@
+#include "platform/MemoryLimit.h"
+
+#include <stdexcept>
+#include <string>
+#include <sys/resource.h>
+
+namespace lightlab::platform {
+
+void checkAddressSpaceForGl() {
+    rlimit limit{};
+    if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur >= MIN_GL_ADDRESS_SPACE)
+        return;
+    throw std::runtime_error("out of memory: the address-space limit (ulimit -v) is " +
+                             std::to_string(limit.rlim_cur >> 20) + " MiB, and OpenGL through Mesa needs at least " +
+                             std::to_string(MIN_GL_ADDRESS_SPACE >> 20) +
+                             " MiB; raise it (ulimit -v " + std::to_string(MIN_GL_ADDRESS_SPACE >> 10) +
+                             " or more) and run again");
+}
+
+}  // namespace lightlab::platform

@@ -1,0 +1,15 @@
+#pragma once
+// Mesa's drivers crash, rather than fail, while creating a context under a small address-space
+// limit (ulimit -v): check the limit first and say what to do.
+#include <cstdint>
+
+namespace lightlab::platform {
+
+// The least address space (RLIMIT_AS) lightlab asks for before it creates an OpenGL context;
+// llvmpipe maps about 300 MiB for itself before drawing anything.
+constexpr std::uint64_t MIN_GL_ADDRESS_SPACE = std::uint64_t(512) << 20;
+
+// Throws std::runtime_error naming the limit and what to do when it is below MIN_GL_ADDRESS_SPACE.
+void checkAddressSpaceForGl();
+
+}  // namespace lightlab::platform
