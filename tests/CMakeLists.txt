@@ -42,7 +42,7 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 
 # The command line, through the real binary; files read back by independent libraries
 # (stb_image for PNG, tinyobjloader for OBJ).
-add_executable(lightlab_cli_tests cli/CliTest.cpp)
+add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_cli_tests PRIVATE lightlab_core GTest::gtest_main PkgConfig::STB PkgConfig::TINYOBJ)
 target_compile_definitions(lightlab_cli_tests PRIVATE LIGHTLAB_BINARY="$<TARGET_FILE:lightlab>")
@@ -63,3 +63,9 @@ target_include_directories(lightlab_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(lightlab_io_tests PRIVATE lightlab_io assimp::assimp nlohmann_json::nlohmann_json
                       PkgConfig::TINYOBJ PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(lightlab_io_tests PROPERTIES LABELS io)
+
+# The README's pictures: every `lightlab render ... -o docs/NAME.png` the README shows is rendered
+# again and must equal docs/NAME.png pixel for pixel (scripts/readme-pictures.sh lists them).
+add_test(NAME docs.readme_pictures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_pictures_test.sh $<TARGET_FILE:lightlab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.readme_pictures PROPERTIES LABELS docs TIMEOUT 300 ENVIRONMENT "${LIGHTLAB_GL_ENV}")

@@ -221,7 +221,10 @@ int runExport(const CommandLine& c) {
             });
             options.texture = &texture;
         } else {
-            core::bakeOrnament(mesh, *ornament, length);  // the other formats: vertex colours
+            // The other formats: vertex colours, on the same last dye as the picture (--object-color).
+            core::Ornament dyed = *ornament;
+            dyed.background = params.color;
+            core::bakeOrnament(mesh, dyed, length);
         }
     }
     if (mesh.triangleCount() > 1'000'000)  // seconds of work: say so before it starts

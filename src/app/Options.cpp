@@ -219,7 +219,10 @@ public:
     RawOptions(CLI::App& app, unsigned command) {
         for (const OptionSpec& spec : OPTIONS) {
             if (!(spec.commands & command)) continue;
-            mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], spec.help)->type_name(spec.value);
+            // Given twice, the last one counts (a script may append an override).
+            mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], spec.help)
+                                      ->type_name(spec.value)
+                                      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         }
         for (const FlagSpec& spec : FLAGS) mFlags[spec.name] = app.add_flag(spec.name, spec.help);
     }
@@ -318,6 +321,8 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
         unused({"--egg-d4"}, "Hugelschaffer's egg has no D (the universal egg and the pisanka do)");
     if (object == ObjectKind::Cube)
         unused({"--stacks", "--slices", "--normals"}, "the cube has six flat faces, whatever they say");
+    if (command == Command::Export && o.has("--object"))
+        unused({"--stage"}, "--object chooses the object, and export writes no lighting");
     if (command == Command::Export) {
         unused({"--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
                 "--two-sided", "--no-axes"},
@@ -495,7 +500,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     }
     if (help->parsed()) {
         if (topic.empty()) {
-            std::cout << app.help();
+            std::cout << app.get_formatter()->make_help(&app, "lightlab", CLI::AppFormatMode::Normal);
             return std::nullopt;
         }
         for (CLI::App* sub : subcommands)
@@ -522,7 +527,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                 if (spec.name == name && !(spec.commands & (1u << index)))
                     throw UsageError(spellings(spec.name).back() + " is not an option of " + COMMAND_NAMES[index] +
                                      ": it is for " + commandsOf(spec.commands));
-    return interpret(command, Given(*raw[std::size_t(index)], commandGiven ? &top : nullptr));
+    return commandGiven ? interpret(command, Given(*raw[std::size_t(index)], &top)) : interpret(command, Given(top, nullptr));
 }
 
 }  // namespace lightlab::app

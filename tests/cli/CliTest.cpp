@@ -67,7 +67,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"render", "--object-color", "-1,0,0", "-o", "x.png"}, "--object-color"},
         BadInput{{"render", "--rotate-x", "ten", "-o", "x.png"}, "--rotate-x"},
         BadInput{{"render", "--rotate-y", "1e9", "-o", "x.png"}, "--rotate-y"},
-        BadInput{{"render", "--egg-a", "0", "-o", "x.png"}, "--egg-a must be a number > 0"},
+        BadInput{{"render", "--egg-a", "0", "-o", "x.png"}, "--egg-a must be a number in [0.001, 100], got '0'"},
         BadInput{{"render", "--egg-b", "-1", "-o", "x.png"}, "--egg-b"},
         BadInput{{"render", "--stacks", "2", "-o", "x.png"}, "--stacks must be an integer in [3, 4096], got '2'"},
         BadInput{{"render", "--stacks", "4097", "-o", "x.png"}, "--stacks"},
@@ -89,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"render", "--egg-length", "inf", "-o", "x.png"}, "--egg-length"},
         BadInput{{"render", "--egg-preset", "dodo", "-o", "x.png"}, "--egg-preset must be one of hen"},
         BadInput{{"render", "--pattern", "nothing", "-o", "x.png"}, "--pattern must be a preset"},
-        BadInput{{"render", "--pattern", "missing.toml", "-o", "x.png"}, "--pattern cannot read missing.toml"},
-        BadInput{{"export", "--scale", "0", "-o", "x.stl"}, "--scale must be a number > 0"},
+        BadInput{{"render", "--pattern", "missing.toml", "-o", "x.png"}, "--pattern cannot read 'missing.toml': there is no such file"},
+        BadInput{{"export", "--scale", "0", "-o", "x.stl"}, "--scale must be a number in [1e-06, 1e+06]"},
         BadInput{{"render", "--zoom", "0.5", "-o", "x.png"}, "--zoom must be a number in [1, 10]"},
         BadInput{{"render", "--object", "egg", "-o", "x.png"}, "--object must be one of cube, ellipsoid, hugelschaffer, universal-egg, pisanka"},
         BadInput{{"probe", "--at", "800,10"}, "--at must be X,Y, whole numbers inside the 800 x 600 picture"},
@@ -127,10 +127,10 @@ TEST_F(Cli, RenderWritesAPngOfTheAskedSize) {
     EXPECT_EQ(filesLeft(), 1u);  // no temporary file left beside it
 }
 
-TEST_F(Cli, RenderIntoAMissingFolderFailsWithExitOneAndNoFile) {
+TEST_F(Cli, RenderIntoAMissingFolderFailsAtOnceWithWhatToDo) {
     const auto r = lightlab({"render", "-o", "no/such/folder/x.png"});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("-o: the folder 'no/such/folder' does not exist: create it first"), std::string::npos) << r.err;
     EXPECT_EQ(filesLeft(), 0u);
 }
 
@@ -173,8 +173,9 @@ TEST_F(Cli, ExportWritesEveryFormatByItsExtension) {
         ASSERT_EQ(r.status, 0) << name << ": " << r.err;
         EXPECT_NE(r.out.find("608 triangles, scaled by 10"), std::string::npos) << r.out;
         ASSERT_TRUE(fs::exists(mDir / name)) << name;
-        if (std::string(name).ends_with(".stl") || std::string(name).ends_with(".STL"))
+        if (std::string(name).ends_with(".stl") || std::string(name).ends_with(".STL")) {
             EXPECT_EQ(fs::file_size(mDir / name), 84u + 50u * 608u);
+        }
     }
     EXPECT_EQ(filesLeft(), 5u);  // and no temporary files
 }

@@ -24,6 +24,9 @@ void* counted(std::size_t size) {
     return std::malloc(size ? size : 1);
 }
 }  // namespace
+// GCC 12 warns that the free() below releases what "new" allocated: these replacements allocate
+// with malloc (counted), so free is the matching release.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
     if (void* p = counted(size)) return p;
     throw std::bad_alloc();

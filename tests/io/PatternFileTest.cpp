@@ -1,6 +1,7 @@
 // Pattern files: every preset loads; every error names its line and column and what was expected.
 #include "io/PatternFile.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -45,8 +46,9 @@ TEST(PatternFile, EveryPresetMotifStaysInsideItsRange) {
                 for (int j = 0; j < 120; ++j)
                     for (float rho : {0.3f, 0.95f}) {
                         const float s = i / 500.0f, t = j / 120.0f;
-                        if (core::motifCovers(m, s, t, rho, 2.6f))
+                        if (core::motifCovers(m, s, t, rho, 2.6f)) {
                             ASSERT_TRUE(s >= range.x && s <= range.y) << name << ", kind " << int(m.kind) << ", s " << s;
+                        }
                     }
         }
 }
@@ -72,9 +74,18 @@ TEST(PatternFile, SyntaxErrorsGiveLineAndColumn) {
     EXPECT_EQ(errorOf("name = \"t\"\nbackground = \n").rfind("p.toml:2:", 0), 0u) << errorOf("name = \"t\"\nbackground = \n");
 }
 
+TEST(PatternFile, TheClassicFileIsTheDefaultOrnament) {
+    // patterns/classic.toml, the file a user copies, is exactly the pisanka stage's default.
+    const io::Pattern classic = io::loadPattern("classic");
+    EXPECT_EQ(classic.ornament, core::defaultOrnament());
+    const std::vector<std::string> names = io::patternPresetNames();
+    EXPECT_EQ(names.front(), "classic");
+    EXPECT_EQ(std::count(names.begin(), names.end(), "classic"), 1);
+}
+
 TEST(PatternFile, ValueErrorsGiveLineColumnAndWhatIsExpected) {
     const std::string e = errorOf(std::string(HEADER) + "motifs = [ { kind = \"dots\", s = 0.5, count = 8, radius = -1 } ]\n");
-    EXPECT_EQ(e, "p.toml:5:58: layer 1, motif 1 (dots): 'radius' must be a number > 0");
+    EXPECT_EQ(e, "p.toml:5:58: layer 1, motif 1 (dots): 'radius' must be a number > 0 and at most 100, got -1");
 }
 
 TEST(PatternFile, ReportsEveryKindOfMistake) {
@@ -84,9 +95,9 @@ TEST(PatternFile, ReportsEveryKindOfMistake) {
              {motif + "{ kind = \"spiral\" } ]\n", "p.toml:5:21: layer 1, motif 1: 'kind' must be one of band, meridians"},
              {motif + "{ kind = \"band\", s = 0.5 } ]\n", "p.toml:5:12: layer 1, motif 1 (band): 'width' is missing"},
              {motif + "{ kind = \"band\", s = 0.5, width = 0.1, colour = 1 } ]\n",
-              "p.toml:5:51: layer 1, motif 1 (band): unknown key 'colour' (expected kind, s, width)"},
+              "p.toml:5:51: layer 1, motif 1 (band): unknown key 'colour', expected kind, s, width"},
              {motif + "{ kind = \"dots\", s = 0.5, count = 2.5, radius = 0.1 } ]\n",
-              "p.toml:5:46: layer 1, motif 1 (dots): 'count' must be a whole number >= 1"},
+              "p.toml:5:46: layer 1, motif 1 (dots): 'count' must be a whole number in [1, 1000000], got 2.5"},
              {motif + "{ kind = \"band\", s = 2, width = 0.1 } ]\n", "'s' must be a number in [0, 1]"},
              {motif + "{ kind = \"band\", s = \"half\", width = 0.1 } ]\n", "'s' must be a number in [0, 1]"},
              {motif + "{ kind = \"pine\", from = 0.6, to = 0.2, count = 4, width = 0.01, needle = 0.1, spacing = 0.05 } ]\n",
@@ -96,7 +107,7 @@ TEST(PatternFile, ReportsEveryKindOfMistake) {
              {"background = \"#000000\"\n", "no [[layer]] tables"},
              {"background = \"#00000\"\n[[layer]]\ncolor = \"#ffffff\"\n", "p.toml:1:14: 'background' must be \"#rrggbb\""},
              {"background = \"#000000\"\n[[layer]]\ncolor = [1, 2, 0]\nmotifs = [{kind=\"band\", s=0.5, width=0.1}]\n",
-              "p.toml:3:9: layer 1: 'color' must be"},
+              "p.toml:3:13: layer 1: 'color': component 2 (green) must be a number in [0, 1], got 2"},
              {"background = \"#000000\"\n[[layer]]\ncolor = \"#ffffff\"\n", "layer 1: 'motifs' must be a non-empty array"},
              {"background = \"#000000\"\nlayers = 3\n", "unknown key 'layers'"},
          }) {

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Every picture the README shows is what its command draws: each README command
+# `lightlab render OPTIONS -o docs/NAME.png` (as scripts/readme-pictures.sh extracts them) is run
+# again into a temporary folder and compared with docs/NAME.png, pixel for pixel (same size,
+# ImageMagick's absolute error count 0). Also: every docs/*.png picture the README shows exists,
+# and each has a command in the README or, for the montaged galleries, in scripts/make-docs.sh.
+# Fails when a picture differs, is missing, or when the README has no picture command at all.
+# On failure the rendered pictures and a diff image are kept, and their folder is named.
+# Usage: readme_pictures_test.sh PATH/TO/lightlab SOURCE-DIR
+set -uo pipefail
+[ $# -eq 2 ] || { echo "usage: $0 PATH/TO/lightlab SOURCE-DIR" >&2; exit 2; }
+bin=$(readlink -f "$1")
+src=$(readlink -f "$2")
+readme=$src/README.md
+[ -x "$bin" ] || { echo "FAIL: $1 is not an executable lightlab" >&2; exit 1; }
+[ -f "$readme" ] || { echo "FAIL: no README.md in $src" >&2; exit 1; }
+for tool in compare identify; do
+    command -v "$tool" >/dev/null || { echo "FAIL: $tool is not installed (apt-get install imagemagick)" >&2; exit 1; }
+done
+
+work=$(mktemp -d)
+keep=0
+trap '[ "$keep" = 1 ] || rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+if ! commands=$(bash "$src/scripts/readme-pictures.sh" "$readme" 2>"$work/extract.log"); then
+    sed 's/^/FAIL: /' "$work/extract.log"
+    echo "FAIL: no picture checked: scripts/readme-pictures.sh refused README.md (above)"
+    exit 1
+fi
+mapfile -t lines <<<"$commands"
+[ "${#lines[@]}" -gt 0 ] && [ -n "${lines[0]}" ] || { echo "FAIL: README.md has no picture command"; exit 1; }
+
+cd "$src"  # the commands are written for the repository root, as a reader runs them
+declare -A commanded=()
+checked=0
+for line in "${lines[@]}"; do
+    read -ra words <<<"$line"
+    n=${#words[@]}
+    picture=${words[n - 1]}  # docs/NAME.png: readme-pictures.sh guarantees the `-o docs/NAME.png` ending
+    name=${picture#docs/}
+    commanded[$picture]=1
+    if [ ! -f "$picture" ]; then
+        fail "$picture: the README shows its command, but there is no such picture (bash scripts/make-docs.sh makes it)"
+        continue
+    fi
+    actual=$work/$name
+    if ! "$bin" render "${words[@]:2:n-4}" -o "$actual" >"$work/$name.log" 2>&1; then
+        fail "$picture: the command failed: $line"
+        sed 's/^/  /' "$work/$name.log"
+        keep=1
+        continue
+    fi
+    if [ ! -f "$actual" ]; then
+        fail "$picture: the command exited 0 but wrote no picture: $line"
+        sed 's/^/  /' "$work/$name.log"
+        continue
+    fi
+    want=$(identify -format '%w x %h' "$picture" 2>&1)
+    got=$(identify -format '%w x %h' "$actual" 2>&1)
+    if [ "$want" != "$got" ]; then
+        fail "$picture is $want, its command draws $got: $line"
+        keep=1
+        continue
+    fi
+    # AE: the number of pixels that differ at all (no fuzz). compare exits 1 when they differ.
+    differing=$(compare -metric AE "$picture" "$actual" "$work/${name%.png}-diff.png" 2>&1)
+    if [ "$differing" != "0" ]; then
+        renderer=$(sed -n 's/^lightlab: wrote .*, stage [a-z]*, \(.*\))$/\1/p' "$work/$name.log")
+        fail "$picture differs from what its command draws in $differing pixels (rendered with ${renderer:-?}): $line"
+        keep=1
+        continue
+    fi
+    echo "ok: $picture ($got) is what \`$line\` draws"
+    checked=$((checked + 1))
+done
+
+# Every docs picture the README shows: it exists, and its command is in the README, or, for a
+# gallery (a montage of several renders), in scripts/make-docs.sh.
+shown=$(grep -o '!\[[^]]*\](docs/[^)]*\.png)' "$readme" | sed 's/.*(\(docs\/[^)]*\))/\1/' | sort -u)
+[ -n "$shown" ] || fail "README.md shows no picture from docs/"
+for picture in $shown; do
+    if [ ! -f "$picture" ]; then
+        [ -n "${commanded[$picture]:-}" ] ||  # else reported above
+            fail "README.md shows $picture, which does not exist (bash scripts/make-docs.sh makes the pictures)"
+    elif [ -z "${commanded[$picture]:-}" ]; then
+        if [[ "$picture" == docs/gallery-*.png ]] && grep -qF "\$out/${picture#docs/}" "$src/scripts/make-docs.sh"; then
+            echo "ok: $picture exists (a gallery: scripts/make-docs.sh montages it)"
+        else
+            fail "README.md shows $picture without its command (\`lightlab render OPTIONS -o $picture\`)"
+        fi
+    fi
+done
+
+if [ "$failures" -gt 0 ]; then
+    [ "$keep" = 1 ] && echo "the pictures as rendered now, and diff images, are in $work"
+    echo "FAIL: $failures problem(s) with the README's pictures, each named above"
+    exit 1
+fi
+echo "ok: all $checked README picture commands reproduce their pictures pixel for pixel"
