@@ -4,7 +4,7 @@
 # Extra arguments go to lightlab (for example: scripts/run.sh --stage pisanka).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh release
+bash scripts/build.sh release lightlab  # only the program: no tests, no benchmarks
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
   exec build/release/lightlab "$@"
 fi

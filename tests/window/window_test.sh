@@ -29,18 +29,30 @@ for _ in $(seq 100); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; s
 xdpyinfo -display "$display" >/dev/null 2>&1 || fail "Xvfb did not start on $display"
 export DISPLAY="$display"
 
-"$bin" view --screenshot-dir "$work" >"$work/app.log" 2>&1 &
-app_pid=$!
-wid=$(timeout 30 xdotool search --sync --limit 1 --name '^lightlab' || true)
-[ -n "$wid" ] || fail "no lightlab window appeared"
-# With no window manager the focus is ours to give; retry until the window is mapped and has it.
-for _ in $(seq 50); do
-    xdotool windowfocus "$wid" 2>/dev/null || true
-    [ "$(xdotool getwindowfocus 2>/dev/null)" = "$wid" ] && break
-    sleep 0.2
-done
-[ "$(xdotool getwindowfocus 2>/dev/null)" = "$wid" ] || fail "could not give the window the keyboard focus"
-sleep 0.3
+# start_window ARGS...: the window with these options, found, mapped and given the focus.
+start_window() {
+    "$bin" view "$@" >"$work/app.log" 2>&1 &
+    app_pid=$!
+    wid=$(timeout 30 xdotool search --sync --limit 1 --pid "$app_pid" --name '^lightlab' || true)
+    [ -n "$wid" ] || fail "no lightlab window appeared"
+    # With no window manager the focus is ours to give; retry until the window is mapped and has it.
+    for _ in $(seq 50); do
+        xdotool windowfocus "$wid" 2>/dev/null || true
+        [ "$(xdotool getwindowfocus 2>/dev/null)" = "$wid" ] && break
+        sleep 0.2
+    done
+    [ "$(xdotool getwindowfocus 2>/dev/null)" = "$wid" ] || fail "could not give the window the keyboard focus"
+    sleep 0.3
+}
+# quit_window: Esc closes it, with exit status 0.
+quit_window() {
+    xdotool key Escape
+    for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
+    if kill -0 "$app_pid" 2>/dev/null; then fail "Esc did not close the window"; fi
+    wait "$app_pid" || fail "the window exited with status $?"
+    app_pid=""
+}
+start_window --screenshot-dir "$work"
 
 shots=0
 # press KEYS...: real key presses, then wait until the window has taken them (its title changes
@@ -137,9 +149,20 @@ xdotool windowsize --sync "$wid" 640 360 2>/dev/null || xdotool windowsize "$wid
 sleep 0.5
 screenshot_matches --object cube --ambient 0.7 --rotate-x 5 --rotate-y "$held" --width 640 --height 360
 
-xdotool key Escape
-for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
-if kill -0 "$app_pid" 2>/dev/null; then fail "Esc did not close the window"; fi
-wait "$app_pid" || fail "the window exited with status $?"
-app_pid=""
-echo "window test passed: $shots screenshots equal to lightlab render"
+quit_window
+
+# With -o FILE, the first F12 saves FILE and the next ones are numbered after it: none is overwritten.
+start_window -o "$work/shot.png" --width 200 --height 150
+xdotool key F12
+for _ in $(seq 100); do grep -q "saved screenshot $work/shot.png" "$work/app.log" && break; sleep 0.1; done
+xdotool key F12
+for _ in $(seq 100); do grep -q "saved screenshot $work/shot-002.png" "$work/app.log" && break; sleep 0.1; done
+grep -q "saved screenshot $work/shot-002.png" "$work/app.log" || fail "the second F12 with -o did not save shot-002.png"
+"$bin" render --width 200 --height 150 -o "$work/shot-ref.png" >/dev/null || fail "lightlab render failed"
+for shot in shot shot-002; do
+    diff=$(compare -metric AE "$work/$shot.png" "$work/shot-ref.png" null: 2>&1 || true)
+    [ "$diff" = "0" ] || fail "$shot.png differs from lightlab render in $diff pixels"
+done
+quit_window
+echo "ok: -o shot.png, then shot-002.png, both equal to lightlab render"
+echo "window test passed: $shots screenshots equal to lightlab render, and two numbered after -o"
