@@ -1,19 +1,29 @@
 #!/usr/bin/env bash
 # Renders every picture in docs/ with lightlab itself (headless), so the README shows what the
 # program draws. Run it after a change that alters a picture: scripts/make-docs.sh
+# The README is the one source of the pictures' commands: every `lightlab render OPTIONS -o
+# docs/NAME.png` in it (scripts/readme-pictures.sh lists them) is run here exactly as written,
+# and tests/docs/readme_pictures_test.sh checks that each still draws its picture. Only the two
+# galleries, montages of several renders, are made here.
+# With LIGHTLAB=PATH it uses that binary instead of building build/release/lightlab.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh release >/dev/null
-bin=build/release/lightlab
+if [ -n "${LIGHTLAB:-}" ]; then
+  bin=$(readlink -f "$LIGHTLAB")
+else
+  bash scripts/build.sh release >/dev/null
+  bin=build/release/lightlab
+fi
 out=docs
 mkdir -p "$out"
 shot() { local name=$1; shift; "$bin" render "$@" -o "$out/$name.png" | sed 's/^/  /'; }
 
-echo "Stages (keys 1-4)"
-shot stage-ambient --stage ambient --rotate-x 15 --rotate-y 25
-shot stage-diffuse --stage diffuse --rotate-x 15 --rotate-y 25
-shot stage-ellipsoid --stage ellipsoid --rotate-x 15 --rotate-y 25
-shot stage-pisanka --stage pisanka --rotate-x 15 --rotate-y 25
+echo "The README's pictures"
+commands=$(bash scripts/readme-pictures.sh README.md)
+while read -ra words; do
+    # words: lightlab render OPTIONS... -o docs/NAME.png; lightlab is the binary just built.
+    "$bin" "${words[@]:1}" | sed 's/^/  /'
+done <<<"$commands"
 
 echo "Pisanki: every pattern preset"
 mkdir -p "$out/.gallery"
@@ -32,14 +42,3 @@ montage -label '%t' "$out"/.gallery/pisanka-*.png -tile 4x -geometry +4+4 -backg
 montage -label '%t' "$out"/.gallery/egg-*.png -tile 5x -geometry +4+4 -background black -fill white "$out/gallery-eggs.png"
 rm -rf "$out/.gallery"
 echo "  wrote $out/gallery-pisanki.png and $out/gallery-eggs.png"
-
-echo "The sheet's questions"
-shot question-blue-light --stage diffuse --light-color 0,0,1 --rotate-x 15 --rotate-y 25
-shot question-ambient-0.1 --stage diffuse --ambient 0.1 --rotate-x 15 --rotate-y 25
-shot question-ambient-1.0 --stage diffuse --ambient 1 --rotate-x 15 --rotate-y 25
-shot question-side-light --stage diffuse --light-dir -1,-0.3,-0.2 --rotate-x 15 --rotate-y 25
-shot question-one-sided --stage ellipsoid --light-dir 0,0,-1 --ambient 0.2 --normals smooth --rotate-y 60
-shot question-two-sided --stage ellipsoid --light-dir 0,0,-1 --ambient 0.2 --normals smooth --rotate-y 60 --two-sided
-shot question-flat-normals --stage ellipsoid --egg-a 1.3 --egg-b 0.7 --stacks 50 --slices 10 --normals flat --rotate-x 15 --rotate-y 25
-shot question-smooth-normals --stage ellipsoid --egg-a 1.3 --egg-b 0.7 --stacks 50 --slices 10 --normals smooth --rotate-x 15 --rotate-y 25
-shot question-sphere --stage ellipsoid --egg-a 1 --egg-b 1 --stacks 24 --slices 24 --rotate-x 15 --rotate-y 25
