@@ -3,9 +3,8 @@
 // universal egg formula as its source printed them; lightlab keeps the proportions and scales
 // them to the scene's egg length (2.6 by default, --egg-length to change it).
 //
-// No published per-species measurements of all four parameters could be found with the tools
-// this project has (see docs/eggs.md): these are the illustrative shapes of the public sources
-// named in `source`, not measurements of real eggs.
+// These are the illustrative shapes of the public sources named in `source` (docs/eggs.md), not
+// measurements of particular eggs.
 #include "core/SceneState.h"
 
 #include <span>
