@@ -1,6 +1,6 @@
 // The command line through the real binary: bad input exits 2 with one line naming the option and
 // leaves no file; good input writes files that independent readers (stb_image, tinyobjloader) open.
-#include "support/Process.h"
+#include "support/BinaryTest.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,19 +15,7 @@ using lightlab::test::run;
 
 namespace {
 
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        mDir = fs::temp_directory_path() / ("lightlab-cli-" + std::to_string(getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(mDir);
-        fs::create_directories(mDir);
-    }
-    void TearDown() override { fs::remove_all(mDir); }
-    lightlab::test::Result lightlab(const std::vector<std::string>& args) { return run(LIGHTLAB_BINARY, args, mDir); }
-    std::size_t filesLeft() const { return std::size_t(std::distance(fs::directory_iterator(mDir), fs::directory_iterator())); }
-    fs::path mDir;
-};
+class Cli : public lightlab::test::BinaryTest {};
 
 struct BadInput {
     std::vector<std::string> args;

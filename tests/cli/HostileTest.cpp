@@ -2,7 +2,7 @@
 // no pattern files, control characters and huge values echoed, the longest file names, an export
 // killed in the middle by each signal, too little memory, and the new user's mistakes. Every
 // failure must be one printable line with the right exit status, and leave no file.
-#include "support/Process.h"
+#include "support/BinaryTest.h"
 
 #include <algorithm>
 #include <chrono>
@@ -26,26 +26,9 @@ constexpr bool SANITIZED = true;  // AddressSanitizer reserves terabytes: no uli
 constexpr bool SANITIZED = false;
 #endif
 
-class Hostile : public ::testing::Test {
+class Hostile : public lightlab::test::BinaryTest {
 protected:
-    void SetUp() override {
-        mDir = fs::temp_directory_path() / ("lightlab-hostile-" + std::to_string(getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(mDir);
-        fs::create_directories(mDir);
-    }
-    void TearDown() override { fs::remove_all(mDir); }
-    Result lightlab(const std::vector<std::string>& args, Limits limits = {}) {
-        return run(LIGHTLAB_BINARY, args, mDir, limits);
-    }
     void write(const std::string& name, const std::string& text) { std::ofstream(mDir / name, std::ios::binary) << text; }
-    std::vector<std::string> files() const {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(mDir)) names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-    fs::path mDir;
 };
 
 // One line, starting "lightlab: ", printable (no control byte), at most 1000 bytes and the newline.
