@@ -66,6 +66,17 @@ bool notedAsUnused(const std::string& err, const std::string& option) {
     return false;
 }
 
+// Whether the process holds open a file in `dir` that has no name yet (O_TMPFILE): /proc shows
+// it as "DIR/#INODE (deleted)".
+bool writesUnnamedFileIn(pid_t pid, const fs::path& dir) {
+    std::error_code error;
+    for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", error)) {
+        const std::string target = fs::read_symlink(fd.path(), error).string();
+        if (target.rfind(dir.string() + "/", 0) == 0 && target.ends_with(" (deleted)")) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 // A number finite as a double but not as a float (or that a float rounds to 0) is refused by
@@ -220,17 +231,15 @@ TEST_F(Hostile, AKilledExportLeavesNoFile) {
             const pid_t pid = lightlab::test::spawn(
                 LIGHTLAB_BINARY, {"export", "--object", "ellipsoid", "--stacks", "2500", "--slices", "2500", "-o", "egg.obj"},
                 mDir, out, err);
-            // Wait for the progress line that comes right before the writing, then a little more.
+            // Wait until it writes: the unnamed file open in its folder (/proc/PID/fd), or the
+            // temporary file there beside the old one; then a little more.
             bool writing = false;
-            for (int i = 0; i < 600 && !writing; ++i) {
+            for (int i = 0; i < 1200 && !writing; ++i) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(50));
-                writing = lightlab::test::slurp(err).find("writing") != std::string::npos;
+                writing = unnamed ? writesUnnamedFileIn(pid, mDir) : files().size() == 2;
             }
-            ASSERT_TRUE(writing) << lightlab::test::slurp(err);
-            std::this_thread::sleep_for(std::chrono::milliseconds(300));
-            if (!unnamed) {  // the temporary file is there while it writes: the test sees what it checks
-                EXPECT_EQ(files().size(), 2u) << "no temporary file while writing (signal " << signal << ")";
-            }
+            ASSERT_TRUE(writing) << "it never started writing (signal " << signal << "): " << lightlab::test::slurp(err);
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
             kill(pid, signal);
             const int status = lightlab::test::waitFor(pid);
             unsetenv("LIGHTLAB_NO_TMPFILE");

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -21,11 +20,18 @@ std::string readFile(const std::string& name) {
     return ss.str();
 }
 
+// Every "#define NAME NUMBER" line (std::regex is not used: GCC 12 warns inside it under the
+// sanitizers, and the build has no warnings).
 std::map<std::string, int> defines(const std::string& text) {
     std::map<std::string, int> out;
-    const std::regex re(R"(#define\s+(\w+)\s+(\d+))");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
-        out[(*it)[1]] = std::stoi((*it)[2]);
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string directive, name, value;
+        if (words >> directive >> name >> value && directive == "#define" &&
+            value.find_first_not_of("0123456789") == std::string::npos)
+            out[name] = std::stoi(value);
+    }
     return out;
 }
 
