@@ -9,6 +9,7 @@ PACKAGES=(
   libpng-dev libcli11-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev libstb-dev libtinyobjloader-dev libassimp-dev nlohmann-json3-dev
   xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -1,22 +1,28 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it: installs, builds Release with tests and benchmarks, runs
 # every test (core, GL on llvmpipe through EGL, command line, the window under Xvfb), then
-# builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs them all again, and finally
-# runs the benchmarks once briefly to show they work.
+# builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs them all again, runs the
+# benchmarks once briefly to show they work, and finally fuzzes the pattern-file reader and the
+# command-line parser (libFuzzer, clang) for 60 s each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 jobs=$(nproc)
 
-echo "== Release build and tests"
-cmake --preset release >/dev/null
-cmake --build --preset release
-ctest --preset release -j "$jobs"
+# The CI presets are release and sanitize with warnings as errors (build/ci, build/ci-sanitize):
+# the build stays free of warnings.
+echo "== Release build (warnings are errors) and tests"
+cmake --preset ci >/dev/null
+cmake --build --preset ci
+ctest --preset ci -j "$jobs"
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-cmake --preset sanitize >/dev/null
-cmake --build --preset sanitize
-ctest --preset sanitize -j "$jobs"
+cmake --preset ci-sanitize >/dev/null
+cmake --build --preset ci-sanitize
+ctest --preset ci-sanitize -j "$jobs"
 
 echo "== Benchmarks (a short smoke run; see README for the figures)"
-build/release/bench/lightlab_bench --benchmark_min_time=0.05 --benchmark_filter='BM_MakeEllipsoid/1000/1000|BM_MemsetMeshBytes/1000/1000|BM_RenderFrame'
+build/ci/bench/lightlab_bench --benchmark_min_time=0.05 --benchmark_filter='BM_MakeEllipsoid/1000/1000|BM_MemsetMeshBytes/1000/1000|BM_RenderFrame'
+
+echo "== Fuzzing (libFuzzer, clang: the corpus in fuzz/corpus, then 60 s per target)"
+bash scripts/fuzz.sh 60

@@ -127,6 +127,38 @@ std::string suggestion(std::string_view written, const std::vector<std::string_v
     return best.empty() ? "" : " (did you mean '" + std::string(best) + "'?)";
 }
 
+// Calls visit(ch, line, column) for each character of TOML text outside strings and comments
+// (lines and columns from 1, columns in characters), until visit returns false.
+template <class Visit>
+void forEachCodeCharacter(std::string_view text, Visit visit) {
+    std::size_t line = 1, column = 0;
+    std::string_view quote;  // the open string's delimiter: ", ', """ or ''''
+    bool comment = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char ch = text[i];
+        if ((static_cast<unsigned char>(ch) & 0xC0) != 0x80) ++column;  // not inside a UTF-8 sequence
+        if (ch == '\n') {
+            ++line, column = 0, comment = false;
+            if (quote.size() == 1) quote = {};  // a one-line string ends with its line (toml++ says so)
+            continue;
+        }
+        if (comment) continue;
+        if (!quote.empty()) {
+            if (ch == '\\' && quote[0] == '"') ++i, ++column;
+            else if (text.substr(i, quote.size()) == quote) i += quote.size() - 1, column += quote.size() - 1, quote = {};
+            continue;
+        }
+        if (ch == '#') {
+            comment = true;
+        } else if (ch == '"' || ch == '\'') {
+            quote = text.substr(i, 3) == std::string(3, ch) ? text.substr(i, 3) : text.substr(i, 1);
+            i += quote.size() - 1, column += quote.size() - 1;
+        } else if (!visit(ch, line, column)) {
+            return;
+        }
+    }
+}
+
 class Reader {
 public:
     explicit Reader(std::string source) : mSource(std::move(source)) {}
@@ -217,6 +249,14 @@ public:
     }
 
     Pattern pattern(std::string_view text) const {
+        // TOML allows characters beyond ASCII only in strings and comments; toml++ 3.3 reaches
+        // undefined behaviour on some of them elsewhere, so they are refused before it parses.
+        forEachCodeCharacter(text, [&](char ch, std::size_t line, std::size_t column) {
+            if (static_cast<unsigned char>(ch) < 0x80) return true;
+            toml::source_region at;
+            at.begin = {toml::source_index(line), toml::source_index(column)};
+            fail(at, "a character beyond ASCII outside a string or comment: TOML allows them only inside quotes");
+        });
         toml::table root;
         try {
             root = toml::parse(text, mSource);
@@ -275,27 +315,12 @@ private:
     // which '[' is not closed instead.
     static std::string unclosedBracketHint(std::string_view text, const toml::source_region& where) {
         std::vector<std::pair<std::size_t, std::size_t>> open;  // line and column of each unclosed '['
-        std::size_t line = 1, column = 0;
-        char quote = 0;
-        bool comment = false;
-        for (std::size_t i = 0; i < text.size(); ++i) {
-            const char ch = text[i];
-            ++column;
-            if (line > where.begin.line || (line == where.begin.line && column >= where.begin.column)) break;
-            if (ch == '\n') {
-                ++line, column = 0, comment = false;
-                if (quote == '"' || quote == '\'') quote = 0;  // a one-line string ends with its line
-                continue;
-            }
-            if (comment) continue;
-            if (quote) {
-                if (ch == '\\' && quote == '"') ++i, ++column;
-                else if (ch == quote) quote = 0;
-            } else if (ch == '#') comment = true;
-            else if (ch == '"' || ch == '\'') quote = ch;
-            else if (ch == '[') open.emplace_back(line, column);
+        forEachCodeCharacter(text, [&](char ch, std::size_t line, std::size_t column) {
+            if (line > where.begin.line || (line == where.begin.line && column >= where.begin.column)) return false;
+            if (ch == '[') open.emplace_back(line, column);
             else if (ch == ']' && !open.empty()) open.pop_back();
-        }
+            return true;
+        });
         if (open.empty() || open.back().first >= where.begin.line) return "";
         return " (the '[' at line " + std::to_string(open.back().first) + ", column " + std::to_string(open.back().second) +
                " is not closed: a ']' is missing)";

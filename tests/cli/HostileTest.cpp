@@ -308,6 +308,8 @@ TEST_F(Hostile, PatternMistakesAreExplained) {
          "'color': component 2 (green) must be a number in [0, 1], got 2"},
         {"background = \"#12345\"\n", "'background' must be \"#rrggbb\" (six hex digits) or [r, g, b] with each in [0, 1], got '#12345'"},
         {pattern("{ kind = \"bnad\", s = 0.5 }"), "got 'bnad' (did you mean 'band'?)"},
+        {"background = \"#000000\" # kolór\nkolór = 1\n",  // toml++ 3.3 reaches undefined behaviour on it
+         "p.toml:2:4: a character beyond ASCII outside a string or comment"},
         {pattern("{ kind = \"band\", s = 0.5, widht = 0.1 }"), "unknown key 'widht' (did you mean 'width'?)"},
     };
     for (const auto& [text, expected] : cases) {
