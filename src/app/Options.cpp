@@ -410,13 +410,10 @@ CommandLine interpret(Command command, const Given& o) {
     return c;
 }
 
-// The closest of `known` to `written`, when it is close enough to be a likely typo.
-std::optional<std::string> nearest(const std::string& written, const std::vector<std::string>& known) {
-    std::optional<std::string> best;
-    std::size_t bestDistance = std::max<std::size_t>(2, written.size() / 3) + 1;
-    for (const std::string& k : known)
-        if (const std::size_t d = core::editDistance(written, k); d < bestDistance) best = k, bestDistance = d;
-    return best;
+// " (did you mean x?)" when one of `known` is close to what was written.
+std::string didYouMean(const std::string& written, const std::vector<std::string>& known) {
+    const std::string best = core::closest(written, std::vector<std::string_view>(known.begin(), known.end()));
+    return best.empty() ? "" : " (did you mean " + best + "?)";
 }
 
 // What CLI11 left over (allow_extras): an unknown option, one of another command, a misspelt
@@ -436,14 +433,11 @@ std::optional<std::string> nearest(const std::string& written, const std::vector
             }
         for (const FlagSpec& spec : FLAGS) here.emplace_back(spec.name);
         here.emplace_back("--help");
-        const auto guess = nearest(name, here);
-        throw UsageError("unknown option " + core::quoted(name) + (guess ? " (did you mean " + *guess + "?)" : "") +
-                         "; see " + help);
+        throw UsageError("unknown option " + core::quoted(name) + didYouMean(name, here) + "; see " + help);
     }
     if (!commandGiven) {
         const std::vector<std::string> commands{"view", "render", "export", "probe", "help"};
-        const auto guess = nearest(arg, commands);
-        throw UsageError("unknown command " + core::quoted(arg) + (guess ? " (did you mean " + *guess + "?)" : "") +
+        throw UsageError("unknown command " + core::quoted(arg) + didYouMean(arg, commands) +
                          "; the commands are view, render, export, probe and help");
     }
     const std::string hint = std::filesystem::path(arg).has_extension() ? " (to name the file, write -o " + core::quoted(arg) + ")" : "";
@@ -508,8 +502,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                 std::cout << sub->help();
                 return std::nullopt;
             }
-        const auto guess = nearest(topic, {"view", "render", "export", "probe"});
-        throw UsageError("help: unknown command " + core::quoted(topic) + (guess ? " (did you mean " + *guess + "?)" : "") +
+        throw UsageError("help: unknown command " + core::quoted(topic) +
+                         didYouMean(topic, {"view", "render", "export", "probe"}) +
                          "; the commands are view, render, export and probe");
     }
     int index = 0;

@@ -106,4 +106,16 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
+std::string closest(std::string_view written, const std::vector<std::string_view>& known) {
+    std::string_view best;
+    std::size_t bestDistance = std::max<std::size_t>(2, written.size() / 3) + 1;
+    for (std::string_view k : known)
+        if (const std::size_t d = editDistance(written, k); d < bestDistance) best = k, bestDistance = d;
+    return std::string(best);
+}
+
+std::string closest(std::string_view written, std::initializer_list<std::string_view> known) {
+    return closest(written, std::vector<std::string_view>(known));
+}
+
 }  // namespace lightlab::core

@@ -3,8 +3,10 @@
 // safe to echo in a one-line message: control characters (newlines, terminal escapes, C1 codes)
 // and bytes that are not UTF-8 are written as escapes, and a long value is cut.
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lightlab::core {
 
@@ -25,7 +27,12 @@ std::string quoted(std::string_view text);
 // that may echo input raw.
 std::string oneLine(std::string_view message);
 
-// The Levenshtein distance between two words (for "did you mean ...?").
+// The Levenshtein distance between two words.
 std::size_t editDistance(std::string_view a, std::string_view b);
+
+// The one of `known` closest to `written` when it is close enough to be a likely typo (at most a
+// third of its length, and at least 2, edits away), for "did you mean ...?"; else empty.
+std::string closest(std::string_view written, std::initializer_list<std::string_view> known);
+std::string closest(std::string_view written, const std::vector<std::string_view>& known);
 
 }  // namespace lightlab::core

@@ -120,11 +120,8 @@ std::string describe(const toml::node& node) {
 
 // ", did you mean 'x'?" when a known word is close to what was written.
 std::string suggestion(std::string_view written, const std::vector<std::string_view>& known) {
-    std::string_view best;
-    std::size_t bestDistance = std::max<std::size_t>(2, written.size() / 3) + 1;
-    for (std::string_view k : known)
-        if (const std::size_t d = core::editDistance(written, k); d < bestDistance) best = k, bestDistance = d;
-    return best.empty() ? "" : " (did you mean '" + std::string(best) + "'?)";
+    const std::string best = core::closest(written, known);
+    return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
 
 // Calls visit(ch, line, column) for each character of TOML text outside strings and comments
