@@ -33,11 +33,12 @@ Shader compile(GLenum type, std::initializer_list<std::string_view> files,
         const char* source = embeddedShader(file);
         if (!source) throw std::runtime_error("no embedded shader named " + std::string(file));
         pieces.push_back("#line 1 " + std::to_string(number) + "\n" + source + "\n");
-        legend += " " + std::to_string(number++) + " = " + std::string(file) + ";";
+        // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string.
+        legend.append(" ").append(std::to_string(number++)).append(" = ").append(file).append(";");
     }
     if (!generated.empty()) {
         pieces.push_back("#line 1 " + std::to_string(number) + "\n" + std::string(generated) + "\n");
-        legend += " " + std::to_string(number) + " = generated;";
+        legend.append(" ").append(std::to_string(number)).append(" = generated;");
     }
     std::vector<const char*> pointers;
     for (const std::string& piece : pieces) pointers.push_back(piece.c_str());
