@@ -50,6 +50,7 @@ add_library(lightlab_core STATIC
   src/core/Shapes.cpp
   src/core/EggPresets.cpp
   src/core/Lighting.cpp
+  src/core/LightModel.cpp
   src/core/Ornament.cpp
   src/core/SceneState.cpp
   src/core/Input.cpp

@@ -10,6 +10,7 @@ add_executable(lightlab_core_tests
   core/EllipsoidTest.cpp
   core/EggTest.cpp
   core/LightingTest.cpp
+  core/LightModelTest.cpp
   core/InputTest.cpp
   core/SceneStateTest.cpp
   core/OrnamentTest.cpp
