@@ -5,11 +5,8 @@
 #include <vector>
 
 namespace lightlab::core {
-namespace {
 
-// The length of the UTF-8 sequence starting at text[i] and its code point, or 0 when the bytes
-// there are not valid UTF-8 (overlong forms, surrogates and truncated sequences included).
-std::size_t decode(std::string_view text, std::size_t i, char32_t& code) {
+std::size_t utf8Character(std::string_view text, std::size_t i, char32_t& code) {
     const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
     const unsigned char b = byte(i);
     if (b < 0x80) {
@@ -31,8 +28,6 @@ std::size_t decode(std::string_view text, std::size_t i, char32_t& code) {
     return n;
 }
 
-}  // namespace
-
 namespace {
 
 std::string escape(std::string_view text, std::size_t limit, bool backslash) {
@@ -40,7 +35,7 @@ std::string escape(std::string_view text, std::size_t limit, bool backslash) {
     std::size_t shown = 0, i = 0;
     for (; i < text.size() && shown < limit; ++shown) {
         char32_t code = 0;
-        const std::size_t n = decode(text, i, code);
+        const std::size_t n = utf8Character(text, i, code);
         char buffer[16];
         if (n == 0) {
             std::snprintf(buffer, sizeof buffer, "\\x%02x", static_cast<unsigned char>(text[i]));

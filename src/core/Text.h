@@ -27,6 +27,10 @@ std::string quoted(std::string_view text);
 // that may echo input raw.
 std::string oneLine(std::string_view message);
 
+// The length of the UTF-8 character at text[i] (1 to 4) with its code point, or 0 where the bytes
+// there are not valid UTF-8 (overlong forms, surrogates and cut sequences included).
+std::size_t utf8Character(std::string_view text, std::size_t i, char32_t& code);
+
 // The Levenshtein distance between two words.
 std::size_t editDistance(std::string_view a, std::string_view b);
 

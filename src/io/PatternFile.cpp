@@ -124,45 +124,122 @@ std::string suggestion(std::string_view written, const std::vector<std::string_v
     return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
 
-// Calls visit(ch, line, column) for each character of TOML text outside strings and comments
-// (lines and columns from 1, columns in characters), until visit returns false.
+// Where a character of TOML text stands, as far as strings and comments go.
+enum class Context { Code, BasicString, LiteralString, Comment };
+
+struct TomlChar {
+    std::string_view bytes;  // one character (a whole string delimiter, such as """, is one)
+    std::size_t line, column;  // from 1; columns count characters, as toml++ does
+    Context context;           // string delimiters count as code
+    bool escaped;              // in a basic string, right after a backslash
+    bool utf8;                 // false for a byte that is not valid UTF-8
+    char32_t code;             // its code point
+};
+
+// Calls visit(TomlChar) for each character of TOML text, in order, until visit returns false.
 template <class Visit>
-void forEachCodeCharacter(std::string_view text, Visit visit) {
+void scanToml(std::string_view text, Visit visit) {
     std::size_t line = 1, column = 0;
-    std::string_view quote;  // the open string's delimiter: ", ', """ or ''''
-    bool comment = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
+    std::string_view quote;  // the open string's delimiter: ", ', """ or '\'''
+    bool comment = false, escape = false;
+    for (std::size_t i = 0; i < text.size();) {
+        char32_t code = 0;
+        const std::size_t n = core::utf8Character(text, i, code);
         const char ch = text[i];
-        if ((static_cast<unsigned char>(ch) & 0xC0) != 0x80) ++column;  // not inside a UTF-8 sequence
+        TomlChar c{text.substr(i, n ? n : 1), line, ++column,
+                   comment ? Context::Comment : quote.empty() ? Context::Code
+                                              : quote[0] == '"' ? Context::BasicString : Context::LiteralString,
+                   escape, n != 0, code};
         if (ch == '\n') {
-            ++line, column = 0, comment = false;
-            if (quote.size() == 1) quote = {};  // a one-line string ends with its line (toml++ says so)
-            continue;
+            comment = escape = false;
+            if (quote.size() == 1) quote = {};  // a one-line string ends with its line
+        } else if (c.context == Context::BasicString || c.context == Context::LiteralString) {
+            if (escape) escape = false;
+            else if (ch == '\\' && c.context == Context::BasicString) escape = true;
+            else if (text.substr(i, quote.size()) == quote) c.bytes = quote, c.context = Context::Code, quote = {};
+        } else if (c.context == Context::Code) {
+            if (ch == '#') c.context = Context::Comment, comment = true;
+            else if (ch == '"' || ch == '\'')
+                quote = c.bytes = text.substr(i, 3) == std::string(3, ch) ? text.substr(i, 3) : text.substr(i, 1);
         }
-        if (comment) continue;
-        if (!quote.empty()) {
-            if (ch == '\\' && quote[0] == '"') ++i, ++column;
-            else if (text.substr(i, quote.size()) == quote) i += quote.size() - 1, column += quote.size() - 1, quote = {};
-            continue;
-        }
-        if (ch == '#') {
-            comment = true;
-        } else if (ch == '"' || ch == '\'') {
-            quote = text.substr(i, 3) == std::string(3, ch) ? text.substr(i, 3) : text.substr(i, 1);
-            i += quote.size() - 1, column += quote.size() - 1;
-        } else if (!visit(ch, line, column)) {
-            return;
-        }
+        if (!visit(c)) return;
+        i += c.bytes.size();
+        if (c.bytes.size() > 1 && static_cast<unsigned char>(ch) < 0x80) column += c.bytes.size() - 1;  // """ or '\'''
+        if (ch == '\n') ++line, column = 0;
     }
 }
+
+// The text as toml++ gets it: ASCII only. toml++ 3.3 reaches undefined behaviour when it tests
+// some characters beyond ASCII for whitespace (its is_non_ascii_horizontal_whitespace), so none
+// may reach it: in a basic string each becomes its \uXXXX escape (the same string once parsed),
+// in a comment a '?', and anywhere else (a literal string, a key, a value) is an error. Columns
+// of the escaped text map back to the file's.
+class AsciiToml {
+public:
+    explicit AsciiToml(std::string_view text) {
+        mText.reserve(text.size());
+        scanToml(text, [&](const TomlChar& c) {
+            if (!c.utf8) return problem(c, "a byte that is not UTF-8: a pattern file is UTF-8 text");
+            if (static_cast<unsigned char>(c.bytes[0]) < 0x80) {
+                mText.append(c.bytes);
+                return true;
+            }
+            if (c.context == Context::Comment) {
+                mText += '?';
+                return true;
+            }
+            if (c.context != Context::BasicString || c.escaped)
+                return problem(c, c.context == Context::LiteralString
+                                      ? "a character beyond ASCII in a 'literal' string: write it in a \"basic\" string"
+                                      : "a character beyond ASCII outside a string or comment: TOML allows them only "
+                                        "inside quotes");
+            char escape[16];
+            std::snprintf(escape, sizeof escape, c.code > 0xFFFF ? "\\U%08X" : "\\u%04X", unsigned(c.code));
+            mText += escape;
+            mShifts.push_back({c.line, c.column, std::strlen(escape) - 1});
+            return true;
+        });
+    }
+    const std::string& text() const { return mText; }
+    // The first character no file may hold, with its place, if there was one.
+    const std::optional<std::pair<toml::source_position, std::string>>& problem() const { return mProblem; }
+    // A place in text() as a place in the file.
+    toml::source_position original(toml::source_position at) const {
+        std::size_t shift = 0;  // how much longer the escapes before it on its line made the line
+        for (const Shift& s : mShifts) {
+            if (s.line != at.line) continue;
+            const std::size_t start = s.column + shift;  // the escape's first column in text()
+            if (at.column <= start) break;
+            if (at.column <= start + s.extra) return {at.line, toml::source_index(s.column)};  // inside it
+            shift += s.extra;
+        }
+        return {at.line, toml::source_index(at.column - shift)};
+    }
+
+private:
+    struct Shift {
+        std::size_t line, column, extra;  // an escape at this file column, `extra` characters longer
+    };
+    bool problem(const TomlChar& c, const std::string& what) {
+        mProblem = {{toml::source_index(c.line), toml::source_index(c.column)}, what};
+        return false;
+    }
+    std::string mText;
+    std::vector<Shift> mShifts;
+    std::optional<std::pair<toml::source_position, std::string>> mProblem;
+};
 
 class Reader {
 public:
     explicit Reader(std::string source) : mSource(std::move(source)) {}
 
+    // Places in the text toml++ parsed are mapped back to the file's.
     [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
+        failAt(mAscii ? mAscii->original(where.begin) : where.begin, what);
+    }
+    [[noreturn]] void failAt(toml::source_position at, const std::string& what) const {
         std::ostringstream text;
-        text << core::escaped(mSource, 200) << ":" << where.begin.line << ":" << where.begin.column << ": " << what;
+        text << core::escaped(mSource, 200) << ":" << at.line << ":" << at.column << ": " << what;
         throw PatternError(text.str());
     }
 
@@ -246,19 +323,14 @@ public:
     }
 
     Pattern pattern(std::string_view text) const {
-        // TOML allows characters beyond ASCII only in strings and comments; toml++ 3.3 reaches
-        // undefined behaviour on some of them elsewhere, so they are refused before it parses.
-        forEachCodeCharacter(text, [&](char ch, std::size_t line, std::size_t column) {
-            if (static_cast<unsigned char>(ch) < 0x80) return true;
-            toml::source_region at;
-            at.begin = {toml::source_index(line), toml::source_index(column)};
-            fail(at, "a character beyond ASCII outside a string or comment: TOML allows them only inside quotes");
-        });
+        const AsciiToml ascii(text);
+        if (const auto& problem = ascii.problem()) failAt(problem->first, problem->second);
+        mAscii = &ascii;
         toml::table root;
         try {
-            root = toml::parse(text, mSource);
+            root = toml::parse(ascii.text(), mSource);
         } catch (const toml::parse_error& e) {
-            fail(e.source(), std::string(e.description()) + unclosedBracketHint(text, e.source()));
+            fail(e.source(), std::string(e.description()) + unclosedBracketHint(ascii, e.source()));
         }
         static const std::vector<std::string_view> TOP{"name", "description", "background", "layer"};
         for (const auto& [key, value] : root)
@@ -310,20 +382,22 @@ public:
 private:
     // toml++ reports an array left open by the next table header it cannot read as a value; say
     // which '[' is not closed instead.
-    static std::string unclosedBracketHint(std::string_view text, const toml::source_region& where) {
-        std::vector<std::pair<std::size_t, std::size_t>> open;  // line and column of each unclosed '['
-        forEachCodeCharacter(text, [&](char ch, std::size_t line, std::size_t column) {
-            if (line > where.begin.line || (line == where.begin.line && column >= where.begin.column)) return false;
-            if (ch == '[') open.emplace_back(line, column);
-            else if (ch == ']' && !open.empty()) open.pop_back();
+    static std::string unclosedBracketHint(const AsciiToml& ascii, const toml::source_region& where) {
+        std::vector<toml::source_position> open;  // each '[' not closed yet
+        scanToml(ascii.text(), [&](const TomlChar& c) {
+            if (c.line > where.begin.line || (c.line == where.begin.line && c.column >= where.begin.column)) return false;
+            if (c.context == Context::Code && c.bytes == "[") open.push_back({toml::source_index(c.line), toml::source_index(c.column)});
+            else if (c.context == Context::Code && c.bytes == "]" && !open.empty()) open.pop_back();
             return true;
         });
-        if (open.empty() || open.back().first >= where.begin.line) return "";
-        return " (the '[' at line " + std::to_string(open.back().first) + ", column " + std::to_string(open.back().second) +
+        if (open.empty() || open.back().line >= where.begin.line) return "";
+        const toml::source_position at = ascii.original(open.back());
+        return " (the '[' at line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
                " is not closed: a ']' is missing)";
     }
 
     std::string mSource;
+    mutable const AsciiToml* mAscii = nullptr;  // while pattern() parses
 };
 
 constexpr std::string_view SUFFIX = ".toml";

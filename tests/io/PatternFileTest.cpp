@@ -83,6 +83,22 @@ TEST(PatternFile, TheClassicFileIsTheDefaultOrnament) {
     EXPECT_EQ(std::count(names.begin(), names.end(), "classic"), 1);
 }
 
+TEST(PatternFile, CharactersBeyondAsciiInStringsAreKeptAndPlacesStayTheFiles) {
+    // toml++ gets ASCII only (its 3.3 reaches undefined behaviour on some other characters): in a
+    // basic string each becomes its \u escape, which parses back to the same text.
+    const std::string name = "pisanka \xc5\x82\xc3\xb3" "d\xc5\xba \xf0\x9f\xa5\x9a";  // "pisanka łódź" and an egg
+    const io::Pattern p = io::parsePattern("name = \"" + name + "\"  # \xc3\xb3\n" + std::string(HEADER).substr(11) +
+                                               "motifs = [ { kind = \"band\", s = 0.5, width = 0.1 } ]\n",
+                                           "p.toml");
+    EXPECT_EQ(p.name, name);
+    // An error after such a character on its line names the file's column, not the escaped text's.
+    EXPECT_EQ(errorOf("x = \"\xc3\xb3\xc3\xb3\" y = 1\n").rfind("p.toml:1:10: ", 0), 0u) << errorOf("x = \"\xc3\xb3\xc3\xb3\" y = 1\n");
+    EXPECT_NE(errorOf("x = '\xc3\xb3'\n").find("p.toml:1:6: a character beyond ASCII in a 'literal' string"), std::string::npos);
+    EXPECT_NE(errorOf("x = \"\xff\"\n").find("p.toml:1:6: a byte that is not UTF-8"), std::string::npos);
+    // After a time value toml++ tests the next character for whitespace: never one beyond ASCII.
+    EXPECT_NE(errorOf("e = 07:32:15\"\xef\xbb\xa7\"\n").find("p.toml:1:"), std::string::npos);
+}
+
 TEST(PatternFile, ValueErrorsGiveLineColumnAndWhatIsExpected) {
     const std::string e = errorOf(std::string(HEADER) + "motifs = [ { kind = \"dots\", s = 0.5, count = 8, radius = -1 } ]\n");
     EXPECT_EQ(e, "p.toml:5:58: layer 1, motif 1 (dots): 'radius' must be a number > 0 and at most 100, got -1");
