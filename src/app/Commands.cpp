@@ -216,7 +216,8 @@ int runExport(const CommandLine& c) {
         if (format == io::MeshFormat::Glb) {
             // A glTF takes the ornament as a texture (and then no vertex colours), crisp at any
             // tessellation: 2048 texels around, 1024 along, finer than the window shows an egg.
-            texture = withMemory("baking the ornament's texture", std::size_t(2048) * 1024 * 4, "free some memory", [&] {
+            texture = withMemory("baking the ornament's texture", std::size_t(2048) * 1024 * 4,
+                                 meshAdvice(c.state) + ", or raise ulimit -v", [&] {
                 return core::bakeOrnamentTexture(*ornament, core::objectProfile(params), params.color, length, 2048, 1024);
             });
             options.texture = &texture;

@@ -224,14 +224,19 @@ public:
                                       ->type_name(spec.value)
                                       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         }
-        for (const FlagSpec& spec : FLAGS) mFlags[spec.name] = app.add_flag(spec.name, spec.help);
+        // A flag takes --two-sided, --two-sided=true or --two-sided=false (and refuses other values).
+        for (const FlagSpec& spec : FLAGS) mFlags[spec.name] = app.add_flag(spec.name, mFlagValues[spec.name], spec.help);
     }
     std::optional<std::string> value(const std::string& name) const {
         const auto at = mOptions.find(name);
         if (at == mOptions.end() || at->second->count() == 0) return std::nullopt;
         return mValues.at(name);
     }
-    bool flag(const std::string& name) const { return mFlags.at(name)->count() > 0; }
+    // A flag's value when it was given, else nothing.
+    std::optional<bool> flag(const std::string& name) const {
+        if (mFlags.at(name)->count() == 0) return std::nullopt;
+        return mFlagValues.at(name);
+    }
     // The options given here, by their table name.
     std::vector<std::string> given() const {
         std::vector<std::string> names;
@@ -244,6 +249,7 @@ public:
 
 private:
     std::map<std::string, std::string> mValues;
+    std::map<std::string, bool> mFlagValues;
     std::map<std::string, CLI::Option*> mOptions, mFlags;
 };
 
@@ -255,7 +261,10 @@ public:
         if (auto v = mCommand.value(name)) return v;
         return mTop ? mTop->value(name) : std::nullopt;
     }
-    bool flag(const std::string& name) const { return mCommand.flag(name) || (mTop && mTop->flag(name)); }
+    bool flag(const std::string& name) const {
+        if (auto v = mCommand.flag(name)) return *v;
+        return mTop && mTop->flag(name).value_or(false);
+    }
     bool has(const std::string& name) const {
         return FLAG_NAMES.count(name) ? flag(name) : bool((*this)[name]);
     }
@@ -328,7 +337,7 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
                 "--two-sided", "--no-axes"},
                "export writes the object's shape and colours, not a picture");
     } else if (s.lightingModel() == core::LightingModel::Ambient) {
-        unused({"--light-dir", "--two-sided"}, "the ambient stage's eq. 1 has no light direction");
+        unused({"--light-dir", "--two-sided", "--normals"}, "the ambient stage's eq. 1 has no light direction");
     }
     return notes;
 }
@@ -412,6 +421,7 @@ CommandLine interpret(Command command, const Given& o) {
 
 // " (did you mean x?)" when one of `known` is close to what was written.
 std::string didYouMean(const std::string& written, const std::vector<std::string>& known) {
+    if (written.size() <= 3) return "";  // "-w", "--h": too short to guess from
     const std::string best = core::closest(written, std::vector<std::string_view>(known.begin(), known.end()));
     return best.empty() ? "" : " (did you mean " + best + "?)";
 }
@@ -426,6 +436,10 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
         std::vector<std::string> here;
         for (const OptionSpec& spec : OPTIONS)
             for (const std::string& spelling : spellings(spec.name)) {
+                if (spelling == name && !commandGiven)
+                    throw UsageError(name + " is not an option of the window: it is for " + commandsOf(spec.commands) +
+                                     ", written after the command (lightlab " + commandsOf(spec.commands & ~VIEW) + " " +
+                                     name + " ...)");
                 if (spelling == name)
                     throw UsageError(name + " is not an option of " + where + ": it is for " + commandsOf(spec.commands) +
                                      " (see " + help + ")");
@@ -483,6 +497,9 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         "  lightlab help render                            the options of one command\n"
         "Exit status: 0 success, 2 a usage error (one line naming the option), 1 a runtime failure.");
     app.require_subcommand(0, 1);
+    for (int i = 1; i < argc; ++i)
+        if (std::string_view(argv[i]) == "--")
+            throw UsageError("'--' means nothing to lightlab: every argument is an option with its value, or a command");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

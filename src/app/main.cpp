@@ -5,20 +5,20 @@
 #include "app/Options.h"
 #include "core/Text.h"
 
+#include <csignal>
 #include <iostream>
 #include <new>
 
 namespace {
+
+using namespace lightlab::app;
 
 int fail(int status, const std::string& message) {
     std::cerr << "lightlab: " << lightlab::core::oneLine(message) << std::endl;
     return status;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    using namespace lightlab::app;
+int run(int argc, char** argv) {
     std::optional<CommandLine> commandLine;
     try {
         commandLine = parseCommandLine(argc, argv);
@@ -46,4 +46,17 @@ int main(int argc, char** argv) {
         return fail(1, "an unexpected failure");
     }
     return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Past a file-size limit (ulimit -f) a write fails with EFBIG and says so, instead of the
+    // signal ending lightlab without a word (and leaving a temporary file).
+    std::signal(SIGXFSZ, SIG_IGN);
+    const int status = run(argc, argv);
+    // A full or closed standard output is a failure too.
+    if (std::cout.flush()) return status;
+    std::cerr << "lightlab: cannot write to standard output (a full disk, or a closed pipe?)" << std::endl;
+    return status == 0 ? 1 : status;
 }

@@ -75,11 +75,11 @@ std::string quoted(std::string_view text) {
     return out;
 }
 
-std::string oneLine(std::string_view message) {
+std::string oneLine(std::string_view message, std::size_t limit) {
     // Backslashes stay as they are: the values in the message were escaped already.
-    std::string line = escape(message, MESSAGE_LIMIT, false);
-    if (line.size() > MESSAGE_LIMIT) {  // escapes make it longer than the characters it shows
-        std::size_t cut = MESSAGE_LIMIT - 4;
+    std::string line = escape(message, limit, false);
+    if (line.size() > limit) {  // escapes make it longer than the characters it shows
+        std::size_t cut = limit - 4;
         while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
         line = line.substr(0, cut) + " ...";
     }

@@ -25,7 +25,7 @@ std::string quoted(std::string_view text);
 // A whole message made one printable line of at most MESSAGE_LIMIT bytes (control characters
 // escaped, backslashes left as they are): the last guard before stderr, for text from libraries
 // that may echo input raw.
-std::string oneLine(std::string_view message);
+std::string oneLine(std::string_view message, std::size_t limit = MESSAGE_LIMIT);
 
 // The length of the UTF-8 character at text[i] (1 to 4) with its code point, or 0 where the bytes
 // there are not valid UTF-8 (overlong forms, surrogates and cut sequences included).

@@ -32,15 +32,18 @@ extern "C" void removeTempAndDie(int signal) {
 // Removes the temporary file if a cleanup signal arrives while it exists.
 class TempGuard {
 public:
+    // Inert for an unnamed file (an empty path); a signal that is ignored (nohup, trap '') stays so.
     explicit TempGuard(const std::string& path) {
-        if (path.size() >= sizeof gTempPath) return;
+        if (path.empty() || path.size() >= sizeof gTempPath) return;
         std::memcpy(gTempPath, path.c_str(), path.size() + 1);
         gTempLive.store(true);
         for (std::size_t i = 0; i < std::size(CLEANUP_SIGNALS); ++i) {
+            sigaction(CLEANUP_SIGNALS[i], nullptr, &mPrevious[i]);
+            if (mPrevious[i].sa_handler == SIG_IGN) continue;
             struct sigaction action {};
             action.sa_handler = removeTempAndDie;
             sigemptyset(&action.sa_mask);
-            sigaction(CLEANUP_SIGNALS[i], &action, &mPrevious[i]);
+            sigaction(CLEANUP_SIGNALS[i], &action, nullptr);
         }
         mArmed = true;
     }
@@ -127,7 +130,8 @@ std::string writeFailureReason(int error, const std::filesystem::path& target) {
         case EDQUOT: return "the disk is full: free some space, or write elsewhere";
         case EISDIR: return "it is a folder: name a file";
         case ENAMETOOLONG: return "the name is too long for the file system: choose a shorter one";
-        case EFBIG: return "the file is too large for this file system: write elsewhere, or make it smaller";
+        case EFBIG: return "the file is larger than the file-size limit (ulimit -f) or the file system allows: raise the "
+                           "limit, write elsewhere, or make it smaller";
         case EIO: return "an input/output error on the disk: write elsewhere";
         default: return std::strerror(error);
     }

@@ -330,7 +330,8 @@ public:
         try {
             root = toml::parse(ascii.text(), mSource);
         } catch (const toml::parse_error& e) {
-            fail(e.source(), std::string(e.description()) + unclosedBracketHint(ascii, e.source()));
+            // toml++'s own words may echo a long key or value: cut them like every echo.
+            fail(e.source(), core::oneLine(e.description(), 120) + unclosedBracketHint(ascii, e.source()));
         }
         static const std::vector<std::string_view> TOP{"name", "description", "background", "layer"};
         for (const auto& [key, value] : root)
@@ -364,6 +365,7 @@ public:
             const toml::node* c = layer->get("color");
             if (!c) fail(layer->source(), where + ": 'color' is missing");
             const glm::vec3 layerColor = color(*c, where + ": 'color'");
+            mLayerColors.push_back(layerColor);
             const toml::array* motifs = (*layer)["motifs"].as_array();
             if (!motifs || motifs->empty()) fail(layer->source(), where + ": 'motifs' must be a non-empty array of tables");
             int motifNumber = 0;
@@ -398,6 +400,10 @@ private:
 
     std::string mSource;
     mutable const AsciiToml* mAscii = nullptr;  // while pattern() parses
+    mutable std::vector<glm::vec3> mLayerColors;  // each [[layer]]'s, as pattern() reads them
+
+public:
+    const std::vector<glm::vec3>& layerColors() const { return mLayerColors; }
 };
 
 constexpr std::string_view SUFFIX = ".toml";
@@ -405,10 +411,8 @@ constexpr std::string_view SUFFIX = ".toml";
 // Relative luminance of the stored values (Rec. 709 weights), enough to order dyes.
 float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
-void noteDyeOrder(Pattern& p) {
-    std::vector<glm::vec3> dyes;  // each layer's colour once, in order, then the last dye
-    for (const core::Motif& m : p.ornament.layers)
-        if (dyes.empty() || dyes.back() != m.color) dyes.push_back(m.color);
+// `layers`: each [[layer]]'s colour, in the file's order (numbered as the file numbers them).
+void noteDyeOrder(Pattern& p, std::vector<glm::vec3> dyes) {
     dyes.push_back(p.ornament.background);
     for (std::size_t i = 1; i < dyes.size(); ++i)
         if (luminance(dyes[i]) > luminance(dyes[i - 1]) + 0.02f)
@@ -428,8 +432,9 @@ std::string_view motifKindName(core::MotifKind kind) {
 PatternError::PatternError(const std::string& message) : std::runtime_error(core::oneLine(message)) {}
 
 Pattern parsePattern(std::string_view text, const std::string& source) {
-    Pattern p = Reader(source).pattern(text);
-    noteDyeOrder(p);
+    const Reader reader(source);
+    Pattern p = reader.pattern(text);
+    noteDyeOrder(p, reader.layerColors());
     return p;
 }
 

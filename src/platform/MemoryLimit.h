@@ -6,10 +6,12 @@
 namespace lightlab::platform {
 
 // The least address space (RLIMIT_AS) lightlab asks for before it creates an OpenGL context;
-// llvmpipe maps about 300 MiB for itself before drawing anything.
+// llvmpipe with one thread maps about 300 MiB for itself before drawing anything.
 constexpr std::uint64_t MIN_GL_ADDRESS_SPACE = std::uint64_t(512) << 20;
 
-// Throws std::runtime_error naming the limit and what to do when it is below MIN_GL_ADDRESS_SPACE.
+// Under an address-space limit, makes llvmpipe draw with one thread (LP_NUM_THREADS=1: each
+// thread's stack and bins take address space, and the driver crashes where one cannot get it);
+// throws std::runtime_error naming the limit and what to do when it is below MIN_GL_ADDRESS_SPACE.
 void checkAddressSpaceForGl();
 
 }  // namespace lightlab::platform

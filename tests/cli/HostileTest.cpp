@@ -139,11 +139,12 @@ TEST_F(Hostile, NumbersAreDecimalOnly) {
 TEST_F(Hostile, NoRegularFileNoPattern) {
     ASSERT_EQ(mkfifo((mDir / "fifo.toml").c_str(), 0644), 0);
     fs::create_directories(mDir / "folder.toml");
+    fs::create_symlink("/dev/zero", mDir / "device.toml");
     write("big.toml", "# " + std::string(2 << 20, 'x') + "\n");
     const std::pair<const char*, const char*> cases[] = {
         {"fifo.toml", "it is a FIFO (named pipe), not a pattern file"},
         {"folder.toml", "it is a folder, not a pattern file"},
-        {"/dev/zero.toml", "there is no such file"},
+        {"device.toml", "it is a device, not a pattern file"},
         {"big.toml", "a pattern file may be at most 1048576 bytes"},
         {"missing.toml", "cannot read 'missing.toml': there is no such file"},
     };
@@ -201,6 +202,11 @@ TEST_F(Hostile, ControlCharactersAreEscapedAndLongValuesCut) {
 }
 
 TEST_F(Hostile, AnyNameTheFileSystemAcceptsWorks) {
+  for (const bool unnamed : {true, false}) {
+    SCOPED_TRACE(unnamed ? "O_TMPFILE" : "a temporary file (LIGHTLAB_NO_TMPFILE=1)");
+    if (unnamed) unsetenv("LIGHTLAB_NO_TMPFILE");
+    else setenv("LIGHTLAB_NO_TMPFILE", "1", 1);
+    for (const std::string& name : files()) fs::remove(mDir / name);
     const std::string png = std::string(251, 'p') + ".png";  // 255 bytes, NAME_MAX
     const std::string obj = std::string(251, 'o') + ".obj";
     Result r = lightlab({"render", "--width", "16", "--height", "16", "-o", png});
@@ -216,6 +222,79 @@ TEST_F(Hostile, AnyNameTheFileSystemAcceptsWorks) {
     expectOneCleanLine(r.err);
     EXPECT_NE(r.err.find("too long"), std::string::npos) << r.err;
     EXPECT_EQ(files().size(), 2u);
+  }
+  unsetenv("LIGHTLAB_NO_TMPFILE");
+}
+
+// Past ulimit -f a write fails (SIGXFSZ is ignored) with one line, and leaves nothing.
+TEST_F(Hostile, AFileSizeLimitIsOneLineAndNoFile) {
+    for (const bool unnamed : {true, false}) {
+        if (unnamed) unsetenv("LIGHTLAB_NO_TMPFILE");
+        else setenv("LIGHTLAB_NO_TMPFILE", "1", 1);
+        const Result r = lightlab({"export", "--object", "pisanka", "-o", "egg.obj"}, Limits{120, RLIM_INFINITY, 100 << 10});
+        unsetenv("LIGHTLAB_NO_TMPFILE");
+        EXPECT_EQ(r.status, 1) << r.err;
+        expectOneCleanLine(r.err);
+        EXPECT_NE(r.err.find("file-size limit (ulimit -f)"), std::string::npos) << r.err;
+        EXPECT_EQ(files().size(), 0u);
+    }
+}
+
+// An export started with SIGHUP ignored (nohup) and then sent it goes on to the end.
+TEST_F(Hostile, AnIgnoredHangupStaysIgnored) {
+    for (const bool unnamed : {true, false}) {
+        if (unnamed) unsetenv("LIGHTLAB_NO_TMPFILE");
+        else setenv("LIGHTLAB_NO_TMPFILE", "1", 1);
+        const fs::path out = mDir.string() + ".out", err = mDir.string() + ".err";
+        Limits limits;
+        limits.ignoreHangup = true;
+        const pid_t pid = lightlab::test::spawn(LIGHTLAB_BINARY, {"export", "--object", "ellipsoid", "--stacks", "1500",
+                                                                  "--slices", "1500", "-o", "egg.obj"},
+                                                mDir, out, err, limits);
+        bool writing = false;
+        for (int i = 0; i < 1200 && !writing; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            writing = unnamed ? writesUnnamedFileIn(pid, mDir) : files().size() == 1;
+        }
+        unsetenv("LIGHTLAB_NO_TMPFILE");
+        ASSERT_TRUE(writing) << lightlab::test::slurp(err);
+        kill(pid, SIGHUP);
+        EXPECT_EQ(lightlab::test::waitFor(pid), 0) << lightlab::test::slurp(err);
+        EXPECT_EQ(files(), std::vector<std::string>{"egg.obj"});
+        fs::remove(mDir / "egg.obj");
+        fs::remove(out);
+        fs::remove(err);
+    }
+}
+
+TEST_F(Hostile, AFullStandardOutputIsAFailure) {
+    const fs::path err = mDir.string() + ".err";
+    const pid_t pid = lightlab::test::spawn(LIGHTLAB_BINARY, {"probe", "--width", "32", "--height", "32"}, mDir, "/dev/full", err);
+    EXPECT_EQ(lightlab::test::waitFor(pid), 1);
+    EXPECT_NE(lightlab::test::slurp(err).find("cannot write to standard output"), std::string::npos) << lightlab::test::slurp(err);
+    fs::remove(err);
+}
+
+TEST_F(Hostile, FlagsTakeTrueAndFalse) {
+    auto picture = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args{"render", "--width", "64", "--height", "48", "--light-dir", "1,-0.5,-0.3", "-o", "x.png"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const Result r = lightlab(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        const std::string bytes = lightlab::test::slurp(mDir / "x.png");
+        fs::remove(mDir / "x.png");
+        return bytes;
+    };
+    const std::string plain = picture({}), twoSided = picture({"--two-sided"});
+    ASSERT_NE(plain, twoSided);
+    EXPECT_EQ(picture({"--two-sided=false"}), plain);
+    EXPECT_EQ(picture({"--two-sided=true"}), twoSided);
+    EXPECT_EQ(picture({"--no-axes=false"}), plain);
+    EXPECT_NE(picture({"--no-axes=true"}), plain);
+    const Result r = lightlab({"render", "--two-sided=banana"});
+    EXPECT_EQ(r.status, 2);
+    expectOneCleanLine(r.err);
+    EXPECT_NE(r.err.find("--two-sided"), std::string::npos) << r.err;
 }
 
 // An export killed while it writes leaves nothing (and the old file as it was), for each signal,
@@ -272,6 +351,15 @@ TEST_F(Hostile, TooLittleMemoryIsOneLineAndNoFile) {
             << "says what to do: " << r.err;
         EXPECT_EQ(files().size(), 0u) << r.err;
     }
+    // Above the least limit a render works, whatever thread count llvmpipe was told (each thread
+    // takes address space: lightlab draws with one under a limit).
+    setenv("LP_NUM_THREADS", "16", 1);
+    for (const rlim_t mib : {520, 560, 600, 700, 900}) {
+        const Result r = lightlab({"render", "--width", "64", "--height", "48", "-o", "x.png"}, Limits{120, mib << 20});
+        EXPECT_EQ(r.status, 0) << "under " << mib << " MiB: " << r.err;
+        fs::remove(mDir / "x.png");
+    }
+    unsetenv("LP_NUM_THREADS");
 }
 
 // What a new user runs into: the message says what was meant and what to do.
@@ -287,6 +375,8 @@ TEST_F(Hostile, MistakesGetSuggestions) {
         {{"render", "-o", "sub/dir/a.png"}, "the folder 'sub/dir' does not exist: create it first"},
         {{"view", "--screenshot-dir", "missing"}, "--screenshot-dir must name an existing folder, got 'missing'"},
         {{"render", "--pattern", "hutsel"}, "(did you mean 'hutsul'?)"},
+        {{"--scale", "2", "export"}, "--scale is not an option of the window: it is for export, written after the command"},
+        {{"render", "--", "-o", "x.png"}, "'--' means nothing to lightlab"},
     };
     for (const auto& [args, expected] : cases) {
         const Result r = lightlab(args);
@@ -310,6 +400,7 @@ TEST_F(Hostile, PatternMistakesAreExplained) {
         {pattern("{ kind = \"bnad\", s = 0.5 }"), "got 'bnad' (did you mean 'band'?)"},
         {"background = \"#000000\" # kolór\nkolór = 1\n",  // toml++ 3.3 reaches undefined behaviour on it
          "p.toml:2:4: a character beyond ASCII outside a string or comment"},
+        {"description = \"\"\"a \\\nb\"\"\"\n\xc3\xa9 = 1\n", "p.toml:3:1: a character beyond ASCII"},  // a backslash-newline is a line too
         {pattern("{ kind = \"band\", s = 0.5, widht = 0.1 }"), "unknown key 'widht' (did you mean 'width'?)"},
     };
     for (const auto& [text, expected] : cases) {
@@ -349,7 +440,7 @@ TEST_F(Hostile, EveryOptionActsOrIsNoted) {
     };
     const std::vector<std::vector<std::string>> scenes = {
         {"--stage", "diffuse"}, {"--stage", "ellipsoid"}, {"--stage", "pisanka"}, {"--stage", "ambient"},
-        {"--object", "hugelschaffer"},
+        {"--object", "hugelschaffer"}, {"--stage", "ambient", "--object", "ellipsoid"},
     };
     for (const char* command : {"render", "export"}) {
         const std::string out = command[0] == 'r' ? "x.png" : "x.obj";
@@ -373,7 +464,7 @@ TEST_F(Hostile, EveryOptionActsOrIsNoted) {
             ASSERT_EQ(base.status, 0) << base.err;
             const bool smooth = scene[1] == "pisanka" || scene[1] == "hugelschaffer";
             for (const auto& [option, value] : options) {
-                if (option == scene[0]) continue;
+                if (std::find(scene.begin(), scene.end(), option) != scene.end()) continue;
                 std::vector<std::string> extra{option};
                 if (!value.empty()) extra.push_back(value == "NORMALS" ? (smooth ? "flat" : "smooth") : value);
                 const Result r = runWith(extra);

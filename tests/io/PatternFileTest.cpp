@@ -99,6 +99,18 @@ TEST(PatternFile, CharactersBeyondAsciiInStringsAreKeptAndPlacesStayTheFiles) {
     EXPECT_NE(errorOf("e = 07:32:15\"\xef\xbb\xa7\"\n").find("p.toml:1:"), std::string::npos);
 }
 
+TEST(PatternFile, TheDyeOrderNoteNumbersLayersAsTheFileDoes) {
+    // Two layers of the same grey, then a white one: it is layer 3 that is lighter than layer 2.
+    const io::Pattern p = io::parsePattern(
+        "background = \"#000000\"\n"
+        "[[layer]]\ncolor = \"#404040\"\nmotifs = [{kind = \"band\", s = 0.5, width = 0.1}]\n"
+        "[[layer]]\ncolor = \"#404040\"\nmotifs = [{kind = \"band\", s = 0.3, width = 0.1}]\n"
+        "[[layer]]\ncolor = \"#ffffff\"\nmotifs = [{kind = \"band\", s = 0.7, width = 0.1}]\n",
+        "p.toml");
+    ASSERT_EQ(p.notes.size(), 1u);
+    EXPECT_EQ(p.notes[0].rfind("layer 3 is lighter than layer 2", 0), 0u) << p.notes[0];
+}
+
 TEST(PatternFile, ValueErrorsGiveLineColumnAndWhatIsExpected) {
     const std::string e = errorOf(std::string(HEADER) + "motifs = [ { kind = \"dots\", s = 0.5, count = 8, radius = -1 } ]\n");
     EXPECT_EQ(e, "p.toml:5:58: layer 1, motif 1 (dots): 'radius' must be a number > 0 and at most 100, got -1");

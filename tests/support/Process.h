@@ -32,6 +32,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 struct Limits {
     unsigned seconds = 120;
     rlim_t addressSpace = RLIM_INFINITY;
+    rlim_t fileSize = RLIM_INFINITY;  // ulimit -f, in bytes
+    bool ignoreHangup = false;        // as nohup starts it
 };
 
 // Starts the program with stdout and stderr into files beside each other in `outputs`; returns
@@ -49,6 +51,11 @@ inline pid_t spawn(const std::string& program, const std::vector<std::string>& a
             const rlimit limit{limits.addressSpace, limits.addressSpace};
             setrlimit(RLIMIT_AS, &limit);
         }
+        if (limits.fileSize != RLIM_INFINITY) {
+            const rlimit limit{limits.fileSize, limits.fileSize};
+            setrlimit(RLIMIT_FSIZE, &limit);
+        }
+        if (limits.ignoreHangup) signal(SIGHUP, SIG_IGN);
         alarm(limits.seconds);
         std::vector<char*> argv{const_cast<char*>(program.c_str())};
         for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
