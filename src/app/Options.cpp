@@ -507,7 +507,11 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             app.exit(e, std::cout, std::cerr);
             return std::nullopt;
         }
-        throw UsageError(std::string(e.what()) + " (see lightlab --help)");
+        std::string help = "lightlab --help";  // or the help of the command named first
+        for (int i = 1; i < argc && help == "lightlab --help"; ++i)
+            for (const char* name : COMMAND_NAMES)
+                if (std::string_view(argv[i]) == name) help = "lightlab " + std::string(name) + " --help";
+        throw UsageError(std::string(e.what()) + " (see " + help + ")");
     }
     if (help->parsed()) {
         if (topic.empty()) {

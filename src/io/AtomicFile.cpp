@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -151,8 +152,10 @@ void writeFileAtomically(const std::filesystem::path& target, const std::functio
     int fd = tryUnnamed ? open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666) : -1;
     const bool unnamed = fd >= 0;
     std::string temp;
+    std::optional<SignalsHeld> creating;  // from creating the temporary file until its guard is armed
     if (!unnamed) {
         if (tryUnnamed && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) throw failure(errno);
+        creating.emplace();
         for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
             temp = shortTempName(dir);
             fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -161,6 +164,7 @@ void writeFileAtomically(const std::filesystem::path& target, const std::functio
         if (fd < 0) throw failure(EEXIST);
     }
     const TempGuard guard(temp);  // inert for an unnamed file
+    creating.reset();             // a signal that came meanwhile arrives now, and the guard removes the file
     auto discard = [&] {
         if (!unnamed) unlink(temp.c_str());
     };
