@@ -3,6 +3,7 @@
 #include "core/EggPresets.h"
 #include "core/Text.h"
 #include "core/Shapes.h"
+#include "io/AtomicFile.h"
 #include "io/MeshFile.h"
 #include "io/PatternFile.h"
 
@@ -16,7 +17,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <vector>
 
@@ -60,16 +60,9 @@ std::string number(double v) {
     return text.str();
 }
 
-float numberIn(const std::string& option, const std::string& text, double lo, double hi) {
-    const auto v = toNumber(text);
-    if (!v || *v < lo || *v > hi)
-        throw UsageError(option + " must be a number in [" + number(lo) + ", " + number(hi) + "]" + got(text));
-    return float(*v);
-}
-
-// A size: at least lo, so that a float holds it and the mesh does not collapse to a point; kept
-// in double as written (the egg's profile is evaluated in double).
-double sizeIn(const std::string& option, const std::string& text, double lo, double hi) {
+// A number in [lo, hi], as written (in double: the egg's profile is evaluated in double; a float
+// field takes it rounded). Sizes have a lo > 0 that a float holds, so that no mesh collapses.
+double numberIn(const std::string& option, const std::string& text, double lo, double hi) {
     const auto v = toNumber(text);
     if (!v || *v < lo || *v > hi)
         throw UsageError(option + " must be a number in [" + number(lo) + ", " + number(hi) + "]" + got(text));
@@ -131,12 +124,6 @@ Enum named(const std::string& option, const std::string& text, std::optional<Enu
            const char* allowed) {
     if (auto v = parse(text)) return *v;
     throw UsageError(option + " must be one of " + allowed + got(text));
-}
-
-bool endsWithIgnoringCase(const std::string& text, const std::string& suffix) {
-    if (text.size() < suffix.size()) return false;
-    return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(),
-                      [](char a, char b) { return std::tolower((unsigned char)a) == std::tolower((unsigned char)b); });
 }
 
 // The commands an option belongs to; given to another, CLI11 leaves it over and the message says
@@ -205,11 +192,14 @@ std::vector<std::string> spellings(const char* name) {
     return out;
 }
 
+// "export", "view and render", "view, render and export".
 std::string commandsOf(unsigned mask) {
-    std::string list;
+    std::vector<std::string> names;
     for (unsigned i = 0; i < 4; ++i)
-        if (mask & (1u << i)) list += (list.empty() ? "" : mask == (VIEW | RENDER | EXPORT) && i == 2 ? " and " : ", ") +
-                                      std::string(COMMAND_NAMES[i]);
+        if (mask & (1u << i)) names.emplace_back(COMMAND_NAMES[i]);
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
     return list;
 }
 
@@ -266,11 +256,11 @@ public:
         return mTop && mTop->flag(name).value_or(false);
     }
     bool has(const std::string& name) const {
-        return FLAG_NAMES.count(name) ? flag(name) : bool((*this)[name]);
+        const bool isFlag = std::any_of(std::begin(FLAGS), std::end(FLAGS), [&](const FlagSpec& f) { return name == f.name; });
+        return isFlag ? flag(name) : bool((*this)[name]);
     }
 
 private:
-    static inline const std::set<std::string> FLAG_NAMES{"--two-sided", "--no-axes"};
     const RawOptions& mCommand;
     const RawOptions* mTop;
 };
@@ -279,7 +269,7 @@ private:
 // result must be a valid egg (core::eggProblem), whichever object is drawn.
 void interpretEgg(const Given& o, core::SceneState& s) {
     const auto length = o["--egg-length"];
-    if (length) s.egg.length = sizeIn("--egg-length", *length, 0.001, 1000.0);
+    if (length) s.egg.length = numberIn("--egg-length", *length, 0.001, 1000.0);
     if (auto v = o["--egg-preset"]) {
         const core::EggPreset* preset = core::findEggPreset(*v);
         if (!preset) {
@@ -290,14 +280,14 @@ void interpretEgg(const Given& o, core::SceneState& s) {
         s.egg = core::scaledEgg(*preset, s.egg.length);
         s.eggPreset = preset->name;
     }
-    if (auto v = o["--egg-breadth"]) s.egg.breadth = sizeIn("--egg-breadth", *v, 0.001, 1000.0);
+    if (auto v = o["--egg-breadth"]) s.egg.breadth = numberIn("--egg-breadth", *v, 0.001, 1000.0);
     if (auto v = o["--egg-shift"]) {
         const auto w = toNumber(*v);
         if (!w || *w < 0 || *w >= s.egg.length / 2)
             throw UsageError("--egg-shift must be a number in [0, L/2) = [0, " + number(s.egg.length / 2) + ")" + got(*v));
         s.egg.shift = *w;
     }
-    if (auto v = o["--egg-d4"]) s.egg.d4 = sizeIn("--egg-d4", *v, 0.001, 1000.0);
+    if (auto v = o["--egg-d4"]) s.egg.d4 = numberIn("--egg-d4", *v, 0.001, 1000.0);
     if (auto problem = core::eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4)) {
         const std::string option = problem->parameter == "length"    ? "--egg-length"
                                    : problem->parameter == "breadth" ? "--egg-breadth"
@@ -347,10 +337,10 @@ void checkOutput(Command command, const std::string& text) {
     const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
     if (command == Command::Export) {
         if (!named || !io::meshFormatFromPath(path)) throw UsageError("-o must name a .obj, .ply, .stl or .glb file" + got(text));
-    } else if (!named || !endsWithIgnoringCase(text, ".png")) {
+    } else if (!named || !core::endsWithIgnoringCase(text, ".png")) {
         throw UsageError("-o must name a .png file" + got(text));
     }
-    const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+    const std::filesystem::path dir = io::folderOf(path);
     std::error_code error;
     if (!std::filesystem::is_directory(dir, error))
         throw UsageError("-o: the folder " + core::quoted(dir.string()) + " does not exist: create it first (mkdir -p " +
@@ -372,8 +362,8 @@ CommandLine interpret(Command command, const Given& o) {
     if (auto v = o["--object-color"]) s.objectColor = colorTriple("--object-color", *v);
     if (auto v = o["--rotate-x"]) s.rotateX = numberIn("--rotate-x", *v, -36000.0, 36000.0);
     if (auto v = o["--rotate-y"]) s.rotateY = numberIn("--rotate-y", *v, -36000.0, 36000.0);
-    if (auto v = o["--egg-a"]) s.eggA = sizeIn("--egg-a", *v, 0.001, 100.0);
-    if (auto v = o["--egg-b"]) s.eggB = sizeIn("--egg-b", *v, 0.001, 100.0);
+    if (auto v = o["--egg-a"]) s.eggA = numberIn("--egg-a", *v, 0.001, 100.0);
+    if (auto v = o["--egg-b"]) s.eggB = numberIn("--egg-b", *v, 0.001, 100.0);
     interpretEgg(o, s);
     if (auto v = o["--pattern"]) {
         try {
@@ -385,7 +375,7 @@ CommandLine interpret(Command command, const Given& o) {
             throw UsageError("--pattern " + std::string(e.what()));
         }
     }
-    if (auto v = o["--scale"]) c.scale = sizeIn("--scale", *v, 1e-6, 1e6);
+    if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--stacks"]) s.stacks = integerIn("--stacks", *v, MIN_SEGMENTS, MAX_SEGMENTS);
     if (auto v = o["--slices"]) s.slices = integerIn("--slices", *v, MIN_SEGMENTS, MAX_SEGMENTS);
     if (auto v = o["--normals"]) s.normals = named<NormalMode>("--normals", *v, parseNormals, "flat, smooth");

@@ -31,6 +31,9 @@ std::string oneLine(std::string_view message, std::size_t limit = MESSAGE_LIMIT)
 // there are not valid UTF-8 (overlong forms, surrogates and cut sequences included).
 std::size_t utf8Character(std::string_view text, std::size_t i, char32_t& code);
 
+// Whether text ends with suffix, ASCII letters compared without case (".TOML" ends with ".toml").
+bool endsWithIgnoringCase(std::string_view text, std::string_view suffix);
+
 // The Levenshtein distance between two words.
 std::size_t editDistance(std::string_view a, std::string_view b);
 

@@ -118,9 +118,12 @@ int nameUnnamedFile(int fd, const std::filesystem::path& dir, const std::filesys
 
 }  // namespace
 
+std::filesystem::path folderOf(const std::filesystem::path& file) {
+    return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
 std::string writeFailureReason(int error, const std::filesystem::path& target) {
-    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-    const std::string folder = core::quoted(dir.string());
+    const std::string folder = core::quoted(folderOf(target).string());
     switch (error) {
         case ENOENT: return "the folder " + folder + " does not exist: create it first, or write elsewhere";
         case ENOTDIR: return "a part of " + folder + " is not a folder: write elsewhere";
@@ -143,7 +146,7 @@ void writeFileAtomically(const std::filesystem::path& target, const std::functio
         return std::runtime_error("cannot write " + core::quoted(target.string()) + ": " + writeFailureReason(error, target));
     };
     if (target.filename().empty()) throw std::runtime_error("cannot write " + core::quoted(target.string()) + ": the path names no file");
-    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    const std::filesystem::path dir = folderOf(target);
     struct stat existing {};
     if (stat(target.c_str(), &existing) == 0 && S_ISDIR(existing.st_mode)) throw failure(EISDIR);
 

@@ -17,6 +17,9 @@ namespace lightlab::io {
 // The environment variable LIGHTLAB_NO_TMPFILE=1 forces the temporary-file way (for tests).
 void writeFileAtomically(const std::filesystem::path& target, const std::function<void(std::FILE*)>& write);
 
+// The folder a file goes into: its parent, or "." for a bare name.
+std::filesystem::path folderOf(const std::filesystem::path& file);
+
 // Why a file could not be written, from errno, with what to do ("the disk is full: free some
 // space or write elsewhere").
 std::string writeFailureReason(int error, const std::filesystem::path& target);

@@ -4,6 +4,7 @@
 
 #include "core/Text.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cctype>
 #include <cmath>
@@ -243,6 +244,16 @@ public:
         throw PatternError(text.str());
     }
 
+    // Fails at the first key of the table that is not one of `known`, suggesting the nearest:
+    // "WHERE: unknown key 'widht' (did you mean 'width'?), expected EXPECTED".
+    void onlyKeys(const toml::table& table, const std::vector<std::string_view>& known, const std::string& where,
+                  const std::string& expected) const {
+        for (const auto& [key, value] : table)
+            if (std::find(known.begin(), known.end(), key.str()) == known.end())
+                fail(key.source(), where + "unknown key " + core::quoted(key.str()) + suggestion(key.str(), known) +
+                                       ", expected " + expected);
+    }
+
     glm::vec3 color(const toml::node& node, const std::string& what) const {
         const std::string forms = " must be \"#rrggbb\" (six hex digits) or [r, g, b] with each in [0, 1]";
         if (const auto* text = node.as_string()) {
@@ -286,16 +297,10 @@ public:
             fail(kindNode->source(), where + ": 'kind' must be one of " + kindList() + ", got " + core::quoted(*kindName) +
                                          suggestion(*kindName, kindNames));
         const std::string here = where + " (" + spec->name + ")";
-        std::string allowed = "kind";
         std::vector<std::string_view> keyNames{"kind"};
-        for (const Key& k : spec->keys) allowed += std::string(", ") + k.name, keyNames.push_back(k.name);
-        for (const auto& [key, value] : t) {
-            bool known = key.str() == "kind";
-            for (const Key& k : spec->keys) known = known || key.str() == k.name;
-            if (!known)
-                fail(key.source(), here + ": unknown key " + core::quoted(key.str()) + suggestion(key.str(), keyNames) +
-                                       ", expected " + allowed);
-        }
+        std::string allowed = "kind";
+        for (const Key& k : spec->keys) keyNames.push_back(k.name), allowed += std::string(", ") + k.name;
+        onlyKeys(t, keyNames, here + ": ", allowed);
         core::Motif m;
         m.kind = spec->kind;
         m.color = color;
@@ -322,7 +327,7 @@ public:
         return m;
     }
 
-    Pattern pattern(std::string_view text) const {
+    Pattern pattern(std::string_view text) {
         const AsciiToml ascii(text);
         if (const auto& problem = ascii.problem()) failAt(problem->first, problem->second);
         mAscii = &ascii;
@@ -333,11 +338,8 @@ public:
             // toml++'s own words may echo a long key or value: cut them like every echo.
             fail(e.source(), core::oneLine(e.description(), 120) + unclosedBracketHint(ascii, e.source()));
         }
-        static const std::vector<std::string_view> TOP{"name", "description", "background", "layer"};
-        for (const auto& [key, value] : root)
-            if (key.str() != "name" && key.str() != "description" && key.str() != "background" && key.str() != "layer")
-                fail(key.source(), "unknown key " + core::quoted(key.str()) + suggestion(key.str(), TOP) +
-                                       ", expected name, description, background and [[layer]] tables");
+        onlyKeys(root, {"name", "description", "background", "layer"}, "",
+                 "name, description, background and [[layer]] tables");
         Pattern p;
         for (const char* key : {"name", "description"})
             if (const toml::node* node = root.get(key); node && !node->is_string())
@@ -357,11 +359,7 @@ public:
             const std::string where = "layer " + std::to_string(++layerNumber);
             const toml::table* layer = node.as_table();
             if (!layer) fail(node.source(), where + " must be a table");
-            static const std::vector<std::string_view> LAYER_KEYS{"color", "motifs"};
-            for (const auto& [key, value] : *layer)
-                if (key.str() != "color" && key.str() != "motifs")
-                    fail(key.source(), where + ": unknown key " + core::quoted(key.str()) +
-                                           suggestion(key.str(), LAYER_KEYS) + ", expected color, motifs");
+            onlyKeys(*layer, {"color", "motifs"}, where + ": ", "color, motifs");
             const toml::node* c = layer->get("color");
             if (!c) fail(layer->source(), where + ": 'color' is missing");
             const glm::vec3 layerColor = color(*c, where + ": 'color'");
@@ -399,8 +397,8 @@ private:
     }
 
     std::string mSource;
-    mutable const AsciiToml* mAscii = nullptr;  // while pattern() parses
-    mutable std::vector<glm::vec3> mLayerColors;  // each [[layer]]'s, as pattern() reads them
+    const AsciiToml* mAscii = nullptr;      // while pattern() parses
+    std::vector<glm::vec3> mLayerColors;  // each [[layer]]'s, as pattern() reads them
 
 public:
     const std::vector<glm::vec3>& layerColors() const { return mLayerColors; }
@@ -432,7 +430,7 @@ std::string_view motifKindName(core::MotifKind kind) {
 PatternError::PatternError(const std::string& message) : std::runtime_error(core::oneLine(message)) {}
 
 Pattern parsePattern(std::string_view text, const std::string& source) {
-    const Reader reader(source);
+    Reader reader(source);
     Pattern p = reader.pattern(text);
     noteDyeOrder(p, reader.layerColors());
     return p;
@@ -446,13 +444,6 @@ std::vector<std::string> patternPresetNames() {
 }
 
 namespace {
-
-bool endsWithToml(std::string_view name) {
-    if (name.size() < SUFFIX.size()) return false;
-    for (std::size_t i = 0; i < SUFFIX.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(name[name.size() - SUFFIX.size() + i])) != SUFFIX[i]) return false;
-    return true;
-}
 
 std::string kindOfFile(mode_t mode) {
     if (S_ISDIR(mode)) return "a folder";
@@ -513,7 +504,7 @@ Pattern loadPattern(const std::string& presetOrFile) {
     std::string presets;
     std::vector<std::string> names = patternPresetNames();
     for (const std::string& n : names) presets += (presets.empty() ? "" : ", ") + n;
-    if (!endsWithToml(presetOrFile)) {
+    if (!core::endsWithIgnoringCase(presetOrFile, SUFFIX)) {
         const std::vector<std::string_view> known(names.begin(), names.end());
         throw PatternError("must be a preset (" + presets + ") or a .toml file, got " + core::quoted(presetOrFile) +
                            suggestion(presetOrFile, known));

@@ -77,6 +77,18 @@ bool writesUnnamedFileIn(pid_t pid, const fs::path& dir) {
     return false;
 }
 
+// Waits up to a minute (AddressSanitizer is slow) until the process writes its file in `dir`:
+// the unnamed file open there (O_TMPFILE), or a temporary file beside the `before` files that were
+// there already.
+bool waitUntilWriting(pid_t pid, const fs::path& dir, bool unnamed, std::size_t before) {
+    for (int i = 0; i < 3000; ++i) {
+        const auto count = std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+        if (unnamed ? writesUnnamedFileIn(pid, dir) : count == before + 1) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+}
+
 }  // namespace
 
 // A number finite as a double but not as a float (or that a float rounds to 0) is refused by
@@ -251,11 +263,7 @@ TEST_F(Hostile, AnIgnoredHangupStaysIgnored) {
         const pid_t pid = lightlab::test::spawn(LIGHTLAB_BINARY, {"export", "--object", "ellipsoid", "--stacks", "1500",
                                                                   "--slices", "1500", "-o", "egg.obj"},
                                                 mDir, out, err, limits);
-        bool writing = false;
-        for (int i = 0; i < 1200 && !writing; ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            writing = unnamed ? writesUnnamedFileIn(pid, mDir) : files().size() == 1;
-        }
+        const bool writing = waitUntilWriting(pid, mDir, unnamed, 0);
         unsetenv("LIGHTLAB_NO_TMPFILE");
         ASSERT_TRUE(writing) << lightlab::test::slurp(err);
         kill(pid, SIGHUP);
@@ -310,14 +318,8 @@ TEST_F(Hostile, AKilledExportLeavesNoFile) {
             const pid_t pid = lightlab::test::spawn(
                 LIGHTLAB_BINARY, {"export", "--object", "ellipsoid", "--stacks", "2500", "--slices", "2500", "-o", "egg.obj"},
                 mDir, out, err);
-            // Wait until it writes: the unnamed file open in its folder (/proc/PID/fd), or the
-            // temporary file there beside the old one; then a little more.
-            bool writing = false;
-            for (int i = 0; i < 1200 && !writing; ++i) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(50));
-                writing = unnamed ? writesUnnamedFileIn(pid, mDir) : files().size() == 2;
-            }
-            ASSERT_TRUE(writing) << "it never started writing (signal " << signal << "): " << lightlab::test::slurp(err);
+            // Wait until it writes (beside the old file), then a little more.
+            ASSERT_TRUE(waitUntilWriting(pid, mDir, unnamed, 1)) << "it never started writing (signal " << signal << "): " << lightlab::test::slurp(err);
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
             kill(pid, signal);
             const int status = lightlab::test::waitFor(pid);

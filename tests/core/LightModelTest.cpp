@@ -43,13 +43,11 @@ LightSource point(glm::vec3 position, glm::vec3 attenuation, glm::vec3 color = g
 }
 
 LightSource spot(glm::vec3 position, glm::vec3 axis, float inner, float outer, float ambient = 0.0f) {
-    LightSource l;
+    LightSource l = point(position, {1, 0, 0}, glm::vec3(1.0f), ambient);  // a point light with a cone
     l.kind = LightKind::Spot;
-    l.position = position;
     l.direction = axis;
     l.innerDegrees = inner;
     l.outerDegrees = outer;
-    l.ambient = ambient;
     return l;
 }
 
