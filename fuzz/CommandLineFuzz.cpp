@@ -178,8 +178,8 @@ void checkLength(const char* what, double v) {
 bool sameScene(const app::CommandLine& a, const app::CommandLine& b) {
     const core::SceneState &s = a.state, &t = b.state;
     return a.command == b.command && a.output == b.output && a.screenshotDir == b.screenshotDir && a.scale == b.scale &&
-           s.stage == t.stage && s.object == t.object && s.ambient == t.ambient && s.lightColor == t.lightColor &&
-           s.lightDirection == t.lightDirection && s.objectColor == t.objectColor && s.rotateX == t.rotateX &&
+           s.stage == t.stage && s.object == t.object && s.lights[0].ambient == t.lights[0].ambient && s.lights[0].color == t.lights[0].color &&
+           s.lights[0].direction == t.lights[0].direction && s.objectColor == t.objectColor && s.rotateX == t.rotateX &&
            s.rotateY == t.rotateY && s.eggA == t.eggA && s.eggB == t.eggB && s.egg == t.egg && s.eggPreset == t.eggPreset &&
            s.stacks == t.stacks && s.slices == t.slices && s.normals == t.normals && s.twoSided == t.twoSided &&
            s.axes == t.axes && s.width == t.width && s.height == t.height && s.zoom == t.zoom && s.pattern == t.pattern &&
@@ -189,10 +189,10 @@ bool sameScene(const app::CommandLine& a, const app::CommandLine& b) {
 void checkCommandLine(const app::CommandLine& c) {
     const core::SceneState& s = c.state;
     auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-    if (!in(s.ambient, 0, 1)) fuzz::fail("an accepted ambient outside [0, 1]", std::to_string(s.ambient));
-    if (!fuzz::unitColor(s.lightColor)) fuzz::fail("an accepted light colour outside [0, 1]", "");
+    if (!in(s.lights[0].ambient, 0, 1)) fuzz::fail("an accepted ambient outside [0, 1]", std::to_string(s.lights[0].ambient));
+    if (!fuzz::unitColor(s.lights[0].color)) fuzz::fail("an accepted light colour outside [0, 1]", "");
     if (s.objectColor && !fuzz::unitColor(*s.objectColor)) fuzz::fail("an accepted object colour outside [0, 1]", "");
-    if (!fuzz::finite(s.lightDirection) || std::abs(glm::length(s.lightDirection) - 1.0f) > 1e-3f)
+    if (!fuzz::finite(s.lights[0].direction) || std::abs(glm::length(s.lights[0].direction) - 1.0f) > 1e-3f)
         fuzz::fail("an accepted light direction that is not a finite unit vector", "");
     if (!in(s.rotateX, -36000, 36000) || !in(s.rotateY, -36000, 36000))
         fuzz::fail("an accepted rotation outside [-36000, 36000]", "");

@@ -107,7 +107,7 @@ std::string nextScreenshotPath(const std::string& dir, const std::string& output
 }  // namespace
 
 std::string windowTitle(const core::SceneState& s) {
-    std::string title = "lightlab | " + std::string(core::stageName(s.stage)) + " | ambient " + describe(s.ambient) +
+    std::string title = "lightlab | " + std::string(core::stageName(s.stage)) + " | ambient " + describe(s.lights[0].ambient) +
                         " | rotate " + describe(float(s.rotateX)) + ", " + describe(float(s.rotateY)) + " | " +
                         std::string(core::objectName(s.effectiveObject())) + ", " +
                         std::string(core::normalsName(s.effectiveNormals())) + " normals";

@@ -353,12 +353,13 @@ CommandLine interpret(Command command, const Given& o) {
     c.command = command;
     core::SceneState& s = c.state;
     using namespace core;
-    if (auto v = o["--stage"]) s.stage = named<Stage>("--stage", *v, parseStage, "ambient, diffuse, ellipsoid, pisanka");
+    if (auto v = o["--stage"])
+        applyStage(s, named<Stage>("--stage", *v, parseStage, "ambient, diffuse, ellipsoid, pisanka, specular, point, spot, lights"));
     if (auto v = o["--object"])
         s.object = named<ObjectKind>("--object", *v, parseObject, "cube, ellipsoid, hugelschaffer, universal-egg, pisanka");
-    if (auto v = o["--ambient"]) s.ambient = numberIn("--ambient", *v, 0.0, 1.0);
-    if (auto v = o["--light-color"]) s.lightColor = colorTriple("--light-color", *v);
-    if (auto v = o["--light-dir"]) s.lightDirection = direction("--light-dir", *v);
+    if (auto v = o["--ambient"]) s.lights[0].ambient = numberIn("--ambient", *v, 0.0, 1.0);
+    if (auto v = o["--light-color"]) s.lights[0].color = colorTriple("--light-color", *v);
+    if (auto v = o["--light-dir"]) s.lights[0].direction = direction("--light-dir", *v);
     if (auto v = o["--object-color"]) s.objectColor = colorTriple("--object-color", *v);
     if (auto v = o["--rotate-x"]) s.rotateX = numberIn("--rotate-x", *v, -36000.0, 36000.0);
     if (auto v = o["--rotate-y"]) s.rotateY = numberIn("--rotate-y", *v, -36000.0, 36000.0);

@@ -21,13 +21,8 @@ float steppedAmbient(float value, int direction) {
 }
 
 bool setStage(SceneState& s, Stage stage) {
-    const bool changed = s.stage != stage || s.object || s.normals || s.objectColor;
-    s.stage = stage;
-    // A stage brings its own object, colour and normals.
-    s.object.reset();
-    s.normals.reset();
-    s.objectColor.reset();
-    return changed;
+    applyStage(s, stage);
+    return true;  // a stage key always redraws (it may bring back the stage's own lights)
 }
 
 }  // namespace
@@ -44,6 +39,10 @@ std::optional<Action> actionForKey(Key key) {
         case Key::Digit2: return Action::StageDiffuse;
         case Key::Digit3: return Action::StageEllipsoid;
         case Key::Digit4: return Action::StagePisanka;
+        case Key::Digit5: return Action::StageSpecular;
+        case Key::Digit6: return Action::StagePoint;
+        case Key::Digit7: return Action::StageSpot;
+        case Key::Digit8: return Action::StageLights;
         case Key::N: return Action::ToggleNormals;
         case Key::O: return Action::NextObject;
         case Key::E: return Action::NextEggPreset;
@@ -61,12 +60,16 @@ bool applyAction(SceneState& s, Action action) {
         case Action::RotateXDown: s.rotateX = stepped(s.rotateX, ROTATION_STEP_DEGREES, -1); break;
         case Action::RotateYDown: s.rotateY = stepped(s.rotateY, ROTATION_STEP_DEGREES, -1); break;
         case Action::RotateYUp: s.rotateY = stepped(s.rotateY, ROTATION_STEP_DEGREES, +1); break;
-        case Action::AmbientDown: s.ambient = steppedAmbient(s.ambient, -1); break;
-        case Action::AmbientUp: s.ambient = steppedAmbient(s.ambient, +1); break;
+        case Action::AmbientDown: s.lights[0].ambient = steppedAmbient(s.lights[0].ambient, -1); break;
+        case Action::AmbientUp: s.lights[0].ambient = steppedAmbient(s.lights[0].ambient, +1); break;
         case Action::StageAmbient: return setStage(s, Stage::Ambient);
         case Action::StageDiffuse: return setStage(s, Stage::Diffuse);
         case Action::StageEllipsoid: return setStage(s, Stage::Ellipsoid);
         case Action::StagePisanka: return setStage(s, Stage::Pisanka);
+        case Action::StageSpecular: return setStage(s, Stage::Specular);
+        case Action::StagePoint: return setStage(s, Stage::Point);
+        case Action::StageSpot: return setStage(s, Stage::Spot);
+        case Action::StageLights: return setStage(s, Stage::Lights);
         case Action::ToggleNormals:
             if (s.effectiveObject() == ObjectKind::Cube) return false;  // always flat
             s.normals = s.effectiveNormals() == NormalMode::Flat ? NormalMode::Smooth : NormalMode::Flat;
@@ -90,7 +93,7 @@ bool applyAction(SceneState& s, Action action) {
         case Action::Screenshot:
         case Action::Quit: return false;
     }
-    return s.rotateX != before.rotateX || s.rotateY != before.rotateY || s.ambient != before.ambient;
+    return s.rotateX != before.rotateX || s.rotateY != before.rotateY || s.lights[0].ambient != before.lights[0].ambient;
 }
 
 }  // namespace lightlab::core

@@ -7,7 +7,7 @@
 
 namespace lightlab::core {
 
-enum class Key { Up, Down, Left, Right, F1, F2, Digit1, Digit2, Digit3, Digit4, N, O, E, P, F12, Escape };
+enum class Key { Up, Down, Left, Right, F1, F2, Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, N, O, E, P, F12, Escape };
 
 enum class Action {
     RotateXUp,      // Up: rot_x + 5 degrees
@@ -20,6 +20,10 @@ enum class Action {
     StageDiffuse,   // 2
     StageEllipsoid, // 3
     StagePisanka,   // 4
+    StageSpecular,  // 5
+    StagePoint,     // 6
+    StageSpot,      // 7
+    StageLights,    // 8
     ToggleNormals,  // N: flat <-> smooth
     NextObject,     // O: cube, ellipsoid, hugelschaffer, universal-egg, pisanka, cube, ...
     NextEggPreset,  // E: the next egg preset (on an egg; from another object, the universal egg)

@@ -10,7 +10,7 @@ namespace lightlab::core {
 std::optional<RayHit> castPixel(const Mesh& mesh, const SceneState& s, int x, int y) {
     // Unproject the pixel's centre at the near and far planes into object space.
     const glm::mat4 model = modelMatrix(s);
-    const glm::mat4 toObject = glm::inverse(projectionMatrix(s.width, s.height, s.zoom) * viewMatrix() * model);
+    const glm::mat4 toObject = glm::inverse(projectionMatrix(s.width, s.height, s.zoom) * viewMatrix(s.eye) * model);
     const float ndcX = (float(x) + 0.5f) / float(s.width) * 2.0f - 1.0f;
     const float ndcY = 1.0f - (float(y) + 0.5f) / float(s.height) * 2.0f;
     const glm::vec4 nearPoint = toObject * glm::vec4(ndcX, ndcY, -1.0f, 1.0f);
@@ -70,6 +70,9 @@ PixelExplanation explainHit(const SceneState& s, const RayHit& hit) {
     e.diffuse = diffuseFactor(s.lightingModel(), light, e.worldNormal);
     e.unclamped = e.materialColor * light.color * (light.ambient + e.diffuse);
     e.color = shade(s.lightingModel(), light, e.materialColor, e.worldNormal);
+    const glm::dvec3 n = glm::normalize(glm::dvec3(normalMatrix(modelMatrix(s)) * hit.objectNormal));
+    e.lighting = evaluateLighting(s.surfaceInput(glm::dvec3(hit.worldPosition), n, glm::dvec3(e.materialColor)), s.lights);
+    e.output = applyGamma(e.lighting.color, s.gamma);
     return e;
 }
 

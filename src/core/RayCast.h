@@ -2,6 +2,7 @@
 // The CPU's view of one pixel: the ray through its centre, the nearest front face of the
 // object it meets, and what the lighting equations make of that point, term by term. The
 // `lightlab probe` command prints it; the GL tests hold rendered pixels to it.
+#include "core/LightModel.h"
 #include "core/Lighting.h"
 #include "core/Mesh.h"
 #include "core/SceneState.h"
@@ -33,6 +34,9 @@ struct PixelExplanation {
     float diffuse = 0.0f;           // A_d
     glm::vec3 unclamped{0.0f};      // C_m * C_l * (A_l + A_d)
     glm::vec3 color{0.0f};          // clamped to [0, 1]
+    // The whole model of LIGHTING.md at the point (every light, specular, terms), in double.
+    LightingResult lighting;
+    glm::dvec3 output{0.0};         // C_out = lighting.color ^ (1 / gamma): what the pixel holds
 };
 
 PixelExplanation explainHit(const SceneState& state, const RayHit& hit);

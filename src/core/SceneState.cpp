@@ -11,7 +11,8 @@
 namespace lightlab::core {
 namespace {
 
-constexpr std::array<std::string_view, 4> STAGE_NAMES = {"ambient", "diffuse", "ellipsoid", "pisanka"};
+constexpr std::array<std::string_view, STAGES> STAGE_NAMES = {"ambient",  "diffuse", "ellipsoid", "pisanka",
+                                                              "specular", "point",   "spot",      "lights"};
 constexpr std::array<std::string_view, 5> OBJECT_NAMES = {"cube", "ellipsoid", "hugelschaffer", "universal-egg",
                                                           "pisanka"};
 constexpr std::array<std::string_view, 2> NORMALS_NAMES = {"flat", "smooth"};
@@ -36,15 +37,20 @@ ObjectKind SceneState::effectiveObject() const {
     if (object) return *object;
     switch (stage) {
         case Stage::Ambient:
-        case Stage::Diffuse: return ObjectKind::Cube;
+        case Stage::Diffuse:
+        case Stage::Specular:
+        case Stage::Point:
+        case Stage::Spot: return ObjectKind::Cube;
         case Stage::Ellipsoid: return ObjectKind::Ellipsoid;
         case Stage::Pisanka: return ObjectKind::Pisanka;
+        case Stage::Lights: return ObjectKind::UniversalEgg;
     }
     return ObjectKind::Cube;
 }
 
 glm::vec3 SceneState::effectiveObjectColor() const {
     if (objectColor) return *objectColor;
+    if (stage == Stage::Lights && !object) return {0.9f, 0.9f, 0.9f};  // white, to show the lights' colours
     switch (effectiveObject()) {
         case ObjectKind::Cube: return {0, 1, 0};  // the sheet's green cube
         case ObjectKind::Ellipsoid: return {0.95f, 0.75f, 0.3f};
@@ -77,6 +83,95 @@ LightingModel SceneState::lightingModel() const {
     return twoSided ? LightingModel::DiffuseTwoSided : LightingModel::Diffuse;
 }
 
+LightSource SceneState::sheetLight() {
+    LightSource light;
+    light.ambient = 0.5f;
+    return light;
+}
+
+Terms SceneState::effectiveTerms() const {
+    if (stage == Stage::Ambient) return {terms.ambient, false, false};
+    return terms;
+}
+
+SurfaceInput SceneState::surfaceInput(glm::dvec3 position, glm::dvec3 normal, glm::dvec3 materialColor) const {
+    SurfaceInput in;
+    in.position = position;
+    in.normal = normal;
+    in.eye = glm::dvec3(eye);
+    in.materialColor = materialColor;
+    in.specular = specular;
+    in.shininess = shininess;
+    in.model = specularModel;
+    in.twoSided = twoSided;
+    in.terms = effectiveTerms();
+    return in;
+}
+
+void applyStage(SceneState& s, Stage stage) {
+    const float ambient = s.lights[0].ambient;
+    s.stage = stage;
+    // A stage brings its own object, colour and normals ...
+    s.object.reset();
+    s.normals.reset();
+    s.objectColor.reset();
+    // ... and its lights.
+    LightSource light = SceneState::sheetLight();
+    s.specular = 0.0f;
+    s.shininess = 32.0f;
+    s.lights.assign(1, light);
+    switch (stage) {
+        case Stage::Ambient:
+        case Stage::Diffuse:
+        case Stage::Ellipsoid:
+        case Stage::Pisanka: break;
+        case Stage::Specular:
+            // From behind the cube and above, so that the top face mirrors it towards the eye.
+            s.lights[0].direction = glm::normalize(glm::vec3(0.45f, -0.6f, 0.45f));
+            s.specular = 0.8f;
+            break;
+        case Stage::Point:
+            // Close above the cube's top face: it is brightest under the light and fades to its corners.
+            s.lights[0].kind = LightKind::Point;
+            s.lights[0].position = {0.3f, 1.9f, 0.5f};
+            s.lights[0].attenuation = {1.0f, 0.5f, 1.0f};
+            s.lights[0].ambient = 0.0f;
+            s.specular = 0.3f;
+            break;
+        case Stage::Spot:
+            // Straight down onto the top face: a disc of light, soft between 15 and 25 degrees.
+            s.lights[0].kind = LightKind::Spot;
+            s.lights[0].position = {0.0f, 3.5f, 0.0f};
+            s.lights[0].direction = {0.0f, -1.0f, 0.0f};
+            s.lights[0].innerDegrees = 15.0f;
+            s.lights[0].outerDegrees = 25.0f;
+            s.specular = 0.3f;
+            break;
+        case Stage::Lights: {
+            // Three colours, three kinds: a warm directional light, a green point light and a blue spot.
+            s.lights[0].color = {1.0f, 0.55f, 0.45f};
+            s.lights[0].direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
+            LightSource point;
+            point.kind = LightKind::Point;
+            point.color = {0.3f, 1.0f, 0.4f};
+            point.position = {2.2f, 0.6f, 1.4f};
+            point.attenuation = {1.0f, 0.2f, 0.1f};
+            LightSource spot;
+            spot.kind = LightKind::Spot;
+            spot.color = {0.35f, 0.5f, 1.0f};
+            spot.position = {-0.6f, 1.0f, 3.2f};
+            spot.direction = glm::vec3(0.2f, -0.3f, -1.0f);
+            spot.innerDegrees = 12.0f;
+            spot.outerDegrees = 22.0f;
+            s.lights.push_back(point);
+            s.lights.push_back(spot);
+            s.specular = 0.5f;
+            break;
+        }
+    }
+    s.lights[0].ambient = ambient;
+}
+
 const Ornament* SceneState::ornament() const {
     return effectiveObject() == ObjectKind::Pisanka ? &pattern : nullptr;
 }
@@ -98,9 +193,10 @@ glm::mat4 projectionMatrix(int width, int height, float zoom) {
     return glm::perspective(fov, float(width) / float(height), 0.1f, 100.0f);
 }
 
-glm::vec3 eyePosition() { return {5, 5, 5}; }
-
-glm::mat4 viewMatrix() { return glm::lookAt(eyePosition(), glm::vec3(0), glm::vec3(0, 1, 0)); }
+glm::mat4 viewMatrix(glm::vec3 eye) {
+    const bool onY = eye.x == 0.0f && eye.z == 0.0f;  // looking straight up or down: (0, 1, 0) is no up
+    return glm::lookAt(eye, glm::vec3(0), onY ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0));
+}
 
 glm::mat4 modelMatrix(const SceneState& s) {
     // The identity is glm::mat4(1); the sheet's glm::mat4(4) would scale by 4 (its error 1).

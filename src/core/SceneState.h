@@ -2,6 +2,7 @@
 // Everything that decides a picture: the stage, the object and its parameters, the light, the
 // view. The window and `lightlab render` draw from the same SceneState, so the same state gives
 // the same pixels. Derived quantities (matrices, the stage's defaults) are functions, not copies.
+#include "core/LightModel.h"
 #include "core/Lighting.h"
 #include "core/Mesh.h"
 #include "core/Ornament.h"
@@ -11,11 +12,16 @@
 #include <glm/mat4x4.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace lightlab::core {
 
-enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka };
+// The sheet's four stages (keys 1-4) and the four of LIGHTING.md past it (keys 5-8).
+enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, Lights };
+constexpr int STAGES = 8;
+// Where the sum of LIGHTING.md is evaluated: per fragment (Phong shading) or per vertex (Gouraud).
+enum class Shading { Fragment, Vertex };
 enum class ObjectKind { Cube, Ellipsoid, Hugelschaffer, UniversalEgg, Pisanka };
 constexpr int OBJECT_KINDS = 5;
 
@@ -41,9 +47,8 @@ constexpr float AXES_LENGTH = 2.5f;                    // long enough to leave t
 struct SceneState {
     Stage stage = Stage::Diffuse;
     std::optional<ObjectKind> object;        // overrides the stage's object
-    float ambient = 0.5f;                    // A_l in [0, 1]
-    glm::vec3 lightColor{1.0f};              // C_l
-    glm::vec3 lightDirection{0, -1, 0};      // L, unit length, world space
+    // 1 to MAX_LIGHTS lights; light 0 is the sheet's (A_l = lights[0].ambient, C_l, L).
+    std::vector<LightSource> lights{sheetLight()};
     std::optional<glm::vec3> objectColor;    // C_m, overrides the stage's
     float rotateX = 0.0f, rotateY = 0.0f;    // degrees
     double eggA = 1.3, eggB = 0.7;           // MakeEgg(a, b, ...)
@@ -57,14 +62,29 @@ struct SceneState {
     float zoom = 1.0f;                       // narrows the field of view: 45 degrees at 1
     Ornament pattern = defaultOrnament();    // the pisanka's decoration
     std::string patternName = "classic";     // its preset's name or file, for the title
+    float specular = 0.0f;                   // k_s in [0, 1]
+    float shininess = 32.0f;                 // alpha in [1, 1024]
+    SpecularModel specularModel = SpecularModel::Phong;
+    Shading shading = Shading::Fragment;
+    glm::vec3 eye{5, 5, 5};                  // the camera, looking at the origin; not the origin
+    float gamma = 1.0f;                      // C_out = C_f^(1 / gamma), gamma in [1, 3]
+    Terms terms;                             // the parts the sum keeps (--terms)
+    glm::vec3 background{0.0f};              // the clear colour
+
+    // The light the sheet's stages are lit by: directional, white, straight down, A_l 0.5.
+    static LightSource sheetLight();
 
     ObjectKind effectiveObject() const;
     glm::vec3 effectiveObjectColor() const;
     NormalMode effectiveNormals() const;
     int effectiveStacks() const;
     int effectiveSlices() const;
-    LightingModel lightingModel() const;
-    Light light() const { return {lightColor, lightDirection, ambient}; }
+    LightingModel lightingModel() const;  // the sheet's model of light 0 (Lighting.h)
+    Light light() const { return {lights[0].color, lights[0].direction, lights[0].ambient}; }
+    // The terms the sum keeps: the ambient stage shows eq. 1, its ambient term alone.
+    Terms effectiveTerms() const;
+    // LIGHTING.md's input at a world-space point with unit world normal n and material colour.
+    SurfaceInput surfaceInput(glm::dvec3 position, glm::dvec3 normal, glm::dvec3 materialColor) const;
     // The pisanka's decoration, or nullptr for the other objects. Where no layer covers the shell,
     // the mesh's own colour (the last dye: effectiveObjectColor) shows.
     const Ornament* ornament() const;
@@ -76,8 +96,8 @@ struct SceneState {
 // The projection and camera of the conventions table; the model matrix of the sheet,
 // rotate(I, rot_x, X) * rotate(I, rot_y, Y); the normal matrix transpose(inverse(model)) (eq. 5).
 glm::mat4 projectionMatrix(int width, int height, float zoom = 1.0f);
-glm::mat4 viewMatrix();
-glm::vec3 eyePosition();
+// The camera at `eye` looking at the origin, up (0, 1, 0); (0, 0, -1) where the eye lies on the Y axis.
+glm::mat4 viewMatrix(glm::vec3 eye = {5, 5, 5});
 glm::mat4 modelMatrix(const SceneState& s);
 glm::mat3 normalMatrix(const glm::mat4& model);
 
@@ -98,6 +118,10 @@ MeshParams meshParams(const SceneState& s);
 Mesh makeObjectMesh(const MeshParams& p);
 // The profile of a solid of revolution (not for the cube).
 Profile objectProfile(const MeshParams& p);
+
+// Sets the stage and what it brings: its object, colour and normals (the stage's defaults), its
+// lights, specular strength and shininess. Light 0's ambient A_l stays (F1 / F2 set it).
+void applyStage(SceneState& s, Stage stage);
 
 std::string_view stageName(Stage);
 std::string_view objectName(ObjectKind);

@@ -26,6 +26,10 @@ std::optional<core::Key> translate(int key) {
         case GLFW_KEY_2: case GLFW_KEY_KP_2: return core::Key::Digit2;
         case GLFW_KEY_3: case GLFW_KEY_KP_3: return core::Key::Digit3;
         case GLFW_KEY_4: case GLFW_KEY_KP_4: return core::Key::Digit4;
+        case GLFW_KEY_5: case GLFW_KEY_KP_5: return core::Key::Digit5;
+        case GLFW_KEY_6: case GLFW_KEY_KP_6: return core::Key::Digit6;
+        case GLFW_KEY_7: case GLFW_KEY_KP_7: return core::Key::Digit7;
+        case GLFW_KEY_8: case GLFW_KEY_KP_8: return core::Key::Digit8;
         case GLFW_KEY_N: return core::Key::N;
         case GLFW_KEY_O: return core::Key::O;
         case GLFW_KEY_E: return core::Key::E;

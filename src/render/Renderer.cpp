@@ -58,7 +58,7 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
     glDisable(GL_DITHER);    // exact 8-bit values, the same on every run
 
     const glm::mat4 projection = core::projectionMatrix(width, height, state.zoom);
-    const glm::mat4 view = core::viewMatrix();
+    const glm::mat4 view = core::viewMatrix(state.eye);
     const glm::mat4 model = core::modelMatrix(state);
     const core::Light light = state.light();
 

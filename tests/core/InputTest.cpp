@@ -14,18 +14,18 @@ void press(SceneState& s, Key k, int times = 1) {
 TEST(Input, F2ThreeTimesGivesExactlyTheAmbientTyped) {
     SceneState s;
     press(s, Key::F2, 3);
-    EXPECT_EQ(s.ambient, 0.8f);  // the same float as --ambient 0.8, so the same pixels
+    EXPECT_EQ(s.lights[0].ambient, 0.8f);  // the same float as --ambient 0.8, so the same pixels
     press(s, Key::F1, 5);
-    EXPECT_EQ(s.ambient, 0.3f);
+    EXPECT_EQ(s.lights[0].ambient, 0.3f);
 }
 
 TEST(Input, AmbientStaysInZeroToOne) {
     SceneState s;
     press(s, Key::F1, 20);
-    EXPECT_EQ(s.ambient, 0.0f);
+    EXPECT_EQ(s.lights[0].ambient, 0.0f);
     EXPECT_FALSE(applyAction(s, Action::AmbientDown));  // nothing changed
     press(s, Key::F2, 20);
-    EXPECT_EQ(s.ambient, 1.0f);
+    EXPECT_EQ(s.lights[0].ambient, 1.0f);
 }
 
 TEST(Input, ArrowsRotateFiveDegreesAPress) {
@@ -100,5 +100,5 @@ TEST(Input, ScreenshotAndQuitLeaveTheStateAlone) {
     EXPECT_EQ(actionForKey(Key::Escape), Action::Quit);
     EXPECT_FALSE(applyAction(s, Action::Screenshot));
     EXPECT_FALSE(applyAction(s, Action::Quit));
-    EXPECT_EQ(s.ambient, 0.5f);
+    EXPECT_EQ(s.lights[0].ambient, 0.5f);
 }

@@ -14,12 +14,12 @@ void expectNear(const glm::mat3& a, const glm::mat3& b) {
 
 TEST(SceneState, DefaultsAreTheConventions) {
     const SceneState s;
-    EXPECT_EQ(s.ambient, 0.5f);
-    EXPECT_EQ(s.lightDirection, glm::vec3(0, -1, 0));
-    EXPECT_EQ(s.lightColor, glm::vec3(1));
+    EXPECT_EQ(s.lights[0].ambient, 0.5f);
+    EXPECT_EQ(s.lights[0].direction, glm::vec3(0, -1, 0));
+    EXPECT_EQ(s.lights[0].color, glm::vec3(1));
     EXPECT_EQ(s.effectiveObject(), ObjectKind::Cube);
     EXPECT_EQ(s.effectiveObjectColor(), glm::vec3(0, 1, 0));
-    EXPECT_EQ(eyePosition(), glm::vec3(5, 5, 5));
+    EXPECT_EQ(s.eye, glm::vec3(5, 5, 5));
 }
 
 TEST(SceneState, ModelIsIdentityWithoutRotation) {
@@ -75,7 +75,7 @@ TEST(SceneState, StagesChooseObjectsAndModels) {
 
 TEST(SceneState, MeshParamsChangeOnlyWithTheMesh) {
     SceneState a, b;
-    b.ambient = 0.9f;
+    b.lights[0].ambient = 0.9f;
     b.rotateX = 45;
     EXPECT_EQ(meshParams(a), meshParams(b));
     b.objectColor = glm::vec3(1, 0, 0);

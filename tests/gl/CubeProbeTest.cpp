@@ -28,7 +28,7 @@ std::vector<FaceProbe> visibleFaces(const core::SceneState& s) {
             const glm::vec3 centre = glm::vec3(model * glm::vec4(n, 1));
             const glm::vec3 worldNormal = glm::normalize(normalMatrix * n);
             // Grazing faces cover few pixels; keep those seen at more than ~17 degrees.
-            if (glm::dot(worldNormal, glm::normalize(core::eyePosition() - centre)) < 0.3f) continue;
+            if (glm::dot(worldNormal, glm::normalize(glm::vec3(5, 5, 5) - centre)) < 0.3f) continue;
             FaceProbe face{worldNormal, {}};
             for (float a : {-0.65f, -0.3f, 0.0f, 0.3f, 0.65f})
                 for (float b : {-0.65f, -0.3f, 0.0f, 0.3f, 0.65f})
@@ -52,12 +52,12 @@ TEST_F(CubeProbe, RandomStatesMatchTheReference) {
         s.stage = i % 6 == 0 ? core::Stage::Ambient : core::Stage::Diffuse;
         s.twoSided = i % 5 == 0;
         s.axes = false;  // the axes pierce the face centres
-        s.ambient = unit(random);
-        s.lightColor = {unit(random), unit(random), unit(random)};
+        s.lights[0].ambient = unit(random);
+        s.lights[0].color = {unit(random), unit(random), unit(random)};
         glm::vec3 d;
         do d = {coord(random), coord(random), coord(random)};
         while (glm::length(d) < 0.1f);
-        s.lightDirection = glm::normalize(d);
+        s.lights[0].direction = glm::normalize(d);
         s.objectColor = glm::vec3(unit(random), unit(random), unit(random));
         s.rotateX = angle(random);
         s.rotateY = angle(random);
@@ -68,8 +68,8 @@ TEST_F(CubeProbe, RandomStatesMatchTheReference) {
             const glm::vec3 expected = core::shade(s.lightingModel(), s.light(), *s.objectColor, f.worldNormal);
             for (const auto& p : f.pixels) {
                 ASSERT_TRUE(pixelNear(image, p, expected))
-                    << "state " << i << ": ambient " << s.ambient << ", rotate " << s.rotateX << ", " << s.rotateY
-                    << ", light dir " << s.lightDirection.x << "," << s.lightDirection.y << "," << s.lightDirection.z
+                    << "state " << i << ": ambient " << s.lights[0].ambient << ", rotate " << s.rotateX << ", " << s.rotateY
+                    << ", light dir " << s.lights[0].direction.x << "," << s.lights[0].direction.y << "," << s.lights[0].direction.z
                     << ", face normal " << f.worldNormal.x << "," << f.worldNormal.y << "," << f.worldNormal.z;
                 ++probes;
             }
@@ -81,11 +81,11 @@ TEST_F(CubeProbe, RandomStatesMatchTheReference) {
 TEST_F(CubeProbe, AmbientStageIgnoresTheLightDirection) {
     core::SceneState s;
     s.stage = core::Stage::Ambient;
-    s.ambient = 0.7f;
+    s.lights[0].ambient = 0.7f;
     s.axes = false;
-    s.lightDirection = {0, -1, 0};
+    s.lights[0].direction = {0, -1, 0};
     const core::Image down = draw(s);
-    s.lightDirection = glm::normalize(glm::vec3(1, 2, -3));
+    s.lights[0].direction = glm::normalize(glm::vec3(1, 2, -3));
     const core::Image other = draw(s);
     EXPECT_EQ(down.pixels, other.pixels);
     // And it is eq. 1: (0, 1, 0) * 1 * 0.7 on every face.
@@ -97,11 +97,11 @@ TEST_F(CubeProbe, DiffuseStageFollowsTheLightDirection) {
     core::SceneState s;
     s.axes = false;
     const core::Image down = draw(s);
-    s.lightDirection = glm::normalize(glm::vec3(-1, 0, 0));
+    s.lights[0].direction = glm::normalize(glm::vec3(-1, 0, 0));
     const core::Image side = draw(s);
     EXPECT_NE(down.pixels, side.pixels);
     // Unrotated, light straight down: the top face gets 0.5 + 1, the +X and +Z faces 0.5.
-    s.lightDirection = {0, -1, 0};
+    s.lights[0].direction = {0, -1, 0};
     const auto top = project({0, 1, 0}), front = project({0, 0, 1}), right = project({1, 0, 0});
     ASSERT_TRUE(top && front && right);
     EXPECT_TRUE(pixelNear(down, *top, {0, 1, 0}));
@@ -134,7 +134,7 @@ TEST_F(CubeProbe, RotatedCubeShadingFollowsItsFaces) {
 TEST_F(CubeProbe, GreenCubeUnderBlueLightIsBlack) {
     core::SceneState s;
     s.axes = false;
-    s.lightColor = {0, 0, 1};
+    s.lights[0].color = {0, 0, 1};
     const core::Image image = draw(s);
     for (std::size_t i = 0; i < image.pixels.size(); i += 4) ASSERT_EQ(image.pixels[i + 1], 0);  // no green anywhere
     EXPECT_TRUE(pixelNear(image, *project({0, 1, 0}), {0, 0, 0}));
@@ -143,8 +143,8 @@ TEST_F(CubeProbe, GreenCubeUnderBlueLightIsBlack) {
 TEST_F(CubeProbe, AxesAreUnlit) {
     // The axes keep their pure colours whatever the light: they never go through lighting.
     core::SceneState s;
-    s.ambient = 0.0f;
-    s.lightColor = {0.2f, 0.2f, 0.2f};
+    s.lights[0].ambient = 0.0f;
+    s.lights[0].color = {0.2f, 0.2f, 0.2f};
     const core::Image image = draw(s);
     const glm::vec3 colors[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (int k = 0; k < 3; ++k) {

@@ -49,7 +49,7 @@ std::vector<Golden> goldens() {
         core::SceneState s = base;
         s.object = core::ObjectKind::UniversalEgg;
         s.egg = core::scaledEgg(preset, s.egg.length);
-        s.lightDirection = glm::normalize(glm::vec3(-0.3f, -1, -0.5f));
+        s.lights[0].direction = glm::normalize(glm::vec3(-0.3f, -1, -0.5f));
         list.push_back({"egg-preset-" + std::string(preset.name) + "-rx10-ry25-zoom2.2", s});
     }
     return list;

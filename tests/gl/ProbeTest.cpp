@@ -60,9 +60,9 @@ TEST_F(RayProbe, CubePixelsMatchTheRayCastReference) {
         s.axes = false;
         s.stage = i % 4 == 0 ? core::Stage::Ambient : core::Stage::Diffuse;
         s.twoSided = i % 3 == 0;
-        s.ambient = unit(random);
-        s.lightColor = {unit(random), unit(random), unit(random)};
-        s.lightDirection = glm::normalize(glm::vec3(coord(random), coord(random), coord(random)) + glm::vec3(0, -0.01f, 0));
+        s.lights[0].ambient = unit(random);
+        s.lights[0].color = {unit(random), unit(random), unit(random)};
+        s.lights[0].direction = glm::normalize(glm::vec3(coord(random), coord(random), coord(random)) + glm::vec3(0, -0.01f, 0));
         s.objectColor = glm::vec3(unit(random), unit(random), unit(random));
         s.rotateX = angle(random);
         s.rotateY = angle(random);
@@ -85,7 +85,7 @@ TEST_F(RayProbe, EggPixelsMatchTheRayCastReference) {
         s.rotateX = 20.0f * float(i);
         s.rotateY = -35.0f + 10.0f * float(i);
         s.zoom = 2.5f;
-        s.lightDirection = glm::normalize(glm::vec3(0.3f, -1, -0.5f));
+        s.lights[0].direction = glm::normalize(glm::vec3(0.3f, -1, -0.5f));
         checked += checkPixels(s, 150, random, false);
     }
     EXPECT_GT(checked, 200);

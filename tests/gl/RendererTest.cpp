@@ -107,7 +107,7 @@ TEST_F(RendererTest, AFrameAllocatesNothingLooksNothingUpUploadsNothing) {
         gCounting = true;
         for (int i = 0; i < 10; ++i) {
             s.rotateY += 5;  // what the arrow keys change
-            s.ambient = 0.1f * float(i % 10);
+            s.lights[0].ambient = 0.1f * float(i % 10);
             sRenderer->render(s, WIDTH, HEIGHT);
         }
         glFinish();
@@ -129,7 +129,7 @@ TEST_F(RendererTest, FlatEllipsoidFacesMatchTheReference) {
     s.axes = false;
     s.rotateX = 30;
     s.rotateY = -50;
-    s.lightDirection = glm::normalize(glm::vec3(0.3f, -1, -0.4f));
+    s.lights[0].direction = glm::normalize(glm::vec3(0.3f, -1, -0.4f));
     const core::Image image = draw(s);
     const core::Mesh mesh = core::makeObjectMesh(core::meshParams(s));
     const glm::mat4 model = core::modelMatrix(s);
@@ -158,7 +158,7 @@ TEST_P(PisankaProbe, MatchesTheReferenceWithItsOrnament) {
     s.zoom = 2.0f;  // larger on screen: more probes, each further from an ornament's edge
     s.rotateX = -20;
     s.rotateY = 35;
-    s.lightDirection = glm::normalize(glm::vec3(-0.5f, -1, -0.7f));
+    s.lights[0].direction = glm::normalize(glm::vec3(-0.5f, -1, -0.7f));
     io::Pattern pattern = io::loadPattern(GetParam().pattern);
     s.pattern = pattern.ornament;
     if (!GetParam().egg.empty()) s.egg = core::scaledEgg(*core::findEggPreset(GetParam().egg), s.egg.length);
@@ -219,7 +219,7 @@ TEST_F(RendererTest, UniversalEggSmoothShadingMatchesTheReference) {
     s.axes = false;
     s.zoom = 2.0f;
     s.rotateY = 70;
-    s.lightDirection = glm::normalize(glm::vec3(0.4f, -1, 0.3f));
+    s.lights[0].direction = glm::normalize(glm::vec3(0.4f, -1, 0.3f));
     const core::Image image = draw(s);
     const core::Mesh mesh = core::makeObjectMesh(core::meshParams(s));
     const auto probes = interiorProbes(mesh, core::modelMatrix(s), 0.75f, 2, s.zoom);
