@@ -51,6 +51,7 @@ add_library(lightlab_core STATIC
   src/core/EggPresets.cpp
   src/core/Lighting.cpp
   src/core/LightModel.cpp
+  src/core/Parameters.cpp
   src/core/Ornament.cpp
   src/core/SceneState.cpp
   src/core/Input.cpp
@@ -89,6 +90,7 @@ add_library(lightlab_io STATIC
   src/io/Png.cpp
   src/io/MeshFile.cpp
   src/io/PatternFile.cpp
+  src/io/Toml.cpp
   ${LIGHTLAB_PATTERN_CPP}
 )
 target_link_libraries(lightlab_io PUBLIC lightlab_core PRIVATE PNG::PNG PkgConfig::TOMLPP)

@@ -1,20 +1,16 @@
 #include "io/PatternFile.h"
 
 #include "io/EmbeddedPatterns.h"
+#include "io/Toml.h"
 
 #include "core/Text.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cctype>
 #include <cmath>
-#include <cstring>
-#include <fcntl.h>
 #include <optional>
 #include <sstream>
-#include <sys/stat.h>
 #include <toml++/toml.h>
-#include <unistd.h>
 
 namespace lightlab::io {
 namespace {
@@ -104,131 +100,6 @@ bool passes(const Range& r, double v) {
     if (f > r.hi || (r.nonZero && f == 0.0f)) return false;
     return !r.whole || v == std::floor(v);
 }
-
-// A value as the message echoes it: a number as written back, anything else by its type.
-std::string describe(const toml::node& node) {
-    if (const auto v = node.value<double>(); v && node.is_number()) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.9g", *v);
-        return text;
-    }
-    if (const auto* text = node.as_string()) return "the string " + core::quoted(text->get());
-    if (node.is_boolean()) return node.value_or(false) ? "true" : "false";
-    if (node.is_array()) return "an array";
-    if (node.is_table()) return "a table";
-    return "a date or time";
-}
-
-// ", did you mean 'x'?" when a known word is close to what was written.
-std::string suggestion(std::string_view written, const std::vector<std::string_view>& known) {
-    const std::string best = core::closest(written, known);
-    return best.empty() ? "" : " (did you mean '" + best + "'?)";
-}
-
-// Where a character of TOML text stands, as far as strings and comments go.
-enum class Context { Code, BasicString, LiteralString, Comment };
-
-struct TomlChar {
-    std::string_view bytes;  // one character (a whole string delimiter, such as """, is one)
-    std::size_t line, column;  // from 1; columns count characters, as toml++ does
-    Context context;           // string delimiters count as code
-    bool escaped;              // in a basic string, right after a backslash
-    bool utf8;                 // false for a byte that is not valid UTF-8
-    char32_t code;             // its code point
-};
-
-// Calls visit(TomlChar) for each character of TOML text, in order, until visit returns false.
-template <class Visit>
-void scanToml(std::string_view text, Visit visit) {
-    std::size_t line = 1, column = 0;
-    std::string_view quote;  // the open string's delimiter: ", ', """ or '\'''
-    bool comment = false, escape = false;
-    for (std::size_t i = 0; i < text.size();) {
-        char32_t code = 0;
-        const std::size_t n = core::utf8Character(text, i, code);
-        const char ch = text[i];
-        TomlChar c{text.substr(i, n ? n : 1), line, ++column,
-                   comment ? Context::Comment : quote.empty() ? Context::Code
-                                              : quote[0] == '"' ? Context::BasicString : Context::LiteralString,
-                   escape, n != 0, code};
-        if (ch == '\n') {
-            comment = escape = false;
-            if (quote.size() == 1) quote = {};  // a one-line string ends with its line
-        } else if (c.context == Context::BasicString || c.context == Context::LiteralString) {
-            if (escape) escape = false;
-            else if (ch == '\\' && c.context == Context::BasicString) escape = true;
-            else if (text.substr(i, quote.size()) == quote) c.bytes = quote, c.context = Context::Code, quote = {};
-        } else if (c.context == Context::Code) {
-            if (ch == '#') c.context = Context::Comment, comment = true;
-            else if (ch == '"' || ch == '\'')
-                quote = c.bytes = text.substr(i, 3) == std::string(3, ch) ? text.substr(i, 3) : text.substr(i, 1);
-        }
-        if (!visit(c)) return;
-        i += c.bytes.size();
-        if (c.bytes.size() > 1 && static_cast<unsigned char>(ch) < 0x80) column += c.bytes.size() - 1;  // """ or '\'''
-        if (ch == '\n') ++line, column = 0;
-    }
-}
-
-// The text as toml++ gets it: ASCII only. toml++ 3.3 reaches undefined behaviour when it tests
-// some characters beyond ASCII for whitespace (its is_non_ascii_horizontal_whitespace), so none
-// may reach it: in a basic string each becomes its \uXXXX escape (the same string once parsed),
-// in a comment a '?', and anywhere else (a literal string, a key, a value) is an error. Columns
-// of the escaped text map back to the file's.
-class AsciiToml {
-public:
-    explicit AsciiToml(std::string_view text) {
-        mText.reserve(text.size());
-        scanToml(text, [&](const TomlChar& c) {
-            if (!c.utf8) return problem(c, "a byte that is not UTF-8: a pattern file is UTF-8 text");
-            if (static_cast<unsigned char>(c.bytes[0]) < 0x80) {
-                mText.append(c.bytes);
-                return true;
-            }
-            if (c.context == Context::Comment) {
-                mText += '?';
-                return true;
-            }
-            if (c.context != Context::BasicString || c.escaped)
-                return problem(c, c.context == Context::LiteralString
-                                      ? "a character beyond ASCII in a 'literal' string: write it in a \"basic\" string"
-                                      : "a character beyond ASCII outside a string or comment: TOML allows them only "
-                                        "inside quotes");
-            char escape[16];
-            std::snprintf(escape, sizeof escape, c.code > 0xFFFF ? "\\U%08X" : "\\u%04X", unsigned(c.code));
-            mText += escape;
-            mShifts.push_back({c.line, c.column, std::strlen(escape) - 1});
-            return true;
-        });
-    }
-    const std::string& text() const { return mText; }
-    // The first character no file may hold, with its place, if there was one.
-    const std::optional<std::pair<toml::source_position, std::string>>& problem() const { return mProblem; }
-    // A place in text() as a place in the file.
-    toml::source_position original(toml::source_position at) const {
-        std::size_t shift = 0;  // how much longer the escapes before it on its line made the line
-        for (const Shift& s : mShifts) {
-            if (s.line != at.line) continue;
-            const std::size_t start = s.column + shift;  // the escape's first column in text()
-            if (at.column <= start) break;
-            if (at.column <= start + s.extra) return {at.line, toml::source_index(s.column)};  // inside it
-            shift += s.extra;
-        }
-        return {at.line, toml::source_index(at.column - shift)};
-    }
-
-private:
-    struct Shift {
-        std::size_t line, column, extra;  // an escape at this file column, `extra` characters longer
-    };
-    bool problem(const TomlChar& c, const std::string& what) {
-        mProblem = {{toml::source_index(c.line), toml::source_index(c.column)}, what};
-        return false;
-    }
-    std::string mText;
-    std::vector<Shift> mShifts;
-    std::optional<std::pair<toml::source_position, std::string>> mProblem;
-};
 
 class Reader {
 public:
@@ -380,22 +251,6 @@ public:
     }
 
 private:
-    // toml++ reports an array left open by the next table header it cannot read as a value; say
-    // which '[' is not closed instead.
-    static std::string unclosedBracketHint(const AsciiToml& ascii, const toml::source_region& where) {
-        std::vector<toml::source_position> open;  // each '[' not closed yet
-        scanToml(ascii.text(), [&](const TomlChar& c) {
-            if (c.line > where.begin.line || (c.line == where.begin.line && c.column >= where.begin.column)) return false;
-            if (c.context == Context::Code && c.bytes == "[") open.push_back({toml::source_index(c.line), toml::source_index(c.column)});
-            else if (c.context == Context::Code && c.bytes == "]" && !open.empty()) open.pop_back();
-            return true;
-        });
-        if (open.empty() || open.back().line >= where.begin.line) return "";
-        const toml::source_position at = ascii.original(open.back());
-        return " (the '[' at line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
-               " is not closed: a ']' is missing)";
-    }
-
     std::string mSource;
     const AsciiToml* mAscii = nullptr;      // while pattern() parses
     std::vector<glm::vec3> mLayerColors;  // each [[layer]]'s, as pattern() reads them
@@ -443,58 +298,6 @@ std::vector<std::string> patternPresetNames() {
     return names;
 }
 
-namespace {
-
-std::string kindOfFile(mode_t mode) {
-    if (S_ISDIR(mode)) return "a folder";
-    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-    if (S_ISSOCK(mode)) return "a socket";
-    return "not a regular file";
-}
-
-// The whole file, refusing at once (never blocking) anything that is not a regular file of at
-// most MAX_PATTERN_BYTES.
-std::string readPatternFile(const std::string& path) {
-    const std::string name = core::quoted(path);
-    auto refuse = [&](const std::string& why) { return PatternError("cannot read " + name + ": " + why); };
-    struct stat st {};
-    if (stat(path.c_str(), &st) != 0) {
-        const int e = errno;
-        if (e == ENOENT) throw refuse("there is no such file");
-        if (e == EACCES) throw refuse("permission denied");
-        throw refuse(std::strerror(e));
-    }
-    if (!S_ISREG(st.st_mode)) throw refuse("it is " + kindOfFile(st.st_mode) + ", not a pattern file");
-    auto tooLarge = [&](std::uintmax_t size) {
-        return refuse("it is " + std::to_string(size) + " bytes; a pattern file may be at most " +
-                      std::to_string(MAX_PATTERN_BYTES) + " bytes");
-    };
-    if (std::uintmax_t(st.st_size) > MAX_PATTERN_BYTES) throw tooLarge(std::uintmax_t(st.st_size));
-    const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) throw refuse(errno == EACCES ? std::string("permission denied") : std::strerror(errno));
-    std::string text;
-    try {
-        if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) throw refuse("it changed into something that is not a regular file");
-        char buffer[65536];
-        for (;;) {
-            const ssize_t n = read(fd, buffer, sizeof buffer);
-            if (n < 0 && errno == EINTR) continue;
-            if (n < 0) throw refuse(std::strerror(errno));
-            if (n == 0) break;
-            text.append(buffer, std::size_t(n));
-            if (text.size() > MAX_PATTERN_BYTES) throw tooLarge(text.size());
-        }
-    } catch (...) {
-        ::close(fd);
-        throw;
-    }
-    ::close(fd);
-    return text;
-}
-
-}  // namespace
-
 Pattern loadPattern(const std::string& presetOrFile) {
     if (const char* text = embeddedPattern(presetOrFile + std::string(SUFFIX))) {
         Pattern p = parsePattern(text, "patterns/" + presetOrFile + std::string(SUFFIX));
@@ -509,7 +312,13 @@ Pattern loadPattern(const std::string& presetOrFile) {
         throw PatternError("must be a preset (" + presets + ") or a .toml file, got " + core::quoted(presetOrFile) +
                            suggestion(presetOrFile, known));
     }
-    Pattern p = parsePattern(readPatternFile(presetOrFile), presetOrFile);
+    std::string text;
+    try {
+        text = readSmallFile(presetOrFile, MAX_PATTERN_BYTES, "a pattern file");
+    } catch (const FileError& e) {
+        throw PatternError(e.what());
+    }
+    Pattern p = parsePattern(text, presetOrFile);
     if (p.name.empty()) p.name = std::filesystem::path(presetOrFile).stem().string();
     return p;
 }

@@ -1,0 +1,573 @@
+#include "core/Parameters.h"
+
+#include "core/EggPresets.h"
+#include "core/Revolution.h"
+#include "core/Shapes.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <sstream>
+
+namespace lightlab::core {
+namespace {
+
+using T = ParameterType;
+using Value = ParameterValue;
+constexpr double INF = std::numeric_limits<double>::infinity();
+
+constexpr std::array<std::string_view, STAGES> STAGE_CHOICES = {"ambient",  "diffuse", "ellipsoid", "pisanka",
+                                                                "specular", "point",   "spot",      "lights"};
+constexpr std::array<std::string_view, OBJECT_KINDS> OBJECT_CHOICES = {"cube", "ellipsoid", "hugelschaffer",
+                                                                       "universal-egg", "pisanka"};
+constexpr std::array<std::string_view, 2> NORMALS_CHOICES = {"flat", "smooth"};
+constexpr std::array<std::string_view, 2> SPECULAR_MODEL_CHOICES = {"phong", "blinn-phong"};
+constexpr std::array<std::string_view, 2> SHADING_CHOICES = {"fragment", "vertex"};
+constexpr std::array<std::string_view, 3> TERM_CHOICES = {"ambient", "diffuse", "specular"};
+constexpr std::array<std::string_view, 3> LIGHT_KIND_CHOICES = {"directional", "point", "spot"};
+constexpr std::array<std::string_view, 5> EGG_PRESET_CHOICES = {"hen", "guillemot", "ostrich", "ural-owl", "pear"};
+
+double number(const Value& v) { return std::get<double>(v); }
+const std::string& text(const Value& v) { return std::get<std::string>(v); }
+const std::vector<double>& numbers(const Value& v) { return std::get<std::vector<double>>(v); }
+glm::vec3 vec(const Value& v) { return {float(numbers(v)[0]), float(numbers(v)[1]), float(numbers(v)[2])}; }
+Value of(glm::vec3 v) { return std::vector<double>{v.x, v.y, v.z}; }
+
+// A direction normalised in double: a tiny but non-zero vector would underflow when squared in float.
+glm::vec3 unit(const Value& v) {
+    const glm::dvec3 d(numbers(v)[0], numbers(v)[1], numbers(v)[2]);
+    const glm::dvec3 scaled = d / std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    return glm::vec3(scaled / glm::length(scaled));
+}
+
+template <std::size_t N>
+std::size_t indexOf(const std::array<std::string_view, N>& names, const Value& v) {
+    return std::size_t(std::find(names.begin(), names.end(), text(v)) - names.begin());
+}
+
+LightSource& light0(SceneState& s) { return s.lights[0]; }
+
+// The rows. Setters get values already checked against the row's type and range.
+const Parameter PARAMETERS[] = {
+    {.name = "stage", .type = T::Choice, .valueName = "S", .choices = STAGE_CHOICES, .defaultText = "diffuse",
+     .help = "the lab's stage: the sheet's four, then specular, point and spot lights, several lights",
+     .set = [](SceneState& s, const Value& v) { applyStage(s, Stage(indexOf(STAGE_CHOICES, v))); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return std::string(stageName(s.stage)); }},
+    {.name = "object", .type = T::Choice, .valueName = "O", .choices = OBJECT_CHOICES,
+     .help = "overrides the stage's object",
+     .set = [](SceneState& s, const Value& v) { s.object = ObjectKind(indexOf(OBJECT_CHOICES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.object) return std::nullopt;
+         return std::string(objectName(*s.object));
+     }},
+    {.name = "ambient", .type = T::Number, .valueName = "A", .lo = 0, .hi = 1, .defaultText = "0.5",
+     .help = "A_l, light 0's ambient light", .title = "ambient",
+     .set = [](SceneState& s, const Value& v) { light0(s).ambient = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.lights[0].ambient); }, .lightZero = true},
+    {.name = "light-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "1,1,1",
+     .help = "C_l, light 0's colour",
+     .set = [](SceneState& s, const Value& v) { light0(s).color = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].color); }, .lightZero = true},
+    {.name = "light-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF, .defaultText = "0,-1,0",
+     .help = "L, the direction light 0 travels (a directional light), normalised", .nonZero = true,
+     .set = [](SceneState& s, const Value& v) { light0(s).direction = unit(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true},
+    {.name = "light-pos", .type = T::Triple, .valueName = "X,Y,Z", .lo = -1000, .hi = 1000,
+     .help = "makes light 0 a point light at this position (world space)",
+     .set =
+         [](SceneState& s, const Value& v) {
+             if (light0(s).kind == LightKind::Directional) light0(s).kind = LightKind::Point;
+             light0(s).position = vec(v);
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].position); }, .lightZero = true},
+    {.name = "attenuation", .type = T::Triple, .valueName = "C,L,Q", .lo = 0, .hi = 1000, .defaultText = "1,0,0",
+     .help = "light 0's k_c, k_l, k_q: att = 1 / (k_c + k_l d + k_q d^2) (point and spot lights)", .nonZero = true,
+     .set = [](SceneState& s, const Value& v) { light0(s).attenuation = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].attenuation); }, .lightZero = true},
+    {.name = "spot-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF,
+     .help = "with --light-pos: makes light 0 a spot light pointing this way", .nonZero = true,
+     .set =
+         [](SceneState& s, const Value& v) {
+             if (light0(s).kind == LightKind::Directional)
+                 throw ParameterError("needs a position for light 0 (--light-pos X,Y,Z): a spot light is a point "
+                                      "light with an axis");
+             light0(s).kind = LightKind::Spot;
+             light0(s).direction = unit(v);
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true},
+    {.name = "spot-angles", .type = T::Pair, .valueName = "INNER,OUTER", .lo = 0, .hi = 90, .defaultText = "20,30",
+     .help = "light 0's spot half-angles in degrees, soft between them", .ordered = true, .upperOpen = true,
+     .set =
+         [](SceneState& s, const Value& v) {
+             light0(s).innerDegrees = float(numbers(v)[0]);
+             light0(s).outerDegrees = float(numbers(v)[1]);
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         return std::vector<double>{s.lights[0].innerDegrees, s.lights[0].outerDegrees};
+     },
+     .lightZero = true},
+    {.name = "object-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "the stage's",
+     .help = "C_m, the material colour (the pisanka's last dye)",
+     .set = [](SceneState& s, const Value& v) { s.objectColor = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.objectColor) return std::nullopt;
+         return of(*s.objectColor);
+     }},
+    {.name = "rotate-x", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
+     .help = "rot_x in degrees",
+     .set = [](SceneState& s, const Value& v) { s.rotateX = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.rotateX); }},
+    {.name = "rotate-y", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
+     .help = "rot_y in degrees",
+     .set = [](SceneState& s, const Value& v) { s.rotateY = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.rotateY); }},
+    {.name = "egg-a", .type = T::Number, .valueName = "A", .lo = 0.001, .hi = 100, .defaultText = "1.3",
+     .help = "the ellipsoid's a, half its length along X",
+     .set = [](SceneState& s, const Value& v) { s.eggA = number(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.eggA; }},
+    {.name = "egg-b", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 100, .defaultText = "0.7",
+     .help = "the ellipsoid's b, its largest radius",
+     .set = [](SceneState& s, const Value& v) { s.eggB = number(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.eggB; }},
+    {.name = "egg-length", .type = T::Number, .valueName = "L", .lo = 0.001, .hi = 1000, .defaultText = "2.6",
+     .help = "the egg's length along X",
+     .set = [](SceneState& s, const Value& v) { s.egg.length = number(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.length; }},
+    {.name = "egg-preset", .type = T::Choice, .valueName = "NAME", .choices = EGG_PRESET_CHOICES,
+     .help = "an egg shape (docs/eggs.md), scaled to the egg's length",
+     .set =
+         [](SceneState& s, const Value& v) {
+             s.egg = scaledEgg(*findEggPreset(text(v)), s.egg.length);
+             s.eggPreset = text(v);
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (s.eggPreset.empty()) return std::nullopt;
+         return s.eggPreset;
+     }},
+    {.name = "egg-breadth", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 1000, .defaultText = "1.9",
+     .help = "the egg's largest diameter",
+     .set = [](SceneState& s, const Value& v) { s.egg.breadth = number(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.breadth; }},
+    {.name = "egg-shift", .type = T::Number, .valueName = "W", .lo = 0, .hi = 1000, .rangeText = "[0, L/2)",
+     .defaultText = "0.15",
+     .help = "how far the widest point lies towards the blunt end, in [0, L/2)",
+     .set =
+         [](SceneState& s, const Value& v) {
+             if (number(v) >= s.egg.length / 2)
+                 throw ParameterError("must be a number in [0, L/2) = [0, " + shortestNumber(s.egg.length / 2, true) +
+                                      ")");
+             s.egg.shift = number(v);
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.shift; }},
+    {.name = "egg-d4", .type = T::Number, .valueName = "D", .lo = 0.001, .hi = 1000, .defaultText = "Hugelschaffer's",
+     .help = "the diameter at L/4 from the pointed end (universal egg and pisanka)",
+     .set = [](SceneState& s, const Value& v) { s.egg.d4 = number(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.egg.d4) return std::nullopt;
+         return *s.egg.d4;
+     }},
+    {.name = "pattern", .type = T::Path, .valueName = "P", .defaultText = "classic",
+     .help = "the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
+             ".toml file (docs/patterns.md)",
+     .title = "pattern",
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.patternName; }},
+    {.name = "stacks", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
+     .defaultText = "50; eggs 96", .help = "segments along X",
+     .set = [](SceneState& s, const Value& v) { s.stacks = int(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.stacks) return std::nullopt;
+         return double(*s.stacks);
+     }},
+    {.name = "slices", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
+     .defaultText = "10; eggs 96", .help = "segments around X",
+     .set = [](SceneState& s, const Value& v) { s.slices = int(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.slices) return std::nullopt;
+         return double(*s.slices);
+     }},
+    {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_CHOICES,
+     .defaultText = "flat; eggs smooth", .help = "flat (per quad, eq. 7-12) or smooth (analytic)",
+     .set = [](SceneState& s, const Value& v) { s.normals = NormalMode(indexOf(NORMALS_CHOICES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.normals) return std::nullopt;
+         return std::string(normalsName(*s.normals));
+     }},
+    {.name = "two-sided", .type = T::Flag, .help = "|A_d| as eq. 3 writes it instead of max(0, A_d): n flipped per light",
+     .set = [](SceneState& s, const Value& v) { s.twoSided = std::get<bool>(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.twoSided; }},
+    {.name = "no-axes", .type = T::Flag, .help = "do not draw the axes",
+     .set = [](SceneState& s, const Value& v) { s.axes = !std::get<bool>(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return !s.axes; }},
+    {.name = "width", .type = T::Integer, .valueName = "W", .lo = MIN_SIZE, .hi = MAX_SIZE, .defaultText = "800",
+     .help = "picture or window width in pixels",
+     .set = [](SceneState& s, const Value& v) { s.width = int(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.width); }},
+    {.name = "height", .type = T::Integer, .valueName = "H", .lo = MIN_SIZE, .hi = MAX_SIZE, .defaultText = "600",
+     .help = "picture or window height in pixels",
+     .set = [](SceneState& s, const Value& v) { s.height = int(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.height); }},
+    {.name = "zoom", .type = T::Number, .valueName = "Z", .lo = MIN_ZOOM, .hi = MAX_ZOOM, .defaultText = "1: 45 degrees",
+     .help = "narrows the field of view for close-ups",
+     .set = [](SceneState& s, const Value& v) { s.zoom = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.zoom); }},
+    {.name = "specular", .type = T::Number, .valueName = "KS", .lo = 0, .hi = 1, .defaultText = "0; the stage's",
+     .help = "k_s, the specular strength", .title = "specular",
+     .set = [](SceneState& s, const Value& v) { s.specular = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.specular); }},
+    {.name = "shininess", .type = T::Number, .valueName = "N", .lo = 1, .hi = 1024, .defaultText = "32",
+     .help = "alpha, the specular exponent", .title = "shininess",
+     .set = [](SceneState& s, const Value& v) { s.shininess = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.shininess); }},
+    {.name = "specular-model", .type = T::Choice, .valueName = "M", .choices = SPECULAR_MODEL_CHOICES,
+     .defaultText = "phong", .help = "Phong's reflected vector r or Blinn-Phong's half vector h", .title = "",
+     .set = [](SceneState& s, const Value& v) { s.specularModel = SpecularModel(indexOf(SPECULAR_MODEL_CHOICES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         return std::string(SPECULAR_MODEL_CHOICES[std::size_t(s.specularModel)]);
+     }},
+    {.name = "shading", .type = T::Choice, .valueName = "S", .choices = SHADING_CHOICES, .defaultText = "fragment",
+     .help = "where the sum is evaluated: per fragment (Phong shading) or per vertex (Gouraud)", .title = "shading",
+     .set = [](SceneState& s, const Value& v) { s.shading = Shading(indexOf(SHADING_CHOICES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return std::string(SHADING_CHOICES[std::size_t(s.shading)]); }},
+    {.name = "eye", .type = T::Triple, .valueName = "X,Y,Z", .lo = -50, .hi = 50, .defaultText = "5,5,5",
+     .help = "the camera's position; it looks at the origin", .nonZero = true,
+     .set = [](SceneState& s, const Value& v) { s.eye = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.eye); }},
+    {.name = "gamma", .type = T::Number, .valueName = "G", .lo = 1, .hi = 3, .defaultText = "1: none",
+     .help = "C_out = C_f^(1/G); 2.2 approximates a display's sRGB curve", .title = "gamma",
+     .set = [](SceneState& s, const Value& v) { s.gamma = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.gamma); }},
+    {.name = "terms", .type = T::List, .valueName = "LIST", .choices = TERM_CHOICES,
+     .defaultText = "ambient,diffuse,specular", .help = "the terms the sum keeps", .title = "terms",
+     .set =
+         [](SceneState& s, const Value& v) {
+             const auto& names = std::get<std::vector<std::string>>(v);
+             const auto has = [&](std::string_view n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+             s.terms = {has("ambient"), has("diffuse"), has("specular")};
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         std::vector<std::string> names;
+         if (s.terms.ambient) names.emplace_back("ambient");
+         if (s.terms.diffuse) names.emplace_back("diffuse");
+         if (s.terms.specular) names.emplace_back("specular");
+         return names;
+     }},
+    {.name = "background", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
+     .help = "the background colour (1,1,1 for printed handouts)",
+     .set = [](SceneState& s, const Value& v) { s.background = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.background); }},
+};
+
+const LightField LIGHT_FIELDS[] = {
+    {.name = "type", .type = T::Choice, .choices = LIGHT_KIND_CHOICES, .help = "directional, point or spot",
+     .set = [](LightSource& l, const Value& v) { l.kind = LightKind(indexOf(LIGHT_KIND_CHOICES, v)); },
+     .get = [](const LightSource& l) -> Value { return std::string(lightKindName(l.kind)); }},
+    {.name = "color", .type = T::Triple, .lo = 0, .hi = 1, .help = "C_i, each 0..1 (default 1, 1, 1)",
+     .set = [](LightSource& l, const Value& v) { l.color = vec(v); },
+     .get = [](const LightSource& l) { return of(l.color); }},
+    {.name = "ambient", .type = T::Number, .lo = 0, .hi = 1, .help = "A_i, 0..1 (default 0.5 for the first light, 0 for the others)",
+     .set = [](LightSource& l, const Value& v) { l.ambient = float(number(v)); },
+     .get = [](const LightSource& l) -> Value { return double(l.ambient); }},
+    {.name = "position", .type = T::Triple, .lo = -1000, .hi = 1000, .help = "P_i (point and spot, required)",
+     .kinds = 6, .set = [](LightSource& l, const Value& v) { l.position = vec(v); },
+     .get = [](const LightSource& l) { return of(l.position); }},
+    {.name = "direction", .type = T::Triple, .lo = -INF, .hi = INF,
+     .help = "directional: where the light travels (required); spot: its axis (required)", .nonZero = true,
+     .kinds = 5, .set = [](LightSource& l, const Value& v) { l.direction = unit(v); },
+     .get = [](const LightSource& l) { return of(l.direction); }},
+    {.name = "attenuation", .type = T::Triple, .lo = 0, .hi = 1000, .help = "k_c, k_l, k_q (default 1, 0, 0)",
+     .nonZero = true, .kinds = 6, .set = [](LightSource& l, const Value& v) { l.attenuation = vec(v); },
+     .get = [](const LightSource& l) { return of(l.attenuation); }},
+    {.name = "angles", .type = T::Pair, .lo = 0, .hi = 90, .help = "inner and outer half-angles in degrees (default 20, 30)",
+     .ordered = true, .upperOpen = true, .kinds = 4,
+     .set =
+         [](LightSource& l, const Value& v) {
+             l.innerDegrees = float(numbers(v)[0]);
+             l.outerDegrees = float(numbers(v)[1]);
+         },
+     .get = [](const LightSource& l) -> Value { return std::vector<double>{l.innerDegrees, l.outerDegrees}; }},
+};
+
+std::string list(std::span<const std::string_view> names) {
+    std::string out;
+    for (std::string_view n : names) out.append(out.empty() ? "" : ", ").append(n);
+    return out;
+}
+
+std::string interval(double lo, double hi, bool upperOpen) {
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "[" + std::string.
+    std::string out("[");
+    return out.append(shortestNumber(lo, true)).append(", ").append(shortestNumber(hi, true)).append(upperOpen ? ")" : "]");
+}
+
+// The words after "must be", from the fields a parameter and a light field share.
+std::string allowed(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
+                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen) {
+    const bool bounded = std::isfinite(lo);
+    const std::string range = !rangeText.empty() ? " in " + std::string(rangeText)
+                              : bounded          ? " in " + interval(lo, hi, upperOpen)
+                                                 : "";
+    const std::string names = valueName.empty() ? "" : std::string(valueName) + ", ";
+    switch (type) {
+        case T::Number: return "must be a number" + range;
+        case T::Integer: return "must be an integer" + range;
+        case T::Flag: return "must be true or false";
+        case T::Choice:
+        case T::Path: return "must be one of " + list(choices);
+        case T::Triple:
+            if (valueName == "R,G,B") return "must be R,G,B with each a number" + range;
+            return "must be " + names + "three numbers" + range + (nonZero ? (bounded ? ", not all zero" : " not all zero") : "");
+        case T::Pair:
+            return "must be " + names + "two numbers" + range + (ordered ? ", the first <= the second" : "");
+        case T::List: return "must be a comma-separated list of " + list(choices) + " (at least one)";
+    }
+    return "";
+}
+
+// Checks numbers against a range, in the float they are drawn with.
+bool inRange(double v, double lo, double hi, bool upperOpen) {
+    if (!std::isfinite(v)) return false;
+    if (!std::isfinite(lo)) return true;  // any finite number (a direction, normalised in double)
+    return v >= lo && (upperOpen ? v < hi : v <= hi);
+}
+
+void check(ParameterType type, double lo, double hi, std::span<const std::string_view> choices, bool nonZero,
+           bool ordered, bool upperOpen, Value& value, const std::string& message) {
+    const auto fail = [&] { throw ParameterError(message); };
+    switch (type) {
+        case T::Flag:
+            if (!std::holds_alternative<bool>(value)) fail();
+            return;
+        case T::Number:
+        case T::Integer: {
+            if (!std::holds_alternative<double>(value)) fail();
+            const double v = number(value);
+            if (!inRange(v, lo, hi, upperOpen) || (type == T::Integer && v != std::floor(v))) fail();
+            return;
+        }
+        case T::Choice:
+            if (!std::holds_alternative<std::string>(value) ||
+                std::find(choices.begin(), choices.end(), text(value)) == choices.end())
+                fail();
+            return;
+        case T::Path:
+            if (!std::holds_alternative<std::string>(value) || text(value).empty()) fail();
+            return;
+        case T::Triple:
+        case T::Pair: {
+            if (!std::holds_alternative<std::vector<double>>(value)) fail();
+            const auto& v = numbers(value);
+            if (v.size() != (type == T::Triple ? 3u : 2u)) fail();
+            bool allZero = true;
+            for (double x : v) {
+                if (!inRange(x, lo, hi, upperOpen)) fail();
+                allZero = allZero && x == 0.0;
+            }
+            if (nonZero && allZero) fail();
+            if (ordered && v[0] > v[1]) fail();
+            return;
+        }
+        case T::List: {
+            if (!std::holds_alternative<std::vector<std::string>>(value)) fail();
+            const auto& v = std::get<std::vector<std::string>>(value);
+            if (v.empty()) fail();
+            for (const std::string& n : v)
+                if (std::find(choices.begin(), choices.end(), n) == choices.end()) fail();
+            return;
+        }
+    }
+}
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) return parts;
+        start = comma + 1;
+    }
+}
+
+}  // namespace
+
+std::span<const Parameter> parameters() { return PARAMETERS; }
+
+const Parameter* findParameter(std::string_view name) {
+    for (const Parameter& p : PARAMETERS)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+std::optional<double> decimalNumber(std::string_view t) {
+    std::size_t i = 0, digits = 0;
+    const auto digit = [&](std::size_t k) { return k < t.size() && t[k] >= '0' && t[k] <= '9'; };
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    while (digit(i)) ++i, ++digits;
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        while (digit(i)) ++i, ++digits;
+    }
+    if (digits == 0) return std::nullopt;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        if (!digit(i)) return std::nullopt;
+        while (digit(i)) ++i;
+    }
+    if (i != t.size()) return std::nullopt;
+    const double v = std::strtod(std::string(t).c_str(), nullptr);
+    if (!std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::string shortestNumber(double value, bool isDouble) {
+    char buffer[64];
+    const auto result = isDouble ? std::to_chars(buffer, buffer + sizeof buffer, value)
+                                 : std::to_chars(buffer, buffer + sizeof buffer, float(value));
+    return std::string(buffer, result.ptr);
+}
+
+std::string allowedText(const Parameter& p) {
+    return allowed(p.type, p.valueName, p.rangeText, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen);
+}
+
+std::string allowedText(const LightField& f) {
+    return allowed(f.type, {}, {}, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen);
+}
+
+void checkParameter(const Parameter& p, ParameterValue& value) {
+    check(p.type, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, value, allowedText(p));
+}
+
+void checkLightField(const LightField& f, ParameterValue& value) {
+    check(f.type, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen, value, allowedText(f));
+}
+
+ParameterValue parseParameter(const Parameter& p, const std::string& text) {
+    Value value;
+    switch (p.type) {
+        case T::Flag:
+            if (text == "true") value = true;
+            else if (text == "false") value = false;
+            break;
+        case T::Number:
+        case T::Integer:
+            if (auto v = decimalNumber(text)) value = *v;
+            if (p.type == T::Integer && text.find_first_of(".eE") != std::string::npos) value = std::string();
+            break;
+        case T::Choice:
+        case T::Path: value = text; break;
+        case T::Triple:
+        case T::Pair: {
+            std::vector<double> v;
+            for (const std::string& part : split(text)) {
+                const auto x = decimalNumber(part);
+                if (!x) {
+                    v.clear();
+                    break;
+                }
+                v.push_back(*x);
+            }
+            value = v;
+            break;
+        }
+        case T::List: {
+            std::vector<std::string> names;
+            for (const std::string& part : split(text))
+                if (std::find(names.begin(), names.end(), part) == names.end()) names.push_back(part);
+            value = names;
+            break;
+        }
+    }
+    checkParameter(p, value);
+    return value;
+}
+
+std::string formatParameter(const Parameter& p, const ParameterValue& value) {
+    const bool isDouble = p.name.starts_with("egg-");  // the egg's parameters are doubles, the others floats
+    return std::visit(
+        [&](const auto& v) -> std::string {
+            using V = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<V, bool>) return v ? "true" : "false";
+            else if constexpr (std::is_same_v<V, double>) return shortestNumber(v, isDouble);
+            else if constexpr (std::is_same_v<V, std::string>) return v;
+            else if constexpr (std::is_same_v<V, std::vector<double>>) {
+                std::string out;
+                for (double x : v) out.append(out.empty() ? "" : ",").append(shortestNumber(x, isDouble));
+                return out;
+            } else {
+                std::string out;
+                for (const std::string& x : v) out.append(out.empty() ? "" : ",").append(x);
+                return out;
+            }
+        },
+        value);
+}
+
+std::span<const LightField> lightFields() { return LIGHT_FIELDS; }
+
+const LightField* findLightField(std::string_view name) {
+    for (const LightField& f : LIGHT_FIELDS)
+        if (f.name == name) return &f;
+    return nullptr;
+}
+
+std::string_view lightKindName(LightKind kind) { return LIGHT_KIND_CHOICES[std::size_t(kind)]; }
+
+std::optional<LightKind> parseLightKind(std::string_view name) {
+    for (std::size_t i = 0; i < LIGHT_KIND_CHOICES.size(); ++i)
+        if (LIGHT_KIND_CHOICES[i] == name) return LightKind(i);
+    return std::nullopt;
+}
+
+void SceneInput::add(Setting setting) {
+    for (Setting& s : settings)
+        if (s.parameter == setting.parameter) {
+            s = std::move(setting);
+            return;
+        }
+    settings.push_back(std::move(setting));
+}
+
+const Setting* SceneInput::find(std::string_view name) const {
+    for (const Setting& s : settings)
+        if (s.parameter->name == name) return &s;
+    return nullptr;
+}
+
+SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern) {
+    SceneState s;
+    const auto apply = [&](const Setting& setting) {
+        try {
+            if (setting.parameter->type == T::Path) {
+                PatternChoice pattern = loadPattern(text(setting.value), setting.origin);
+                s.pattern = std::move(pattern.ornament);
+                s.patternName = std::move(pattern.name);
+            } else {
+                setting.parameter->set(s, setting.value);
+            }
+        } catch (const ParameterError& e) {
+            const std::string what = e.what();
+            const bool range = what.starts_with("must be") && !setting.written.empty();
+            throw ParameterError(setting.origin + " " + what + (range ? ", got " + setting.written : ""));
+        }
+    };
+    if (const Setting* stage = input.find("stage")) apply(*stage);
+    if (input.lights) s.lights = *input.lights;
+    for (const Parameter& p : PARAMETERS)
+        if (const Setting* setting = input.find(p.name); setting && p.name != "stage") apply(*setting);
+
+    if (auto problem = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4)) {
+        const std::string name = "egg-" + problem->parameter;
+        const Setting* setting = input.find(name);
+        throw ParameterError((setting ? setting->origin : "--" + name) + ": no valid egg: " + problem->message);
+    }
+    if (auto problem = validateLights(s.lights))
+        throw ParameterError((input.lights ? input.lightsOrigin + ": " : std::string()) + *problem);
+    return s;
+}
+
+}  // namespace lightlab::core

@@ -1,0 +1,71 @@
+#pragma once
+// What the TOML readers (pattern and scene files) share: the file read with every check, the text
+// as toml++ may get it (ASCII only), and the words of their messages.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <toml++/toml.h>
+#include <utility>
+#include <vector>
+
+namespace lightlab::io {
+
+// A file that cannot be read: "cannot read 'f.toml': it is a FIFO (named pipe), not a pattern file".
+struct FileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The whole file, refusing at once (never blocking) anything that is not a regular file of at
+// most `limit` bytes; `kind` names what it should be ("a pattern file"). Throws FileError.
+std::string readSmallFile(const std::string& path, std::size_t limit, const std::string& kind);
+
+// The text as toml++ gets it: ASCII only. toml++ 3.3 reaches undefined behaviour when it tests
+// some characters beyond ASCII for whitespace (its is_non_ascii_horizontal_whitespace), so none
+// may reach it: in a basic string each becomes its \uXXXX escape (the same string once parsed),
+// in a comment a '?', and anywhere else (a literal string, a key, a value) is an error. Columns
+// of the escaped text map back to the file's.
+class AsciiToml {
+public:
+    explicit AsciiToml(std::string_view text);
+    const std::string& text() const { return mText; }
+    // The first character no file may hold, with its place, if there was one.
+    const std::optional<std::pair<toml::source_position, std::string>>& problem() const { return mProblem; }
+    // A place in text() as a place in the file.
+    toml::source_position original(toml::source_position at) const {
+        std::size_t shift = 0;  // how much longer the escapes before it on its line made the line
+        for (const Shift& s : mShifts) {
+            if (s.line != at.line) continue;
+            const std::size_t start = s.column + shift;  // the escape's first column in text()
+            if (at.column <= start) break;
+            if (at.column <= start + s.extra) return {at.line, toml::source_index(s.column)};  // inside it
+            shift += s.extra;
+        }
+        return {at.line, toml::source_index(at.column - shift)};
+    }
+
+private:
+    struct Shift {
+        std::size_t line, column, extra;  // an escape at this file column, `extra` characters longer
+    };
+    bool problem(std::size_t line, std::size_t column, const std::string& what) {
+        mProblem = {{toml::source_index(line), toml::source_index(column)}, what};
+        return false;
+    }
+    std::string mText;
+    std::vector<Shift> mShifts;
+    std::optional<std::pair<toml::source_position, std::string>> mProblem;
+};
+
+
+// A value as a message echoes it: a number as written back, anything else by its type.
+std::string describe(const toml::node& node);
+
+// " (did you mean 'x'?)" when a known word is close to what was written.
+std::string suggestion(std::string_view written, const std::vector<std::string_view>& known);
+
+// toml++ reports an array left open by the next table header it cannot read as a value; this
+// says which '[' is not closed instead (or nothing).
+std::string unclosedBracketHint(const AsciiToml& ascii, const toml::source_region& where);
+
+}  // namespace lightlab::io
