@@ -91,6 +91,7 @@ add_library(lightlab_io STATIC
   src/io/MeshFile.cpp
   src/io/PatternFile.cpp
   src/io/Toml.cpp
+  src/io/SceneFile.cpp
   ${LIGHTLAB_PATTERN_CPP}
 )
 target_link_libraries(lightlab_io PUBLIC lightlab_core PRIVATE PNG::PNG PkgConfig::TOMLPP)

@@ -11,6 +11,7 @@ add_executable(lightlab_core_tests
   core/EggTest.cpp
   core/LightingTest.cpp
   core/LightModelTest.cpp
+  core/ParametersTest.cpp
   core/InputTest.cpp
   core/SceneStateTest.cpp
   core/OrnamentTest.cpp
@@ -59,7 +60,7 @@ set_tests_properties(window.keys_match_render PROPERTIES LABELS window TIMEOUT 1
 # nlohmann::json for the glTF structure rules.
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(lightlab_io_tests io/MeshFileTest.cpp io/PatternFileTest.cpp io/GlbTextureTest.cpp)
+add_executable(lightlab_io_tests io/MeshFileTest.cpp io/PatternFileTest.cpp io/GlbTextureTest.cpp io/SceneFileTest.cpp)
 target_include_directories(lightlab_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_io_tests PRIVATE lightlab_io assimp::assimp nlohmann_json::nlohmann_json
                       PkgConfig::TINYOBJ PkgConfig::STB GTest::gtest_main)

@@ -1,11 +1,13 @@
 #include "app/Options.h"
 
 #include "core/EggPresets.h"
+#include "core/Parameters.h"
 #include "core/Text.h"
 #include "core/Shapes.h"
 #include "io/AtomicFile.h"
 #include "io/MeshFile.h"
 #include "io/PatternFile.h"
+#include "io/SceneFile.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -25,34 +27,7 @@ namespace {
 
 std::string got(const std::string& text) { return ", got " + core::quoted(text); }
 
-// A plain decimal number: digits with an optional sign, point and exponent. Hexadecimal
-// ("0x10", "0x1p3"), "inf", "nan" and spaces are not numbers a user means here.
-bool isDecimal(const std::string& t) {
-    std::size_t i = 0, digits = 0;
-    const auto digit = [&](std::size_t k) { return k < t.size() && std::isdigit(static_cast<unsigned char>(t[k])); };
-    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
-    while (digit(i)) ++i, ++digits;
-    if (i < t.size() && t[i] == '.') {
-        ++i;
-        while (digit(i)) ++i, ++digits;
-    }
-    if (digits == 0) return false;
-    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
-        ++i;
-        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
-        if (!digit(i)) return false;
-        while (digit(i)) ++i;
-    }
-    return i == t.size();
-}
-
-// Reads a whole string as one finite decimal number.
-std::optional<double> toNumber(const std::string& text) {
-    if (!isDecimal(text)) return std::nullopt;
-    const double v = std::strtod(text.c_str(), nullptr);
-    if (!std::isfinite(v)) return std::nullopt;
-    return v;
-}
+std::optional<double> toNumber(const std::string& text) { return core::decimalNumber(text); }
 
 std::string number(double v) {
     std::ostringstream text;
@@ -69,29 +44,6 @@ double numberIn(const std::string& option, const std::string& text, double lo, d
     return *v;
 }
 
-int integerIn(const std::string& option, const std::string& text, int lo, int hi) {
-    const auto v = toNumber(text);
-    if (!v || *v != std::floor(*v) || *v < lo || *v > hi || text.find_first_of(".eE") != std::string::npos)
-        throw UsageError(option + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
-                         got(text));
-    return int(*v);
-}
-
-std::optional<glm::dvec3> toTriple(const std::string& text) {
-    std::vector<double> values;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t comma = text.find(',', start);
-        const auto v = toNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (!v) return std::nullopt;
-        values.push_back(*v);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (values.size() != 3) return std::nullopt;
-    return glm::dvec3(values[0], values[1], values[2]);
-}
-
 std::optional<std::pair<int, int>> toPair(const std::string& text) {
     const std::size_t comma = text.find(',');
     if (comma == std::string::npos) return std::nullopt;
@@ -102,86 +54,68 @@ std::optional<std::pair<int, int>> toPair(const std::string& text) {
     return std::pair<int, int>(int(*x), int(*y));
 }
 
-glm::vec3 colorTriple(const std::string& option, const std::string& text) {
-    const auto v = toTriple(text);
-    if (!v || glm::any(glm::lessThan(*v, glm::dvec3(0.0))) || glm::any(glm::greaterThan(*v, glm::dvec3(1.0))))
-        throw UsageError(option + " must be R,G,B with each a number in [0, 1]" + got(text));
-    return glm::vec3(*v);
-}
-
-glm::vec3 direction(const std::string& option, const std::string& text) {
-    const auto v = toTriple(text);
-    // Normalised in double: a tiny but non-zero vector would underflow when squared in float.
-    const glm::dvec3 d = v ? *v / std::max({std::abs(v->x), std::abs(v->y), std::abs(v->z), 1e-300}) : glm::dvec3(0.0);
-    const double length = glm::length(d);
-    if (!v || !(length > 0.0) || !std::isfinite(length))
-        throw UsageError(option + " must be X,Y,Z, three numbers not all zero" + got(text));
-    return glm::vec3(d / length);
-}
-
-template <class Enum>
-Enum named(const std::string& option, const std::string& text, std::optional<Enum> (*parse)(std::string_view),
-           const char* allowed) {
-    if (auto v = parse(text)) return *v;
-    throw UsageError(option + " must be one of " + allowed + got(text));
-}
-
 // The commands an option belongs to; given to another, CLI11 leaves it over and the message says
 // where it belongs.
 enum : unsigned { VIEW = 1, RENDER = 2, EXPORT = 4, PROBE = 8, ALL = 15 };
 constexpr const char* COMMAND_NAMES[] = {"view", "render", "export", "probe"};
 
 // Every option is read as text and checked after CLI11 has split the command line, so that each
-// error names its option and the range it allows in one line.
+// error names its option and the range it allows in one line. The scene's parameters come from
+// core::parameters() (every command takes them: export notes those that draw no mesh); these
+// are the commands' own.
 struct OptionSpec {
-    const char* name;
-    const char* value;  // how --help shows its value
-    const char* help;
+    std::string name;
+    std::string value;  // how --help shows its value
+    std::string help;
     unsigned commands = ALL;
 };
-const OptionSpec OPTIONS[] = {
-    {"--stage", "S", "ambient | diffuse | ellipsoid | pisanka (default diffuse)"},
-    {"--object", "O", "cube | ellipsoid | hugelschaffer | universal-egg | pisanka: overrides the stage's object"},
-    {"--ambient", "A", "A_l, the ambient light, 0..1 (default 0.5)"},
-    {"--light-color", "R,G,B", "C_l, each 0..1 (default 1,1,1)"},
-    {"--light-dir", "X,Y,Z", "L, the direction the light travels, not all zero; normalised (default 0,-1,0)"},
-    {"--object-color", "R,G,B", "C_m, each 0..1 (default: the stage's)"},
-    {"--rotate-x", "DEG", "rot_x in degrees, -36000..36000 (default 0)"},
-    {"--rotate-y", "DEG", "rot_y in degrees, -36000..36000 (default 0)"},
-    {"--egg-a", "A", "the ellipsoid's a, half its length along X, 0.001..100 (default 1.3)"},
-    {"--egg-b", "B", "the ellipsoid's b, its largest radius, 0.001..100 (default 0.7)"},
-    {"--egg-preset", "NAME", "an egg shape: hen | guillemot | ostrich | ural-owl | pear (docs/eggs.md)"},
-    {"--egg-length", "L", "the egg's length along X, 0.001..1000 (default 2.6)"},
-    {"--egg-breadth", "B", "its largest diameter, 0.001..1000 (default 1.9)"},
-    {"--egg-shift", "W", "how far the widest point lies towards the blunt end, in [0, L/2) (default 0.15)"},
-    {"--egg-d4", "D", "the diameter at L/4 from the pointed end (universal egg and pisanka; default: Hugelschaffer's)"},
-    {"--pattern", "P", "the pisanka's ornament: a preset (classic, hutsul, bukovina, lemko, opole, podlasie, sorbian) "
-                       "or a .toml file (docs/patterns.md)"},
-    {"--stacks", "N", "segments along X, 3..4096 (default 50; eggs 96)"},
-    {"--slices", "N", "segments around X, 3..4096 (default 10; eggs 96)"},
-    {"--normals", "M", "flat (per quad, eq. 7-12) | smooth (analytic) (default flat; eggs smooth)"},
-    {"--width", "W", "picture or window width in pixels, 16..8192 (default 800)"},
-    {"--height", "H", "picture or window height in pixels, 16..8192 (default 600)"},
-    {"--zoom", "Z", "narrows the field of view for close-ups, 1..10 (default 1: 45 degrees)"},
+const OptionSpec COMMAND_OPTIONS[] = {
+    {"--scene", "FILE.toml", "a scene file: everything that decides a picture (options given here override it)"},
     {"--scale", "S", "positions times S, 0.000001..1000000 (default 1; 10 makes a 2.6-unit egg 26 mm long in STL)",
      EXPORT},
     {"-o,--output", "FILE", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default "
                             "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it)",
      VIEW | RENDER | EXPORT},
+    {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
 };
-struct FlagSpec {
-    const char* name;
-    const char* help;
-};
-const FlagSpec FLAGS[] = {
-    {"--two-sided", "use |A_d| as eq. 3 writes it, instead of max(0, A_d)"},
-    {"--no-axes", "do not draw the axes"},
-};
+
+// "--ambient" for core's "ambient".
+std::string optionName(const core::Parameter& p) { return "--" + std::string(p.name); }
+
+// A parameter's help line: its words, what it allows and its default.
+std::string helpOf(const core::Parameter& p) {
+    std::string allowed = core::allowedText(p);
+    allowed = allowed.substr(allowed.find("must be ") + 8);
+    std::string help(p.help);
+    if (p.type != core::ParameterType::Flag && p.type != core::ParameterType::Path) help.append(": ").append(allowed);
+    if (!p.defaultText.empty()) help.append(" (default ").append(p.defaultText).append(")");
+    return help;
+}
+
+// Every option with a value: the scene's parameters (not the flags), then the commands' own.
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> all = [] {
+        std::vector<OptionSpec> out;
+        for (const core::Parameter& p : core::parameters())
+            if (p.type != core::ParameterType::Flag) out.push_back({optionName(p), std::string(p.valueName), helpOf(p)});
+        out.insert(out.end(), std::begin(COMMAND_OPTIONS), std::end(COMMAND_OPTIONS));
+        return out;
+    }();
+    return all;
+}
+
+// The flags: the scene's parameters of type Flag.
+std::vector<std::string> flagNames() {
+    std::vector<std::string> out;
+    for (const core::Parameter& p : core::parameters())
+        if (p.type == core::ParameterType::Flag) out.push_back(optionName(p));
+    return out;
+}
 
 // The option names as typed ("-o,--output" is typed "--output" or "-o").
-std::vector<std::string> spellings(const char* name) {
+std::vector<std::string> spellings(const std::string& name) {
     std::vector<std::string> out;
     std::string all = name;
     for (std::size_t start = 0; start <= all.size();) {
@@ -207,7 +141,7 @@ std::string commandsOf(unsigned mask) {
 class RawOptions {
 public:
     RawOptions(CLI::App& app, unsigned command) {
-        for (const OptionSpec& spec : OPTIONS) {
+        for (const OptionSpec& spec : options()) {
             if (!(spec.commands & command)) continue;
             // Given twice, the last one counts (a script may append an override).
             mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], spec.help)
@@ -215,7 +149,9 @@ public:
                                       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         }
         // A flag takes --two-sided, --two-sided=true or --two-sided=false (and refuses other values).
-        for (const FlagSpec& spec : FLAGS) mFlags[spec.name] = app.add_flag(spec.name, mFlagValues[spec.name], spec.help);
+        for (const core::Parameter& p : core::parameters())
+            if (p.type == core::ParameterType::Flag)
+                mFlags[optionName(p)] = app.add_flag(optionName(p), mFlagValues[optionName(p)], std::string(p.help));
     }
     std::optional<std::string> value(const std::string& name) const {
         const auto at = mOptions.find(name);
@@ -251,51 +187,21 @@ public:
         if (auto v = mCommand.value(name)) return v;
         return mTop ? mTop->value(name) : std::nullopt;
     }
-    bool flag(const std::string& name) const {
-        if (auto v = mCommand.flag(name)) return *v;
-        return mTop && mTop->flag(name).value_or(false);
+    // A flag's value where it was given.
+    std::optional<bool> flag(const std::string& name) const {
+        if (auto v = mCommand.flag(name)) return v;
+        return mTop ? mTop->flag(name) : std::nullopt;
     }
     bool has(const std::string& name) const {
-        const bool isFlag = std::any_of(std::begin(FLAGS), std::end(FLAGS), [&](const FlagSpec& f) { return name == f.name; });
-        return isFlag ? flag(name) : bool((*this)[name]);
+        const auto flags = flagNames();
+        const bool isFlag = std::find(flags.begin(), flags.end(), name) != flags.end();
+        return isFlag ? flag(name).value_or(false) : bool((*this)[name]);
     }
 
 private:
     const RawOptions& mCommand;
     const RawOptions* mTop;
 };
-
-// The egg: a preset's proportions at --egg-length, then each parameter given overrides; the
-// result must be a valid egg (core::eggProblem), whichever object is drawn.
-void interpretEgg(const Given& o, core::SceneState& s) {
-    const auto length = o["--egg-length"];
-    if (length) s.egg.length = numberIn("--egg-length", *length, 0.001, 1000.0);
-    if (auto v = o["--egg-preset"]) {
-        const core::EggPreset* preset = core::findEggPreset(*v);
-        if (!preset) {
-            std::string names;
-            for (const core::EggPreset& p : core::eggPresets()) names += (names.empty() ? "" : ", ") + std::string(p.name);
-            throw UsageError("--egg-preset must be one of " + names + got(*v));
-        }
-        s.egg = core::scaledEgg(*preset, s.egg.length);
-        s.eggPreset = preset->name;
-    }
-    if (auto v = o["--egg-breadth"]) s.egg.breadth = numberIn("--egg-breadth", *v, 0.001, 1000.0);
-    if (auto v = o["--egg-shift"]) {
-        const auto w = toNumber(*v);
-        if (!w || *w < 0 || *w >= s.egg.length / 2)
-            throw UsageError("--egg-shift must be a number in [0, L/2) = [0, " + number(s.egg.length / 2) + ")" + got(*v));
-        s.egg.shift = *w;
-    }
-    if (auto v = o["--egg-d4"]) s.egg.d4 = numberIn("--egg-d4", *v, 0.001, 1000.0);
-    if (auto problem = core::eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4)) {
-        const std::string option = problem->parameter == "length"    ? "--egg-length"
-                                   : problem->parameter == "breadth" ? "--egg-breadth"
-                                   : problem->parameter == "shift"   ? "--egg-shift"
-                                                                     : "--egg-d4";
-        throw UsageError(option + ": no valid egg: " + problem->message);
-    }
-}
 
 // Notes for options that change nothing in what this command makes (the window is left out: its
 // keys can switch to a stage or object where they act).
@@ -324,11 +230,29 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
         unused({"--stage"}, "--object chooses the object, and export writes no lighting");
     if (command == Command::Export) {
         unused({"--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
-                "--two-sided", "--no-axes"},
+                "--two-sided", "--no-axes", "--light-pos", "--attenuation", "--spot-dir", "--spot-angles", "--specular",
+                "--shininess", "--specular-model", "--shading", "--eye", "--gamma", "--terms", "--background"},
                "export writes the object's shape and colours, not a picture");
-    } else if (s.lightingModel() == core::LightingModel::Ambient) {
-        unused({"--light-dir", "--two-sided", "--normals"}, "the ambient stage's eq. 1 has no light direction");
+        return notes;
     }
+    const core::Terms terms = s.effectiveTerms();
+    const core::LightKind kind = s.lights[0].kind;
+    if (s.stage == core::Stage::Ambient) {
+        unused({"--light-dir", "--two-sided", "--normals", "--specular", "--shininess", "--specular-model", "--terms"},
+               "the ambient stage's eq. 1 is the ambient term alone");
+    } else if (s.specular == 0.0f || !terms.specular) {
+        unused({"--shininess", "--specular-model"},
+               s.specular == 0.0f ? "k_s is 0 (--specular): no highlight" : "--terms leaves the specular term out");
+    }
+    if (kind != core::LightKind::Directional && s.stage != core::Stage::Ambient)
+        unused({"--light-dir"}, "light 0 is a " + std::string(core::lightKindName(kind)) +
+                                    " light: --light-dir is a directional light's (a spot's axis is --spot-dir)");
+    if (kind == core::LightKind::Directional)
+        unused({"--attenuation", "--spot-angles"},
+               "light 0 is directional: attenuation and spot angles are for point and spot lights (--light-pos, --spot-dir)");
+    else if (kind == core::LightKind::Point)
+        unused({"--spot-angles"}, "light 0 is a point light: the spot angles need --spot-dir");
+    if (!terms.ambient) unused({"--ambient"}, "--terms leaves the ambient term out");
     return notes;
 }
 
@@ -348,43 +272,58 @@ void checkOutput(Command command, const std::string& text) {
     if (std::filesystem::is_directory(path, error)) throw UsageError("-o names a folder, not a file" + got(text));
 }
 
+// The scene: the scene file's settings (--scene), then those given on the command line, applied
+// in the parameter table's order.
+core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes) {
+    core::SceneInput input;
+    if (auto file = o["--scene"]) {
+        try {
+            input = io::loadScene(*file);
+        } catch (const io::SceneError& e) {
+            throw UsageError(e.what());
+        }
+    }
+    for (const core::Parameter& p : core::parameters()) {
+        const std::string name = optionName(p);
+        if (p.type == core::ParameterType::Flag) {
+            if (auto v = o.flag(name)) input.add({&p, *v, name, ""});
+            continue;
+        }
+        const auto text = o[name];
+        if (!text) continue;
+        try {
+            input.add({&p, core::parseParameter(p, *text), name, p.type == core::ParameterType::Path ? "" : core::quoted(*text)});
+        } catch (const core::ParameterError& e) {
+            throw UsageError(name + " " + e.what() + got(*text));
+        }
+    }
+    const auto loadPattern = [&](const std::string& text, const std::string& origin) {
+        try {
+            io::Pattern pattern = io::loadPattern(text);
+            for (const std::string& note : pattern.notes) notes.push_back(origin + " " + core::quoted(text) + ": " + note);
+            const bool file = core::endsWithIgnoringCase(text, ".toml");
+            return core::PatternChoice{std::move(pattern.ornament), pattern.name, file ? text : std::string()};
+        } catch (const io::PatternError& e) {
+            throw core::ParameterError(e.what());
+        }
+    };
+    try {
+        return core::buildScene(input, loadPattern);
+    } catch (const core::ParameterError& e) {
+        throw UsageError(e.what());
+    }
+}
+
 CommandLine interpret(Command command, const Given& o) {
     CommandLine c;
     c.command = command;
-    core::SceneState& s = c.state;
-    using namespace core;
-    if (auto v = o["--stage"])
-        applyStage(s, named<Stage>("--stage", *v, parseStage, "ambient, diffuse, ellipsoid, pisanka, specular, point, spot, lights"));
-    if (auto v = o["--object"])
-        s.object = named<ObjectKind>("--object", *v, parseObject, "cube, ellipsoid, hugelschaffer, universal-egg, pisanka");
-    if (auto v = o["--ambient"]) s.lights[0].ambient = numberIn("--ambient", *v, 0.0, 1.0);
-    if (auto v = o["--light-color"]) s.lights[0].color = colorTriple("--light-color", *v);
-    if (auto v = o["--light-dir"]) s.lights[0].direction = direction("--light-dir", *v);
-    if (auto v = o["--object-color"]) s.objectColor = colorTriple("--object-color", *v);
-    if (auto v = o["--rotate-x"]) s.rotateX = numberIn("--rotate-x", *v, -36000.0, 36000.0);
-    if (auto v = o["--rotate-y"]) s.rotateY = numberIn("--rotate-y", *v, -36000.0, 36000.0);
-    if (auto v = o["--egg-a"]) s.eggA = numberIn("--egg-a", *v, 0.001, 100.0);
-    if (auto v = o["--egg-b"]) s.eggB = numberIn("--egg-b", *v, 0.001, 100.0);
-    interpretEgg(o, s);
-    if (auto v = o["--pattern"]) {
-        try {
-            io::Pattern pattern = io::loadPattern(*v);
-            for (const std::string& note : pattern.notes) c.notes.push_back("--pattern " + core::quoted(*v) + ": " + note);
-            s.pattern = std::move(pattern.ornament);
-            s.patternName = pattern.name;
-        } catch (const io::PatternError& e) {
-            throw UsageError("--pattern " + std::string(e.what()));
-        }
-    }
+    c.state = interpretScene(o, c.notes);
+    const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
-    if (auto v = o["--stacks"]) s.stacks = integerIn("--stacks", *v, MIN_SEGMENTS, MAX_SEGMENTS);
-    if (auto v = o["--slices"]) s.slices = integerIn("--slices", *v, MIN_SEGMENTS, MAX_SEGMENTS);
-    if (auto v = o["--normals"]) s.normals = named<NormalMode>("--normals", *v, parseNormals, "flat, smooth");
-    if (auto v = o["--width"]) s.width = integerIn("--width", *v, MIN_SIZE, MAX_SIZE);
-    if (auto v = o["--height"]) s.height = integerIn("--height", *v, MIN_SIZE, MAX_SIZE);
-    if (auto v = o["--zoom"]) s.zoom = numberIn("--zoom", *v, MIN_ZOOM, MAX_ZOOM);
-    s.twoSided = o.flag("--two-sided");
-    s.axes = !o.flag("--no-axes");
+    if (auto v = o["--save-scene"]) {
+        if (!core::endsWithIgnoringCase(*v, ".toml")) throw UsageError("--save-scene must name a .toml file" + got(*v));
+        c.saveScene = *v;
+    }
 
     if (auto v = o["-o,--output"]) {
         checkOutput(command, *v);
@@ -425,7 +364,7 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
     if (arg.size() > 1 && arg[0] == '-') {
         const std::string name = arg.substr(0, arg.find('='));
         std::vector<std::string> here;
-        for (const OptionSpec& spec : OPTIONS)
+        for (const OptionSpec& spec : options())
             for (const std::string& spelling : spellings(spec.name)) {
                 if (spelling == name && !commandGiven)
                     throw UsageError(name + " is not an option of the window: it is for " + commandsOf(spec.commands) +
@@ -436,7 +375,7 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
                                      " (see " + help + ")");
                 if (spec.commands & (1u << int(command))) here.push_back(spelling);
             }
-        for (const FlagSpec& spec : FLAGS) here.emplace_back(spec.name);
+        for (const std::string& flag : flagNames()) here.push_back(flag);
         here.emplace_back("--help");
         throw UsageError("unknown option " + core::quoted(name) + didYouMean(name, here) + "; see " + help);
     }
@@ -480,7 +419,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     subcommands[3]->footer("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250");
     app.footer(
         "Examples:\n"
-        "  lightlab                                        the window (keys: arrows, F1/F2, 1-4, N, O, E, P, F12, Esc)\n"
+        "  lightlab                                        the window (keys: arrows, F1/F2, 1-8, N, O, E, P, M, V, G, F3-F6, F12, Esc)\n"
         "  lightlab render --stage ambient --ambient 0.8 -o ambient.png\n"
         "  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png\n"
         "  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl\n"
@@ -529,7 +468,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     // Options given before the command belong to the window; those the command lacks are refused.
     if (commandGiven)
         for (const std::string& name : top.given())
-            for (const OptionSpec& spec : OPTIONS)
+            for (const OptionSpec& spec : options())
                 if (spec.name == name && !(spec.commands & (1u << index)))
                     throw UsageError(spellings(spec.name).back() + " is not an option of " + COMMAND_NAMES[index] +
                                      ": it is for " + commandsOf(spec.commands));

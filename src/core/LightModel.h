@@ -51,6 +51,7 @@ struct LightSource {
     glm::vec3 position{0.0f};              // P_i, point and spot
     glm::vec3 attenuation{1, 0, 0};        // (k_c, k_l, k_q), point and spot
     float innerDegrees = 20.0f, outerDegrees = 30.0f;  // spot half-angles, 0 <= inner <= outer < 90
+    bool operator==(const LightSource&) const = default;
 };
 
 enum class SpecularModel { Phong, BlinnPhong };

@@ -37,8 +37,11 @@ glm::vec3 vec(const Value& v) { return {float(numbers(v)[0]), float(numbers(v)[1
 Value of(glm::vec3 v) { return std::vector<double>{v.x, v.y, v.z}; }
 
 // A direction normalised in double: a tiny but non-zero vector would underflow when squared in float.
+// One that is unit length already, as far as a float can be, is kept as it is, so that a direction
+// written out and read back is the same float vector.
 glm::vec3 unit(const Value& v) {
     const glm::dvec3 d(numbers(v)[0], numbers(v)[1], numbers(v)[2]);
+    if (std::abs(glm::length(d) - 1.0) < 1e-6) return glm::vec3(d);
     const glm::dvec3 scaled = d / std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
     return glm::vec3(scaled / glm::length(scaled));
 }
@@ -153,7 +156,7 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.breadth; }},
     {.name = "egg-shift", .type = T::Number, .valueName = "W", .lo = 0, .hi = 1000, .rangeText = "[0, L/2)",
      .defaultText = "0.15",
-     .help = "how far the widest point lies towards the blunt end, in [0, L/2)",
+     .help = "how far the widest point lies towards the blunt end",
      .set =
          [](SceneState& s, const Value& v) {
              if (number(v) >= s.egg.length / 2)
@@ -173,7 +176,7 @@ const Parameter PARAMETERS[] = {
      .help = "the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
              ".toml file (docs/patterns.md)",
      .title = "pattern",
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.patternName; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.patternFile.empty() ? s.patternName : s.patternFile; }},
     {.name = "stacks", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
      .defaultText = "50; eggs 96", .help = "segments along X",
      .set = [](SceneState& s, const Value& v) { s.stacks = int(number(v)); },
@@ -546,6 +549,7 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
                 PatternChoice pattern = loadPattern(text(setting.value), setting.origin);
                 s.pattern = std::move(pattern.ornament);
                 s.patternName = std::move(pattern.name);
+                s.patternFile = std::move(pattern.file);
             } else {
                 setting.parameter->set(s, setting.value);
             }

@@ -112,7 +112,8 @@ struct Setting {
 // What the caller resolves that core cannot read: a pattern's preset or file.
 struct PatternChoice {
     Ornament ornament;
-    std::string name;
+    std::string name;  // for the title
+    std::string file;  // the file it came from, empty for a preset
 };
 using PatternLoader = std::function<PatternChoice(const std::string& text, const std::string& origin)>;
 

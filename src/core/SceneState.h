@@ -62,6 +62,7 @@ struct SceneState {
     float zoom = 1.0f;                       // narrows the field of view: 45 degrees at 1
     Ornament pattern = defaultOrnament();    // the pisanka's decoration
     std::string patternName = "classic";     // its preset's name or file, for the title
+    std::string patternFile;                 // the .toml file it came from, as given; empty for a preset
     float specular = 0.0f;                   // k_s in [0, 1]
     float shininess = 32.0f;                 // alpha in [1, 1024]
     SpecularModel specularModel = SpecularModel::Phong;
@@ -91,6 +92,7 @@ struct SceneState {
     // Length along X of the object (for the ornament's metric).
     double objectLength() const;
     bool isEgg() const;  // hugelschaffer, universal-egg or pisanka
+    bool operator==(const SceneState&) const = default;
 };
 
 // The projection and camera of the conventions table; the model matrix of the sheet,

@@ -141,7 +141,15 @@ std::string describe(const toml::node& node) {
     }
     if (const auto* text = node.as_string()) return "the string " + core::quoted(text->get());
     if (node.is_boolean()) return node.value_or(false) ? "true" : "false";
-    if (node.is_array()) return "an array";
+    if (const auto* array = node.as_array()) {
+        // A short array of numbers as written ("[30, 20]"), any other by its size.
+        bool numbers = array->size() <= 8;
+        for (const toml::node& item : *array) numbers = numbers && item.is_number();
+        if (!numbers || array->empty()) return "an array of " + std::to_string(array->size()) + " values";
+        std::string out = "[";
+        for (const toml::node& item : *array) out.append(out.size() > 1 ? ", " : "").append(describe(item));
+        return out + "]";
+    }
     if (node.is_table()) return "a table";
     return "a date or time";
 }

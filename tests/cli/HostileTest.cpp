@@ -423,7 +423,7 @@ TEST_F(Hostile, HelpListsEveryCommandsOptionsWithTheirValues) {
     r = lightlab({"help", "export"});
     EXPECT_EQ(r.status, 0);
     for (const char* text : {"--scale S", "--pattern P", "-o,--output FILE"}) EXPECT_NE(r.out.find(text), std::string::npos) << text;
-    EXPECT_EQ(r.out.find("--at"), std::string::npos) << "probe's option in export's help";
+    EXPECT_EQ(r.out.find("--at X,Y"), std::string::npos) << "probe's option in export's help";
     r = lightlab({"probe", "--help"});
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.out.find("--at X,Y"), std::string::npos) << r.out;

@@ -1,0 +1,285 @@
+#include "io/SceneFile.h"
+
+#include "core/Text.h"
+#include "io/AtomicFile.h"
+#include "io/Toml.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace lightlab::io {
+namespace {
+
+using core::ParameterType;
+using core::ParameterValue;
+
+class Reader {
+public:
+    Reader(std::string source, std::filesystem::path folder) : mSource(std::move(source)), mFolder(std::move(folder)) {}
+
+    core::SceneInput scene(std::string_view text) {
+        const AsciiToml ascii(text);
+        if (const auto& problem = ascii.problem()) failAt(problem->first, problem->second);
+        mAscii = &ascii;
+        toml::table root;
+        try {
+            root = toml::parse(ascii.text(), mSource);
+        } catch (const toml::parse_error& e) {
+            fail(e.source(), core::oneLine(e.description(), 120) + unclosedBracketHint(ascii, e.source()));
+        }
+        core::SceneInput input;
+        std::vector<std::string_view> known;
+        for (const core::Parameter& p : core::parameters()) known.push_back(p.name);
+        known.emplace_back("light");
+        for (const auto& [key, node] : root) {
+            const std::string name(key.str());
+            if (name == "light") {
+                input.lights = lights(node);
+                input.lightsOrigin = core::escaped(mSource, 200);
+                continue;
+            }
+            const core::Parameter* p = core::findParameter(name);
+            if (!p)
+                fail(key.source(), "unknown key " + core::quoted(name) + suggestion(name, known) +
+                                       ", expected a parameter of lightlab's options (lightlab render --help) or "
+                                       "[[light]] tables");
+            ParameterValue value = read(*p, node);
+            input.add({p, std::move(value), place(key.source()) + ": " + name, describe(node)});
+        }
+        return input;
+    }
+
+private:
+    [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
+        failAt(mAscii ? mAscii->original(where.begin) : where.begin, what);
+    }
+    [[noreturn]] void failAt(toml::source_position at, const std::string& what) const {
+        throw SceneError(place(at) + ": " + what);
+    }
+    std::string place(toml::source_position at) const {
+        std::ostringstream text;
+        text << core::escaped(mSource, 200) << ":" << at.line << ":" << at.column;
+        return text.str();
+    }
+    std::string place(const toml::source_region& where) const {
+        return place(mAscii ? mAscii->original(where.begin) : where.begin);
+    }
+
+    // A TOML value in the shape a parameter's type takes, or nothing.
+    std::optional<ParameterValue> shaped(ParameterType type, const toml::node& node) const {
+        switch (type) {
+            case ParameterType::Flag:
+                if (node.is_boolean()) return node.value_or(false);
+                return std::nullopt;
+            case ParameterType::Number:
+            case ParameterType::Integer:
+                if (node.is_number()) return *node.value<double>();
+                return std::nullopt;
+            case ParameterType::Choice:
+            case ParameterType::Path:
+                if (const auto* s = node.as_string()) return s->get();
+                return std::nullopt;
+            case ParameterType::Triple:
+            case ParameterType::Pair: {
+                const auto* array = node.as_array();
+                if (!array) return std::nullopt;
+                std::vector<double> v;
+                for (const toml::node& item : *array) {
+                    if (!item.is_number()) return std::nullopt;
+                    v.push_back(*item.value<double>());
+                }
+                return v;
+            }
+            case ParameterType::List: {
+                // ["ambient", "specular"], or one string as on the command line ("ambient,specular")
+                std::vector<std::string> names;
+                if (const auto* s = node.as_string()) {
+                    std::istringstream parts(s->get());
+                    for (std::string part; std::getline(parts, part, ',');) names.push_back(part);
+                    return names;
+                }
+                const auto* array = node.as_array();
+                if (!array) return std::nullopt;
+                for (const toml::node& item : *array) {
+                    if (!item.is_string()) return std::nullopt;
+                    names.push_back(*item.value<std::string>());
+                }
+                return names;
+            }
+        }
+        return std::nullopt;
+    }
+
+    ParameterValue read(const core::Parameter& p, const toml::node& node) const {
+        std::string must(" ");  // appended piece by piece: GCC 12's -Wrestrict misfires on " " + std::string
+        must.append(tomlAllowed(p.type, core::allowedText(p))).append(", got ").append(describe(node));
+        auto value = shaped(p.type, node);
+        if (!value) fail(node.source(), std::string(p.name) + must);
+        try {
+            core::checkParameter(p, *value);
+        } catch (const core::ParameterError&) {
+            fail(node.source(), std::string(p.name) + must);
+        }
+        if (p.type == ParameterType::Path) {
+            // A pattern file is found beside the scene file; a preset is a name.
+            std::string& path = std::get<std::string>(*value);
+            if (core::endsWithIgnoringCase(path, ".toml") && std::filesystem::path(path).is_relative())
+                path = (mFolder / path).lexically_normal().string();
+        }
+        return *value;
+    }
+
+    // A scene file writes arrays where the command line writes commas.
+    static std::string tomlAllowed(ParameterType type, std::string text) {
+        if (type == ParameterType::Triple || type == ParameterType::Pair) {
+            if (text.starts_with("must be R,G,B")) return "must be [r, g, b]" + text.substr(13);
+            // "must be X,Y,Z, three numbers..." -> "must be an array of three numbers..."
+            const std::size_t count = std::min(text.find("three numbers"), text.find("two numbers"));
+            if (count != std::string::npos) return "must be an array of " + text.substr(count);
+        }
+        if (type == ParameterType::List)
+            return "must be an array of strings, each one of ambient, diffuse, specular (at least one)";
+        return text;
+    }
+
+    std::vector<core::LightSource> lights(const toml::node& node) const {
+        if (node.is_table())
+            fail(node.source(), "'[light]' is a single table: write [[light]], with two brackets, for each light");
+        const toml::array* array = node.as_array();
+        if (!array || array->empty() || !array->is_array_of_tables())
+            fail(node.source(), "'light' must be [[light]] tables, 1 to " + std::to_string(core::MAX_LIGHTS) + " of them");
+        std::vector<core::LightSource> out;
+        for (const toml::node& item : *array) {
+            if (out.size() == std::size_t(core::MAX_LIGHTS))
+                fail(item.source(), "too many lights: a scene has at most " + std::to_string(core::MAX_LIGHTS) +
+                                        " (GL_MAX_LIGHTS of the fixed-function model)");
+            out.push_back(light(*item.as_table(), int(out.size())));
+        }
+        return out;
+    }
+
+    core::LightSource light(const toml::table& t, int index) const {
+        std::string where = "light " + std::to_string(index);
+        std::vector<std::string_view> known;
+        std::string names;
+        for (const core::LightField& f : core::lightFields()) {
+            known.push_back(f.name);
+            names.append(names.empty() ? "" : ", ").append(f.name);
+        }
+        for (const auto& [key, value] : t)
+            if (!core::findLightField(key.str()))
+                fail(key.source(), where + ": unknown key " + core::quoted(key.str()) + suggestion(key.str(), known) +
+                                       ", expected " + names);
+        const toml::node* typeNode = t.get("type");
+        if (!typeNode) fail(t.source(), where + ": 'type' is missing: it must be one of directional, point, spot");
+        core::LightSource light;
+        light.ambient = index == 0 ? 0.5f : 0.0f;  // light 0's ambient is the sheet's A_l
+        for (const core::LightField& f : core::lightFields()) {
+            const toml::node* node = t.get(f.name);
+            const std::string kindName(core::lightKindName(light.kind));
+            const std::string here = f.name == "type" ? where : where + " (" + kindName + ")";
+            const unsigned bit = 1u << unsigned(light.kind);
+            if (!node) {
+                const bool required = (f.name == "position" && light.kind != core::LightKind::Directional) ||
+                                      (f.name == "direction" && light.kind != core::LightKind::Point);
+                if (required)
+                    fail(t.source(), here + ": '" + std::string(f.name) + "' is missing: a " + kindName + " light needs it (" +
+                                         std::string(f.help) + ")");
+                continue;
+            }
+            if (!(f.kinds & bit))
+                fail(node->source(), here + ": '" + std::string(f.name) + "' means nothing to a " + kindName + " light (" +
+                                         std::string(f.help) + ")");
+            const std::string must = ": '" + std::string(f.name) + "' " +
+                                     tomlAllowed(f.type, core::allowedText(f)) + ", got " + describe(*node);
+            auto value = shaped(f.type, *node);
+            if (!value) fail(node->source(), here + must);
+            try {
+                core::checkLightField(f, *value);
+            } catch (const core::ParameterError&) {
+                if (f.name == "angles" && value->index() == 3 && std::get<std::vector<double>>(*value).size() == 2) {
+                    const auto& a = std::get<std::vector<double>>(*value);
+                    if (a[0] > a[1] && a[0] >= 0 && a[1] < 90)
+                        fail(node->source(), here + ": 'angles': inner must be <= outer, got " + describe(*node));
+                }
+                fail(node->source(), here + must);
+            }
+            f.set(light, *value);
+        }
+        return light;
+    }
+
+    std::string mSource;
+    std::filesystem::path mFolder;
+    const AsciiToml* mAscii = nullptr;
+};
+
+// A TOML basic string.
+std::string tomlString(const std::string& text) {
+    std::string out = "\"";
+    for (const unsigned char c : text) {
+        if (c == '"' || c == '\\') out.append(1, '\\').append(1, char(c));
+        else if (c < 0x20 || c == 0x7f) {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\u%04X", unsigned(c));
+            out += escape;
+        } else out += char(c);
+    }
+    return out + "\"";
+}
+
+std::string tomlValue(const ParameterValue& value, bool isDouble) {
+    if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
+    if (const auto* d = std::get_if<double>(&value)) return core::shortestNumber(*d, isDouble);
+    if (const auto* s = std::get_if<std::string>(&value)) return tomlString(*s);
+    std::string out = "[";
+    if (const auto* v = std::get_if<std::vector<double>>(&value))
+        for (double x : *v) out.append(out.size() > 1 ? ", " : "").append(core::shortestNumber(x, isDouble));
+    if (const auto* v = std::get_if<std::vector<std::string>>(&value))
+        for (const std::string& x : *v) out.append(out.size() > 1 ? ", " : "").append(tomlString(x));
+    return out + "]";
+}
+
+}  // namespace
+
+SceneError::SceneError(const std::string& message) : std::runtime_error(core::oneLine(message)) {}
+
+core::SceneInput parseScene(std::string_view text, const std::string& source, const std::filesystem::path& folder) {
+    return Reader(source, folder).scene(text);
+}
+
+core::SceneInput loadScene(const std::string& path) {
+    if (!core::endsWithIgnoringCase(path, ".toml")) throw SceneError("--scene must name a .toml file, got " + core::quoted(path));
+    std::string text;
+    try {
+        text = readSmallFile(path, MAX_SCENE_BYTES, "a scene file");
+    } catch (const FileError& e) {
+        throw SceneError(std::string("--scene ") + e.what());
+    }
+    return parseScene(text, path, folderOf(path));
+}
+
+std::string writeScene(const core::SceneState& s, const std::filesystem::path& folder) {
+    std::string out = "# A lightlab scene: lightlab render --scene THIS.toml draws it (docs: README, \"Scene files\").\n";
+    for (const core::Parameter& p : core::parameters()) {
+        if (p.lightZero) continue;  // in the [[light]] tables
+        auto value = p.get(s);
+        if (!value) continue;  // left to the stage
+        if (p.type == ParameterType::Path && !s.patternFile.empty()) {
+            std::error_code error;
+            const auto file = std::filesystem::absolute(s.patternFile, error);
+            const auto relative = std::filesystem::relative(file, std::filesystem::absolute(folder, error), error);
+            value = relative.empty() || error ? file.string() : relative.string();
+        }
+        out.append(p.name).append(" = ").append(tomlValue(*value, p.name.starts_with("egg-"))).append("\n");
+    }
+    for (const core::LightSource& light : s.lights) {
+        out += "\n[[light]]\n";
+        const unsigned bit = 1u << unsigned(light.kind);
+        for (const core::LightField& f : core::lightFields())
+            if (f.kinds & bit) out.append(f.name).append(" = ").append(tomlValue(f.get(light), false)).append("\n");
+    }
+    return out;
+}
+
+}  // namespace lightlab::io

@@ -1,0 +1,176 @@
+// The parameter table: every row is complete and consistent, values are parsed and checked
+// against their ranges in the float they are drawn with, formatting reads back exactly, and
+// buildScene applies settings in the table's order with the stage first.
+#include "core/EggPresets.h"
+#include "core/Parameters.h"
+
+#include <gtest/gtest.h>
+#include <set>
+
+namespace {
+
+using namespace lightlab::core;
+
+PatternLoader noPatterns() {
+    return [](const std::string& text, const std::string&) -> PatternChoice {
+        throw ParameterError("no patterns in this test: " + text);
+    };
+}
+
+SceneState build(std::initializer_list<std::pair<const char*, const char*>> given) {
+    SceneInput input;
+    for (const auto& [name, text] : given) {
+        const Parameter* p = findParameter(name);
+        EXPECT_NE(p, nullptr) << name;
+        input.add({p, parseParameter(*p, text), std::string("--") + name, text});
+    }
+    return buildScene(input, noPatterns());
+}
+
+TEST(Parameters, EveryRowIsCompleteAndNamedOnce) {
+    std::set<std::string_view> names;
+    for (const Parameter& p : parameters()) {
+        EXPECT_TRUE(names.insert(p.name).second) << p.name << " twice";
+        EXPECT_FALSE(p.help.empty()) << p.name;
+        EXPECT_NE(p.get, nullptr) << p.name;
+        if (p.type != ParameterType::Path) {
+            EXPECT_NE(p.set, nullptr) << p.name;
+        }
+        if (p.type != ParameterType::Flag) {
+            EXPECT_FALSE(p.valueName.empty()) << p.name;
+        }
+        EXPECT_TRUE(allowedText(p).starts_with("must be ")) << p.name;
+        if (p.type == ParameterType::Choice || p.type == ParameterType::List) {
+            EXPECT_FALSE(p.choices.empty()) << p.name;
+        }
+    }
+    // The options the issue names, each one row.
+    for (const char* name : {"specular", "shininess", "specular-model", "shading", "light-pos", "attenuation", "spot-dir",
+                             "spot-angles", "eye", "gamma", "terms", "background", "stage", "ambient", "two-sided"})
+        EXPECT_NE(findParameter(name), nullptr) << name;
+    EXPECT_EQ(parameters().front().name, "stage");  // applied first: it brings its defaults
+}
+
+TEST(Parameters, EggPresetChoicesAreThePresets) {
+    const Parameter* p = findParameter("egg-preset");
+    ASSERT_NE(p, nullptr);
+    ASSERT_EQ(p->choices.size(), eggPresets().size());
+    for (std::size_t i = 0; i < p->choices.size(); ++i) EXPECT_EQ(p->choices[i], eggPresets()[i].name);
+}
+
+TEST(Parameters, RangesAreCheckedWithTheirWords) {
+    const auto error = [](const char* name, const std::string& text) {
+        try {
+            parseParameter(*findParameter(name), text);
+        } catch (const ParameterError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(error("stacks", "2"), "must be an integer in [3, 4096]");
+    EXPECT_EQ(error("stacks", "3.0"), "must be an integer in [3, 4096]");
+    EXPECT_EQ(error("ambient", "1.0000001"), "must be a number in [0, 1]");
+    EXPECT_EQ(error("ambient", "0x1"), "must be a number in [0, 1]");
+    EXPECT_EQ(error("ambient", "nan"), "must be a number in [0, 1]");
+    EXPECT_EQ(error("light-color", "1,1"), "must be R,G,B with each a number in [0, 1]");
+    EXPECT_EQ(error("light-dir", "0,0,0"), "must be X,Y,Z, three numbers not all zero");
+    EXPECT_EQ(error("attenuation", "0,0,0"), "must be C,L,Q, three numbers in [0, 1000], not all zero");
+    EXPECT_EQ(error("spot-angles", "30,20"), "must be INNER,OUTER, two numbers in [0, 90), the first <= the second");
+    EXPECT_EQ(error("spot-angles", "0,90"), "must be INNER,OUTER, two numbers in [0, 90), the first <= the second");
+    EXPECT_EQ(error("eye", "0,0,0"), "must be X,Y,Z, three numbers in [-50, 50], not all zero");
+    EXPECT_EQ(error("gamma", "3.5"), "must be a number in [1, 3]");
+    EXPECT_EQ(error("shininess", "0"), "must be a number in [1, 1024]");
+    EXPECT_EQ(error("terms", "ambient,,diffuse"), "must be a comma-separated list of ambient, diffuse, specular (at least one)");
+    EXPECT_EQ(error("specular-model", "blinn"), "must be one of phong, blinn-phong");
+    EXPECT_EQ(error("spot-angles", "20,20"), "accepted");  // a hard edge
+    EXPECT_EQ(error("spot-angles", "0,89.9"), "accepted");
+    EXPECT_EQ(error("terms", "specular,ambient,specular"), "accepted");
+}
+
+TEST(Parameters, FormattingReadsBackToTheSameValue) {
+    for (const Parameter& p : parameters()) {
+        const SceneState s = build({{"stage", "lights"}, {"egg-preset", "pear"}, {"stacks", "7"}, {"object-color", "0.1,0.2,0.3"},
+                                    {"normals", "flat"}, {"object", "pisanka"}});
+        const auto value = p.get(s);
+        if (!value || p.type == ParameterType::Path) continue;
+        ParameterValue back = parseParameter(p, formatParameter(p, *value));
+        EXPECT_EQ(formatParameter(p, back), formatParameter(p, *value)) << p.name;
+        if (p.name == "stage" || p.name == "egg-preset" || p.name == "spot-dir" || p.name == "light-pos") continue;
+        SceneState again = s;
+        p.set(again, back);  // the same value, read back from its text
+        EXPECT_EQ(again, s) << p.name << " " << formatParameter(p, *value);
+    }
+    EXPECT_EQ(shortestNumber(0.1f), "0.1");
+    EXPECT_EQ(shortestNumber(double(0.1f), true), "0.10000000149011612");
+    EXPECT_EQ(float(*decimalNumber(shortestNumber(1.0f / 3.0f))), 1.0f / 3.0f);
+}
+
+TEST(Parameters, TheStageComesFirstAndBringsItsLights) {
+    // Given after --ambient, the stage still comes first: the ambient given stays.
+    SceneInput input;
+    input.add({findParameter("ambient"), 0.2, "--ambient", "'0.2'"});
+    input.add({findParameter("stage"), std::string("lights"), "--stage", "'lights'"});
+    const SceneState s = buildScene(input, noPatterns());
+    EXPECT_EQ(s.stage, Stage::Lights);
+    ASSERT_EQ(s.lights.size(), 3u);
+    EXPECT_EQ(s.lights[0].ambient, 0.2f);
+    EXPECT_EQ(s.lights[1].kind, LightKind::Point);
+    EXPECT_EQ(s.lights[2].kind, LightKind::Spot);
+    EXPECT_GT(s.specular, 0.0f);
+}
+
+TEST(Parameters, LightZeroBecomesPointThenSpot) {
+    SceneState s = build({{"light-pos", "0,3,0"}});
+    EXPECT_EQ(s.lights[0].kind, LightKind::Point);
+    EXPECT_EQ(s.lights[0].position, glm::vec3(0, 3, 0));
+    s = build({{"spot-dir", "0,-2,0"}, {"light-pos", "1,3,0"}, {"spot-angles", "10,15"}});
+    EXPECT_EQ(s.lights[0].kind, LightKind::Spot);
+    EXPECT_EQ(s.lights[0].direction, glm::vec3(0, -1, 0));
+    EXPECT_EQ(s.lights[0].innerDegrees, 10.0f);
+    EXPECT_EQ(s.lights[0].outerDegrees, 15.0f);
+    try {
+        build({{"spot-dir", "0,-1,0"}});
+        FAIL() << "--spot-dir without a position was accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("--spot-dir needs a position for light 0 (--light-pos X,Y,Z)", 0), 0u) << e.what();
+    }
+    // The spot stage's light 0 has a position already: --spot-dir turns it.
+    s = build({{"stage", "spot"}, {"spot-dir", "1,-1,0"}});
+    EXPECT_NEAR(s.lights[0].direction.x, 0.70710678f, 1e-6f);
+}
+
+TEST(Parameters, EggParametersApplyInTheirOrder) {
+    // The preset is scaled to the length, whatever order they were given in; then breadth overrides.
+    const SceneState s = build({{"egg-breadth", "1.5"}, {"egg-preset", "hen"}, {"egg-length", "3"}});
+    EXPECT_EQ(s.egg.length, 3.0);
+    EXPECT_EQ(s.egg.breadth, 1.5);
+    EXPECT_EQ(s.eggPreset, "hen");
+    EXPECT_EQ(s.egg.shift, scaledEgg(*findEggPreset("hen"), 3.0).shift);
+    try {
+        build({{"egg-shift", "1.4"}});
+        FAIL() << "a shift past L/2 was accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_STREQ(e.what(), "--egg-shift must be a number in [0, L/2) = [0, 1.3), got 1.4");
+    }
+}
+
+TEST(Parameters, TermsAndFlags) {
+    SceneState s = build({{"terms", "specular,diffuse"}, {"two-sided", "true"}, {"no-axes", "true"}});
+    EXPECT_EQ(s.terms, (Terms{false, true, true}));
+    EXPECT_TRUE(s.twoSided);
+    EXPECT_FALSE(s.axes);
+    s = build({{"stage", "ambient"}, {"terms", "ambient,specular"}});
+    EXPECT_EQ(s.effectiveTerms(), (Terms{true, false, false}));  // the ambient stage is eq. 1
+}
+
+TEST(Parameters, LightFieldsCoverTheKinds) {
+    for (const char* name : {"type", "color", "ambient", "position", "direction", "attenuation", "angles"})
+        EXPECT_NE(findLightField(name), nullptr) << name;
+    EXPECT_EQ(findLightField("position")->kinds, 6u);  // point and spot
+    EXPECT_EQ(findLightField("angles")->kinds, 4u);    // spot
+    EXPECT_EQ(parseLightKind("spot"), LightKind::Spot);
+    EXPECT_EQ(lightKindName(LightKind::Point), "point");
+    EXPECT_FALSE(parseLightKind("area"));
+}
+
+}  // namespace
