@@ -73,6 +73,7 @@ fuzz() {
     grep -qxF "$input" "$work/$target-failing" || cp "$input" "$dir/corpus/"
   done
   [ "$target" != pattern ] || cp patterns/*.toml "$dir/corpus/"  # presets added since the corpus was seeded
+  [ "$target" != scene ] || cp scenes/*.toml "$dir/corpus/"      # the README's scenes
   local log=$dir/fuzz.log rc=0
   timeout $((seconds + 300)) "$bin/lightlab_fuzz_$target" "$dir/corpus" -dict="fuzz/$target.dict" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$maxlen" -close_fd_mask=1 \
@@ -96,7 +97,7 @@ fuzz() {
 }
 
 echo "Fuzzing: replaying fuzz/corpus, then $seconds s per target"
-for spec in "pattern 16384" "cmdline 4096"; do
+for spec in "pattern 16384" "cmdline 4096" "scene 8192"; do
   set -- $spec
   replay "$1" "fuzz/corpus/$1" || failed=1
   fuzz "$1" "fuzz/corpus/$1" "$2" || failed=1  # from the inputs that pass, to find what else fails

@@ -2,9 +2,11 @@
 # Renders every picture in docs/ with lightlab itself (headless), so the README shows what the
 # program draws. Run it after a change that alters a picture: scripts/make-docs.sh
 # The README is the one source of the pictures' commands: every `lightlab render OPTIONS -o
-# docs/NAME.png` in it (scripts/readme-pictures.sh lists them) is run here exactly as written,
-# and tests/docs/readme_pictures_test.sh checks that each still draws its picture. Only the two
-# galleries, montages of several renders, are made here.
+# docs/NAME.png` in it (scripts/readme-pictures.sh lists them) is run with --save-scene, which
+# writes its scene file scenes/NAME.toml, and the picture is then drawn from that file alone
+# (`lightlab render --scene scenes/NAME.toml -o docs/NAME.png`). tests/docs/readme_pictures_test.sh
+# checks that the README's command and the scene file each still draw the picture. The two
+# galleries, montages of several renders, get scene files under scenes/gallery/.
 # With LIGHTLAB=PATH it uses that binary instead of building build/release/lightlab.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,13 +18,27 @@ else
 fi
 out=docs
 mkdir -p "$out"
-shot() { local name=$1; shift; "$bin" render "$@" -o "$out/$name.png" | sed 's/^/  /'; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# scene SCENE-FILE PICTURE OPTIONS...: the options' scene saved as SCENE-FILE, then the picture
+# drawn from that file alone.
+scene() {
+  local file=$1 picture=$2; shift 2
+  "$bin" render "$@" -o "$work/options.png" --save-scene "$file" >/dev/null
+  "$bin" render --scene "$file" -o "$picture" | sed 's/^/  /'
+}
+shot() { local name=$1; shift; scene "scenes/gallery/${name#.gallery/}.toml" "$out/$name.png" "$@"; }
 
-echo "The README's pictures"
+echo "The README's pictures, each from its scene file in scenes/"
+mkdir -p scenes/gallery
+rm -f scenes/*.toml scenes/gallery/*.toml
 commands=$(bash scripts/readme-pictures.sh README.md)
 while read -ra words; do
     # words: lightlab render OPTIONS... -o docs/NAME.png; lightlab is the binary just built.
-    "$bin" "${words[@]:1}" | sed 's/^/  /'
+    n=${#words[@]}
+    picture=${words[n - 1]}
+    name=$(basename "$picture" .png)
+    scene "scenes/$name.toml" "$picture" "${words[@]:2:n-4}"
 done <<<"$commands"
 
 echo "Pisanki: every pattern preset"

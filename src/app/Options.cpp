@@ -238,8 +238,9 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     const core::Terms terms = s.effectiveTerms();
     const core::LightKind kind = s.lights[0].kind;
     if (s.stage == core::Stage::Ambient) {
-        unused({"--light-dir", "--two-sided", "--normals", "--specular", "--shininess", "--specular-model", "--terms"},
+        unused({"--light-dir", "--two-sided", "--normals", "--specular", "--shininess", "--specular-model"},
                "the ambient stage's eq. 1 is the ambient term alone");
+        if (terms.ambient) unused({"--terms"}, "the ambient stage keeps the ambient term alone");
     } else if (s.specular == 0.0f || !terms.specular) {
         unused({"--shininess", "--specular-model"},
                s.specular == 0.0f ? "k_s is 0 (--specular): no highlight" : "--terms leaves the specular term out");
@@ -247,6 +248,8 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     if (kind != core::LightKind::Directional && s.stage != core::Stage::Ambient)
         unused({"--light-dir"}, "light 0 is a " + std::string(core::lightKindName(kind)) +
                                     " light: --light-dir is a directional light's (a spot's axis is --spot-dir)");
+    if (s.stage == core::Stage::Ambient && kind == core::LightKind::Point && s.lights[0].attenuation == glm::vec3(1, 0, 0))
+        unused({"--light-pos"}, "in the ambient stage a point light without attenuation gives the same ambient share everywhere");
     if (kind == core::LightKind::Directional)
         unused({"--attenuation", "--spot-angles"},
                "light 0 is directional: attenuation and spot angles are for point and spot lights (--light-pos, --spot-dir)");
@@ -322,6 +325,9 @@ CommandLine interpret(Command command, const Given& o) {
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--save-scene"]) {
         if (!core::endsWithIgnoringCase(*v, ".toml")) throw UsageError("--save-scene must name a .toml file" + got(*v));
+        std::error_code error;
+        if (!std::filesystem::is_directory(io::folderOf(*v), error))
+            throw UsageError("--save-scene: the folder " + core::quoted(io::folderOf(*v).string()) + " does not exist");
         c.saveScene = *v;
     }
 

@@ -15,9 +15,17 @@ float stepped(float value, float step, int direction) {
     return float(units * double(step));
 }
 
-float steppedAmbient(float value, int direction) {
-    const double steps = std::clamp(std::round(double(value) * AMBIENT_STEPS) + direction, 0.0, double(AMBIENT_STEPS));
-    return float(steps / AMBIENT_STEPS);  // 8 / 10.0 rounds to the same float as "0.8" parses to
+// A value in [0, 1] moved by 1 / steps: 8 / 10.0 rounds to the same float as "0.8" parses to.
+float steppedUnit(float value, int steps, int direction) {
+    const double units = std::clamp(std::round(double(value) * steps) + direction, 0.0, double(steps));
+    return float(units / steps);
+}
+
+// Shininess doubles or halves within [1, 1024]: from the default 32 every value is a power of
+// two, exact in a float, so it equals what --shininess 64 parses to.
+float scaledShininess(float value, int direction) {
+    const double next = direction > 0 ? double(value) * 2.0 : double(value) / 2.0;
+    return float(std::clamp(next, double(SHININESS_KEY_MIN), double(SHININESS_KEY_MAX)));
 }
 
 bool setStage(SceneState& s, Stage stage) {
@@ -35,6 +43,10 @@ std::optional<Action> actionForKey(Key key) {
         case Key::Right: return Action::RotateYUp;
         case Key::F1: return Action::AmbientDown;
         case Key::F2: return Action::AmbientUp;
+        case Key::F3: return Action::SpecularDown;
+        case Key::F4: return Action::SpecularUp;
+        case Key::F5: return Action::ShininessDown;
+        case Key::F6: return Action::ShininessUp;
         case Key::Digit1: return Action::StageAmbient;
         case Key::Digit2: return Action::StageDiffuse;
         case Key::Digit3: return Action::StageEllipsoid;
@@ -47,6 +59,9 @@ std::optional<Action> actionForKey(Key key) {
         case Key::O: return Action::NextObject;
         case Key::E: return Action::NextEggPreset;
         case Key::P: return Action::NextPattern;
+        case Key::M: return Action::ToggleSpecularModel;
+        case Key::V: return Action::ToggleShading;
+        case Key::G: return Action::ToggleGamma;
         case Key::F12: return Action::Screenshot;
         case Key::Escape: return Action::Quit;
     }
@@ -60,8 +75,8 @@ bool applyAction(SceneState& s, Action action) {
         case Action::RotateXDown: s.rotateX = stepped(s.rotateX, ROTATION_STEP_DEGREES, -1); break;
         case Action::RotateYDown: s.rotateY = stepped(s.rotateY, ROTATION_STEP_DEGREES, -1); break;
         case Action::RotateYUp: s.rotateY = stepped(s.rotateY, ROTATION_STEP_DEGREES, +1); break;
-        case Action::AmbientDown: s.lights[0].ambient = steppedAmbient(s.lights[0].ambient, -1); break;
-        case Action::AmbientUp: s.lights[0].ambient = steppedAmbient(s.lights[0].ambient, +1); break;
+        case Action::AmbientDown: s.lights[0].ambient = steppedUnit(s.lights[0].ambient, AMBIENT_STEPS, -1); break;
+        case Action::AmbientUp: s.lights[0].ambient = steppedUnit(s.lights[0].ambient, AMBIENT_STEPS, +1); break;
         case Action::StageAmbient: return setStage(s, Stage::Ambient);
         case Action::StageDiffuse: return setStage(s, Stage::Diffuse);
         case Action::StageEllipsoid: return setStage(s, Stage::Ellipsoid);
@@ -89,11 +104,23 @@ bool applyAction(SceneState& s, Action action) {
             if (!s.isEgg()) s.object = ObjectKind::UniversalEgg;
             return true;
         }
+        case Action::ToggleSpecularModel:
+            s.specularModel = s.specularModel == SpecularModel::Phong ? SpecularModel::BlinnPhong : SpecularModel::Phong;
+            return true;
+        case Action::ToggleShading:
+            s.shading = s.shading == Shading::Fragment ? Shading::Vertex : Shading::Fragment;
+            return true;
+        case Action::ToggleGamma: s.gamma = s.gamma == 1.0f ? GAMMA_KEY_VALUE : 1.0f; return true;
+        case Action::SpecularDown: s.specular = steppedUnit(s.specular, SPECULAR_KEY_STEPS, -1); break;
+        case Action::SpecularUp: s.specular = steppedUnit(s.specular, SPECULAR_KEY_STEPS, +1); break;
+        case Action::ShininessDown: s.shininess = scaledShininess(s.shininess, -1); break;
+        case Action::ShininessUp: s.shininess = scaledShininess(s.shininess, +1); break;
         case Action::NextPattern:
         case Action::Screenshot:
         case Action::Quit: return false;
     }
-    return s.rotateX != before.rotateX || s.rotateY != before.rotateY || s.lights[0].ambient != before.lights[0].ambient;
+    return s.rotateX != before.rotateX || s.rotateY != before.rotateY || s.lights[0].ambient != before.lights[0].ambient ||
+           s.specular != before.specular || s.shininess != before.shininess;
 }
 
 }  // namespace lightlab::core

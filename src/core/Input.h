@@ -7,7 +7,16 @@
 
 namespace lightlab::core {
 
-enum class Key { Up, Down, Left, Right, F1, F2, Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, N, O, E, P, F12, Escape };
+// What the keys step through, within LIGHTING.md's ranges.
+constexpr int SPECULAR_KEY_STEPS = 10;                           // F3 / F4: k_s -/+ 1/10, in [0, 1]
+constexpr float SHININESS_KEY_MIN = 1.0f, SHININESS_KEY_MAX = 1024.0f;  // F5 / F6 halve / double alpha
+constexpr float GAMMA_KEY_VALUE = float(2.2);  // G: gamma 1 <-> this, the float --gamma 2.2 parses to
+
+enum class Key {
+    Up, Down, Left, Right, F1, F2, F3, F4, F5, F6,
+    Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
+    N, O, E, P, M, V, G, F12, Escape
+};
 
 enum class Action {
     RotateXUp,      // Up: rot_x + 5 degrees
@@ -28,6 +37,13 @@ enum class Action {
     NextObject,     // O: cube, ellipsoid, hugelschaffer, universal-egg, pisanka, cube, ...
     NextEggPreset,  // E: the next egg preset (on an egg; from another object, the universal egg)
     NextPattern,    // P: the next pattern preset (the app loads it; it shows on the pisanka)
+    ToggleSpecularModel,  // M: Phong <-> Blinn-Phong
+    ToggleShading,        // V: per fragment <-> per vertex (Gouraud)
+    ToggleGamma,          // G: gamma 1 <-> 2.2 (any other gamma goes to 1)
+    SpecularDown,         // F3: k_s - 0.1, kept in [0, 1]
+    SpecularUp,           // F4: k_s + 0.1
+    ShininessDown,        // F5: alpha halved, kept in [1, 1024]
+    ShininessUp,          // F6: alpha doubled
     Screenshot,     // F12 (the app saves it; the state does not change)
     Quit,           // Esc
 };

@@ -76,7 +76,11 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].color); }, .lightZero = true},
     {.name = "light-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF, .defaultText = "0,-1,0",
      .help = "L, the direction light 0 travels (a directional light), normalised", .nonZero = true,
-     .set = [](SceneState& s, const Value& v) { light0(s).direction = unit(v); },
+     .set =
+         [](SceneState& s, const Value& v) {
+             // A spot light's axis is --spot-dir: this is a directional light's direction only.
+             if (light0(s).kind == LightKind::Directional) light0(s).direction = unit(v);
+         },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true},
     {.name = "light-pos", .type = T::Triple, .valueName = "X,Y,Z", .lo = -1000, .hi = 1000,
      .help = "makes light 0 a point light at this position (world space)",

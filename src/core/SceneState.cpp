@@ -126,43 +126,45 @@ void applyStage(SceneState& s, Stage stage) {
         case Stage::Ellipsoid:
         case Stage::Pisanka: break;
         case Stage::Specular:
-            // From behind the cube and above, so that the top face mirrors it towards the eye.
-            s.lights[0].direction = glm::normalize(glm::vec3(0.45f, -0.6f, 0.45f));
+            // From behind the cube and above, so that the top face, turned as in the README's
+            // picture (rot_x 15, rot_y 25), mirrors it towards the eye at its centre.
+            s.lights[0].direction = glm::normalize(glm::vec3(0.6f, -0.7f, 0.25f));
             s.specular = 0.8f;
+            s.shininess = 128.0f;  // a spot on the face, not the whole face
             break;
         case Stage::Point:
             // Close above the cube's top face: it is brightest under the light and fades to its corners.
             s.lights[0].kind = LightKind::Point;
-            s.lights[0].position = {0.3f, 1.9f, 0.5f};
-            s.lights[0].attenuation = {1.0f, 0.5f, 1.0f};
-            s.lights[0].ambient = 0.0f;
+            s.lights[0].position = {0.2f, 1.8f, 0.4f};
+            s.lights[0].attenuation = {1.0f, 0.0f, 0.5f};
             s.specular = 0.3f;
             break;
         case Stage::Spot:
-            // Straight down onto the top face: a disc of light, soft between 15 and 25 degrees.
+            // Straight down onto the top face: a disc of light, soft between 12 and 20 degrees.
             s.lights[0].kind = LightKind::Spot;
             s.lights[0].position = {0.0f, 3.5f, 0.0f};
             s.lights[0].direction = {0.0f, -1.0f, 0.0f};
-            s.lights[0].innerDegrees = 15.0f;
-            s.lights[0].outerDegrees = 25.0f;
+            s.lights[0].innerDegrees = 12.0f;
+            s.lights[0].outerDegrees = 20.0f;
             s.specular = 0.3f;
             break;
         case Stage::Lights: {
-            // Three colours, three kinds: a warm directional light, a green point light and a blue spot.
-            s.lights[0].color = {1.0f, 0.55f, 0.45f};
-            s.lights[0].direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
+            // Three colours, three kinds: a red directional light from the upper left, a green point
+            // light at the right and a blue spot from below in front; where two overlap, colours add.
+            s.lights[0].color = {1.0f, 0.25f, 0.2f};
+            s.lights[0].direction = glm::normalize(glm::vec3(0.8f, -0.6f, -0.2f));
             LightSource point;
             point.kind = LightKind::Point;
-            point.color = {0.3f, 1.0f, 0.4f};
-            point.position = {2.2f, 0.6f, 1.4f};
-            point.attenuation = {1.0f, 0.2f, 0.1f};
+            point.color = {0.2f, 1.0f, 0.3f};
+            point.position = {2.4f, 0.4f, 1.0f};
+            point.attenuation = {1.0f, 0.1f, 0.1f};
             LightSource spot;
             spot.kind = LightKind::Spot;
-            spot.color = {0.35f, 0.5f, 1.0f};
-            spot.position = {-0.6f, 1.0f, 3.2f};
-            spot.direction = glm::vec3(0.2f, -0.3f, -1.0f);
-            spot.innerDegrees = 12.0f;
-            spot.outerDegrees = 22.0f;
+            spot.color = {0.3f, 0.45f, 1.0f};
+            spot.position = {-0.3f, -1.6f, 3.0f};
+            spot.direction = glm::normalize(glm::vec3(0.1f, 0.5f, -1.0f));
+            spot.innerDegrees = 10.0f;
+            spot.outerDegrees = 18.0f;
             s.lights.push_back(point);
             s.lights.push_back(spot);
             s.specular = 0.5f;

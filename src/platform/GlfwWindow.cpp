@@ -22,6 +22,10 @@ std::optional<core::Key> translate(int key) {
         case GLFW_KEY_RIGHT: return core::Key::Right;
         case GLFW_KEY_F1: return core::Key::F1;
         case GLFW_KEY_F2: return core::Key::F2;
+        case GLFW_KEY_F3: return core::Key::F3;
+        case GLFW_KEY_F4: return core::Key::F4;
+        case GLFW_KEY_F5: return core::Key::F5;
+        case GLFW_KEY_F6: return core::Key::F6;
         case GLFW_KEY_1: case GLFW_KEY_KP_1: return core::Key::Digit1;
         case GLFW_KEY_2: case GLFW_KEY_KP_2: return core::Key::Digit2;
         case GLFW_KEY_3: case GLFW_KEY_KP_3: return core::Key::Digit3;
@@ -34,6 +38,9 @@ std::optional<core::Key> translate(int key) {
         case GLFW_KEY_O: return core::Key::O;
         case GLFW_KEY_E: return core::Key::E;
         case GLFW_KEY_P: return core::Key::P;
+        case GLFW_KEY_M: return core::Key::M;
+        case GLFW_KEY_V: return core::Key::V;
+        case GLFW_KEY_G: return core::Key::G;
         case GLFW_KEY_F12: return core::Key::F12;
         case GLFW_KEY_ESCAPE: return core::Key::Escape;
         default: return std::nullopt;

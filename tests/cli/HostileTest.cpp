@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <sstream>
 #include <sys/stat.h>
 #include <thread>
@@ -432,17 +433,37 @@ TEST_F(Hostile, HelpListsEveryCommandsOptionsWithTheirValues) {
 // Every option either changes what the command makes or is named in a note saying why it does
 // not, and a note never names an option that did change it.
 TEST_F(Hostile, EveryOptionActsOrIsNoted) {
-    const std::vector<std::pair<std::string, std::string>> options = {
+    // Each option with its value and, where it can act only with another (shininess needs a
+    // highlight), the companions given with it and in the run it is compared with.
+    struct Case {
+        std::string option, value;
+        std::vector<std::string> companions = {};
+    };
+    const std::vector<std::string> highlight{"--specular", "1", "--shininess", "1"};
+    const std::vector<Case> options = {
         {"--stage", "ambient"},       {"--object", "universal-egg"},  {"--ambient", "0.2"},       {"--light-color", "1,0,0"},
         {"--light-dir", "0,-1,0"},    {"--object-color", "1,0,1"}, {"--rotate-x", "30"},       {"--rotate-y", "30"},
         {"--egg-a", "1.1"},           {"--egg-b", "0.5"},          {"--egg-preset", "pear"},   {"--egg-length", "2"},
         {"--egg-breadth", "1.5"},     {"--egg-shift", "0.3"},      {"--egg-d4", "1.3"},        {"--pattern", "hutsul"},
         {"--stacks", "20"},           {"--slices", "20"},          {"--normals", "NORMALS"},   {"--width", "72"},
         {"--height", "40"},           {"--zoom", "2"},             {"--two-sided", ""},        {"--no-axes", ""},
+        {"--specular", "1", {"--shininess", "1"}},
+        {"--shininess", "4", {"--specular", "1"}},
+        {"--specular-model", "blinn-phong", highlight},
+        {"--shading", "vertex", highlight},
+        {"--light-pos", "0.5,2,1"},
+        {"--attenuation", "1,0.5,0.5"},
+        {"--spot-angles", "5,10"},
+        {"--spot-dir", "0.3,-1,0"},
+        {"--eye", "4,6,5"},
+        {"--gamma", "2.2"},
+        {"--terms", "diffuse"},
+        {"--background", "1,1,1"},
     };
     const std::vector<std::vector<std::string>> scenes = {
         {"--stage", "diffuse"}, {"--stage", "ellipsoid"}, {"--stage", "pisanka"}, {"--stage", "ambient"},
-        {"--object", "hugelschaffer"}, {"--stage", "ambient", "--object", "ellipsoid"},
+        {"--object", "hugelschaffer"}, {"--stage", "ambient", "--object", "ellipsoid"}, {"--stage", "spot"},
+        {"--stage", "lights"},
     };
     for (const char* command : {"render", "export"}) {
         const std::string out = command[0] == 'r' ? "x.png" : "x.obj";
@@ -462,12 +483,20 @@ TEST_F(Hostile, EveryOptionActsOrIsNoted) {
                 fs::remove(mDir / out);
                 return r;
             };
-            const Result base = runWith({});
-            ASSERT_EQ(base.status, 0) << base.err;
-            const bool smooth = scene[1] == "pisanka" || scene[1] == "hugelschaffer";
-            for (const auto& [option, value] : options) {
+            const bool smooth = scene[1] == "pisanka" || scene[1] == "hugelschaffer" || scene[1] == "lights";
+            std::map<std::vector<std::string>, Result> bases;  // by companions
+            for (const auto& [option, value, companions] : options) {
                 if (std::find(scene.begin(), scene.end(), option) != scene.end()) continue;
-                std::vector<std::string> extra{option};
+                // The ambient stage's vertex and fragment sums are the same constant: whether
+                // interpolation rounds it alike is the driver's, so that pair is not asked.
+                if (option == "--shading" && scene[1] == "ambient") continue;
+                // --spot-dir needs a light with a position: the spot stage's.
+                if (option == "--spot-dir" && scene[1] != "spot") continue;
+                if (!bases.count(companions)) bases[companions] = runWith(companions);
+                const Result& base = bases[companions];
+                ASSERT_EQ(base.status, 0) << base.err;
+                std::vector<std::string> extra = companions;
+                extra.push_back(option);
                 if (!value.empty()) extra.push_back(value == "NORMALS" ? (smooth ? "flat" : "smooth") : value);
                 const Result r = runWith(extra);
                 ASSERT_EQ(r.status, 0) << command << " " << scene[1] << " " << option << ": " << r.err;

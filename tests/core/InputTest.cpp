@@ -102,3 +102,108 @@ TEST(Input, ScreenshotAndQuitLeaveTheStateAlone) {
     EXPECT_FALSE(applyAction(s, Action::Quit));
     EXPECT_EQ(s.lights[0].ambient, 0.5f);
 }
+
+TEST(Input, DigitsFiveToEightChooseTheStagesPastTheSheet) {
+    SceneState s;
+    press(s, Key::Digit5);
+    EXPECT_EQ(s.stage, Stage::Specular);
+    EXPECT_GT(s.specular, 0.0f);
+    press(s, Key::Digit6);
+    EXPECT_EQ(s.stage, Stage::Point);
+    EXPECT_EQ(s.lights[0].kind, LightKind::Point);
+    press(s, Key::Digit7);
+    EXPECT_EQ(s.stage, Stage::Spot);
+    EXPECT_EQ(s.lights[0].kind, LightKind::Spot);
+    press(s, Key::Digit8);
+    EXPECT_EQ(s.stage, Stage::Lights);
+    EXPECT_GT(s.lights.size(), 1u);
+    press(s, Key::Digit2);  // back to the sheet: one directional light, no highlight
+    EXPECT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.specular, 0.0f);
+}
+
+TEST(Input, MTogglesTheSpecularModel) {
+    SceneState s;
+    EXPECT_EQ(actionForKey(Key::M), Action::ToggleSpecularModel);
+    EXPECT_TRUE(applyAction(s, Action::ToggleSpecularModel));
+    EXPECT_EQ(s.specularModel, SpecularModel::BlinnPhong);
+    press(s, Key::M);
+    EXPECT_EQ(s.specularModel, SpecularModel::Phong);
+}
+
+TEST(Input, VTogglesGouraudShading) {
+    SceneState s;
+    EXPECT_EQ(actionForKey(Key::V), Action::ToggleShading);
+    EXPECT_TRUE(applyAction(s, Action::ToggleShading));
+    EXPECT_EQ(s.shading, Shading::Vertex);
+    press(s, Key::V);
+    EXPECT_EQ(s.shading, Shading::Fragment);
+}
+
+TEST(Input, GTogglesGammaOneAndTwoPointTwo) {
+    SceneState s;
+    EXPECT_EQ(actionForKey(Key::G), Action::ToggleGamma);
+    press(s, Key::G);
+    EXPECT_EQ(s.gamma, float(2.2));  // the float --gamma 2.2 parses to (a double, rounded)
+    EXPECT_EQ(s.gamma, GAMMA_KEY_VALUE);
+    press(s, Key::G);
+    EXPECT_EQ(s.gamma, 1.0f);
+    s.gamma = 1.8f;  // --gamma 1.8: G goes back to the sheet's 1
+    press(s, Key::G);
+    EXPECT_EQ(s.gamma, 1.0f);
+}
+
+TEST(Input, F3AndF4StepTheSpecularStrengthOntoWhatTheOptionParses) {
+    SceneState s;  // k_s 0 on the sheet's stages
+    EXPECT_EQ(actionForKey(Key::F3), Action::SpecularDown);
+    EXPECT_EQ(actionForKey(Key::F4), Action::SpecularUp);
+    EXPECT_FALSE(applyAction(s, Action::SpecularDown));  // already 0: nothing changes
+    EXPECT_EQ(s.specular, 0.0f);
+    press(s, Key::F4, 3);
+    EXPECT_EQ(s.specular, float(0.3));  // what --specular 0.3 parses to, not 0.1f + 0.1f + 0.1f
+    for (int k = 4; k <= 10; ++k) {
+        press(s, Key::F4);
+        EXPECT_EQ(s.specular, float(double(k) / 10.0)) << k;
+    }
+    EXPECT_EQ(s.specular, 1.0f);
+    EXPECT_FALSE(applyAction(s, Action::SpecularUp));  // kept in [0, 1]
+    press(s, Key::F3, 3);
+    EXPECT_EQ(s.specular, float(0.7));
+    press(s, Key::F3, 20);
+    EXPECT_EQ(s.specular, 0.0f);
+    press(s, Key::Digit5);  // the specular stage's k_s 0.8, one up is 0.9
+    press(s, Key::F4);
+    EXPECT_EQ(s.specular, float(0.9));
+    s.specular = 0.25f;  // --specular 0.25 is not on a step: F4 lands on the next one past its rounding
+    press(s, Key::F4);
+    EXPECT_EQ(s.specular, float(0.4));
+}
+
+TEST(Input, F5AndF6HalveAndDoubleTheShininessWithinOneTo1024) {
+    SceneState s;
+    EXPECT_EQ(s.shininess, 32.0f);
+    EXPECT_EQ(actionForKey(Key::F5), Action::ShininessDown);
+    EXPECT_EQ(actionForKey(Key::F6), Action::ShininessUp);
+    press(s, Key::F6);
+    EXPECT_EQ(s.shininess, 64.0f);
+    press(s, Key::F6, 10);
+    EXPECT_EQ(s.shininess, 1024.0f);
+    EXPECT_FALSE(applyAction(s, Action::ShininessUp));
+    press(s, Key::F5, 3);
+    EXPECT_EQ(s.shininess, 128.0f);
+    press(s, Key::F5, 20);
+    EXPECT_EQ(s.shininess, 1.0f);
+    EXPECT_FALSE(applyAction(s, Action::ShininessDown));
+    s.shininess = 50.0f;  // --shininess 50
+    press(s, Key::F6, 5);
+    EXPECT_EQ(s.shininess, 1024.0f);  // 1600 clamped
+}
+
+TEST(Input, TheNewKeysLeaveTheRestAlone) {
+    SceneState s;
+    for (Key k : {Key::M, Key::V, Key::G, Key::F3, Key::F4, Key::F5, Key::F6}) press(s, k);
+    EXPECT_EQ(s.stage, Stage::Diffuse);
+    EXPECT_EQ(s.lights[0].ambient, 0.5f);
+    EXPECT_EQ(s.rotateX, 0.0f);
+    EXPECT_EQ(s.lights.size(), 1u);
+}

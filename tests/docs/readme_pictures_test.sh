@@ -33,8 +33,9 @@ mapfile -t lines <<<"$commands"
 [ "${#lines[@]}" -gt 0 ] && [ -n "${lines[0]}" ] || { echo "FAIL: README.md has no picture command"; exit 1; }
 
 cd "$src"  # the commands are written for the repository root, as a reader runs them
-declare -A commanded=()
+declare -A commanded=() scenes=()
 checked=0
+scened=0
 for line in "${lines[@]}"; do
     read -ra words <<<"$line"
     n=${#words[@]}
@@ -74,6 +75,31 @@ for line in "${lines[@]}"; do
     fi
     echo "ok: $picture ($got) is what \`$line\` draws"
     checked=$((checked + 1))
+    # Its scene file draws it too, with no other option.
+    scene=scenes/${name%.png}.toml
+    scenes[$scene]=1
+    if [ ! -f "$scene" ]; then
+        fail "$picture: no scene file $scene (bash scripts/make-docs.sh writes it)"
+        continue
+    fi
+    if ! "$bin" render --scene "$scene" -o "$work/scene-$name" >"$work/$name.scene.log" 2>&1; then
+        fail "$scene: lightlab render --scene $scene failed"
+        sed 's/^/  /' "$work/$name.scene.log"
+        continue
+    fi
+    differing=$(compare -metric AE "$picture" "$work/scene-$name" "$work/${name%.png}-scene-diff.png" 2>&1)
+    if [ "$differing" != "0" ]; then
+        fail "$picture differs from what $scene draws in $differing pixels"
+        keep=1
+        continue
+    fi
+    echo "ok: $picture is what lightlab render --scene $scene draws"
+    scened=$((scened + 1))
+done
+# No scene file is left over from a picture the README no longer shows.
+for scene in scenes/*.toml; do
+    [ -e "$scene" ] || continue
+    [ -n "${scenes[$scene]:-}" ] || fail "$scene belongs to no README picture (scripts/make-docs.sh writes them afresh)"
 done
 
 # Every docs picture the README shows: it exists, and its command is in the README, or, for a
@@ -98,4 +124,4 @@ if [ "$failures" -gt 0 ]; then
     echo "FAIL: $failures problem(s) with the README's pictures, each named above"
     exit 1
 fi
-echo "ok: all $checked README picture commands reproduce their pictures pixel for pixel"
+echo "ok: all $checked README picture commands, and their $scened scene files, reproduce their pictures pixel for pixel"

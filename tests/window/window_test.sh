@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The window under Xvfb with real key presses (xdotool, through XTEST): after F2 three times and
 # the arrows, F12's screenshot must equal `lightlab render` with --ambient and --rotate-* set to
-# match, pixel for pixel; likewise after the stage keys, N, a held key and a resize.
+# match, pixel for pixel; likewise after the stage keys, N, a held key and a resize, and after the
+# keys of LIGHTING.md's model (5-8, M, V, G, F3-F6).
 # Usage: window_test.sh PATH/TO/lightlab
 set -euo pipefail
 bin=$(readlink -f "$1")
@@ -149,6 +150,61 @@ xdotool windowsize --sync "$wid" 640 360 2>/dev/null || xdotool windowsize "$wid
 sleep 0.5
 screenshot_matches --object cube --ambient 0.7 --rotate-x 5 --rotate-y "$held" --width 640 --height 360
 
+quit_window
+
+# LIGHTING.md's model past the sheet: the stage keys 5-8, M (Phong / Blinn-Phong), V (per fragment /
+# per vertex), G (gamma 1 / 2.2), F3 / F4 (k_s -/+ 0.1) and F5 / F6 (shininess halved / doubled).
+# Each screenshot equals lightlab render with the options the keys stand for; the stage keys bring
+# their own lights, k_s and shininess and keep the model, the shading and the gamma.
+start_window --screenshot-dir "$work"
+expect_title "lightlab | diffuse | ambient 0.5 | rotate 0, 0 | cube, flat normals"
+press 5
+expect_title "lightlab | specular | ambient 0.5 | rotate 0, 0 | cube, flat normals | specular 0.8 phong, shininess 32 | fragment shading"
+screenshot_matches --stage specular
+press m
+expect_title "| specular 0.8 blinn-phong, shininess 32 |"
+screenshot_matches --stage specular --specular-model blinn-phong
+press F4
+expect_title "| specular 0.9 blinn-phong, shininess 32 |"
+press F6
+expect_title "| specular 0.9 blinn-phong, shininess 64 |"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 64
+press v
+expect_title "shininess 64 | vertex shading"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 64 --shading vertex
+press g
+expect_title "| vertex shading | gamma 2.2"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 64 --shading vertex --gamma 2.2
+press F3 F3 F5 F5 F5
+expect_title "| specular 0.7 blinn-phong, shininess 8 |"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.7 --shininess 8 --shading vertex --gamma 2.2
+press Up Right Right
+expect_title "rotate 5, 10"
+press 6
+expect_title "lightlab | point | ambient 0.5 | rotate 5, 10 | cube, flat normals | specular 0.3 blinn-phong, shininess 32 | vertex shading | gamma 2.2"
+screenshot_matches --stage point --specular-model blinn-phong --shading vertex --gamma 2.2 --rotate-x 5 --rotate-y 10
+press v
+expect_title "shininess 32 | fragment shading | gamma 2.2"
+screenshot_matches --stage point --specular-model blinn-phong --gamma 2.2 --rotate-x 5 --rotate-y 10
+press 7
+expect_title "lightlab | spot | ambient 0.5"
+screenshot_matches --stage spot --specular-model blinn-phong --gamma 2.2 --rotate-x 5 --rotate-y 10
+press m g
+expect_title "| specular 0.3 phong, shininess 32 | fragment shading"
+screenshot_matches --stage spot --rotate-x 5 --rotate-y 10
+press 8
+expect_title "lightlab | lights | ambient 0.5 | rotate 5, 10 | universal-egg, smooth normals"
+expect_title "| specular 0.5 phong, shininess 32 | fragment shading"
+screenshot_matches --stage lights --rotate-x 5 --rotate-y 10
+press F4 F6 v
+expect_title "| specular 0.6 phong, shininess 64 | vertex shading"
+screenshot_matches --stage lights --specular 0.6 --shininess 64 --shading vertex --rotate-x 5 --rotate-y 10
+# Back on the sheet's stage (after V: fragment shading) the title is the sheet's again: k_s 0, gamma 1.
+press v 2
+for _ in $(seq 50); do [ "$(title)" = "lightlab | diffuse | ambient 0.5 | rotate 5, 10 | cube, flat normals" ] && break; sleep 0.1; done
+[ "$(title)" = "lightlab | diffuse | ambient 0.5 | rotate 5, 10 | cube, flat normals" ] ||
+    fail "back on the diffuse stage the title is '$(title)', not the sheet's"
+screenshot_matches --rotate-x 5 --rotate-y 10
 quit_window
 
 # With -o FILE, the first F12 saves FILE and the next ones are numbered after it: none is overwritten.
