@@ -10,6 +10,8 @@
 #include "render/ShaderProgram.h"
 
 #include <benchmark/benchmark.h>
+#include <cmath>
+#include <glm/geometric.hpp>
 
 using namespace lightlab;
 
@@ -44,6 +46,48 @@ void BM_RenderFrame(benchmark::State& state) {
     renderFrames(state, s);
 }
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// LIGHTING.md's model on BM_RenderFrame's ellipsoid: one directional light with Phong specular
+// (k_s 0.5, shininess 32), per fragment, as glmark2's shading=phong; the same per vertex, as
+// glmark2's shading=gouraud; and 8 point and spot lights per fragment (required: at most twice
+// the time of one light).
+core::SceneState specularScene() {
+    core::SceneState s;
+    s.stage = core::Stage::Diffuse;
+    s.object = core::ObjectKind::Ellipsoid;
+    s.stacks = 120;
+    s.slices = 60;
+    s.lights[0].direction = glm::normalize(glm::vec3(0.45f, -0.6f, 0.45f));
+    s.specular = 0.5f;
+    s.shininess = 32.0f;
+    return s;
+}
+void BM_RenderFrameSpecular(benchmark::State& state) { renderFrames(state, specularScene()); }
+BENCHMARK(BM_RenderFrameSpecular)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderFrameGouraud(benchmark::State& state) {
+    core::SceneState s = specularScene();
+    s.shading = core::Shading::Vertex;
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFrameGouraud)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderFrame8Lights(benchmark::State& state) {
+    core::SceneState s = specularScene();
+    s.lights.assign(core::MAX_LIGHTS, core::LightSource{});
+    for (int i = 0; i < core::MAX_LIGHTS; ++i) {
+        core::LightSource& l = s.lights[std::size_t(i)];
+        const float a = 6.2831853f * float(i) / float(core::MAX_LIGHTS);
+        l.kind = i % 2 ? core::LightKind::Spot : core::LightKind::Point;
+        l.position = {3.0f * std::cos(a), 2.0f, 3.0f * std::sin(a)};
+        l.direction = -l.position;  // spots towards the object
+        l.attenuation = {1.0f, 0.1f, 0.02f};
+        l.color = glm::vec3(0.3f);
+        l.ambient = 0.05f;
+    }
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFrame8Lights)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The pisanka stage as it starts (96 x 96, the classic ornament, per fragment), for comparison.
 void BM_RenderFramePisanka(benchmark::State& state) {

@@ -176,14 +176,8 @@ void checkLength(const char* what, double v) {
 
 // What decides the picture or file: equal for `lightlab ARGS` and `lightlab view ARGS`.
 bool sameScene(const app::CommandLine& a, const app::CommandLine& b) {
-    const core::SceneState &s = a.state, &t = b.state;
     return a.command == b.command && a.output == b.output && a.screenshotDir == b.screenshotDir && a.scale == b.scale &&
-           s.stage == t.stage && s.object == t.object && s.lights[0].ambient == t.lights[0].ambient && s.lights[0].color == t.lights[0].color &&
-           s.lights[0].direction == t.lights[0].direction && s.objectColor == t.objectColor && s.rotateX == t.rotateX &&
-           s.rotateY == t.rotateY && s.eggA == t.eggA && s.eggB == t.eggB && s.egg == t.egg && s.eggPreset == t.eggPreset &&
-           s.stacks == t.stacks && s.slices == t.slices && s.normals == t.normals && s.twoSided == t.twoSided &&
-           s.axes == t.axes && s.width == t.width && s.height == t.height && s.zoom == t.zoom && s.pattern == t.pattern &&
-           s.patternName == t.patternName;
+           a.saveScene == b.saveScene && a.state == b.state;
 }
 
 void checkCommandLine(const app::CommandLine& c) {
@@ -194,6 +188,14 @@ void checkCommandLine(const app::CommandLine& c) {
     if (s.objectColor && !fuzz::unitColor(*s.objectColor)) fuzz::fail("an accepted object colour outside [0, 1]", "");
     if (!fuzz::finite(s.lights[0].direction) || std::abs(glm::length(s.lights[0].direction) - 1.0f) > 1e-3f)
         fuzz::fail("an accepted light direction that is not a finite unit vector", "");
+    if (auto problem = core::validateLights(s.lights)) fuzz::fail("accepted lights the model cannot use", *problem);
+    for (const core::LightSource& l : s.lights)
+        if (!fuzz::unitColor(l.color) || !in(l.ambient, 0, 1) || !fuzz::finite(l.position))
+            fuzz::fail("an accepted light with a colour, ambient or position out of range", "");
+    if (!in(s.specular, 0, 1) || !in(s.shininess, 1, 1024) || !in(s.gamma, 1, 3))
+        fuzz::fail("an accepted specular, shininess or gamma outside its range", "");
+    if (!fuzz::finite(s.eye) || s.eye == glm::vec3(0.0f) || !fuzz::unitColor(s.background))
+        fuzz::fail("an accepted eye at the origin or a background outside [0, 1]", "");
     if (!in(s.rotateX, -36000, 36000) || !in(s.rotateY, -36000, 36000))
         fuzz::fail("an accepted rotation outside [-36000, 36000]", "");
     checkLength("--egg-a", s.eggA);

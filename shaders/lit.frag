@@ -1,16 +1,29 @@
-// The sheet's fragment shader, per fragment in world space (src/core/Lighting.h is its CPU twin):
-//   LightingModel 0  C_f = C_m * C_l * A_l                          (eq. 1)
-//   LightingModel 1  C_f = C_m * C_l * (A_l + max(0, dot(n, -L)))   (eq. 3, one-sided)
-//   LightingModel 2  C_f = C_m * C_l * (A_l + |dot(n, -L)|)         (eq. 3, two-sided)
+// The lighting of LIGHTING.md per fragment in world space (shaders/lighting.glsl holds the sum;
+// src/core/LightModel.h is its CPU twin), then C_out = C_f^(1 / gamma). With the defaults (one
+// directional light, k_s = 0, gamma 1) it is the sheet's C_f = C_m * C_l * (A_l + A_d) (eq. 3;
+// the ambient stage has no diffuse term: eq. 1), bit for bit.
+//
+// GOURAUD: the sum comes from the vertex shader (see lit.vert), interpolated; gamma is still
+// applied here, per fragment, after interpolation. GAMMA: gamma != 1.
 in vec3 vNormal;
+in vec3 vPosition;
 in vec3 kolorek;
 in vec2 vSurface;
 in float vRho;
+#ifdef GOURAUD
+#ifdef ORNAMENT
+in vec3 vFactor;
+in vec3 vHighlight;
+#else
+in vec3 vColor;
+#endif
+#endif
 
-uniform vec3 LightColor;
-uniform vec3 LightDirection;  // unit length: the program normalises it
-uniform float LightAmbient;
-uniform int LightingModel;
+#ifdef GAMMA
+// gamma != 1 only: gamma 1 has a program without the pow (pow(x, 1.0) is not exact on every GPU,
+// and llvmpipe would run the pow of an `if` not taken as well).
+uniform float InverseGamma;  // 1 / gamma
+#endif
 
 out vec4 fragColor;
 
@@ -25,11 +38,20 @@ void main() {
 #else
     vec3 materialColor = kolorek;  // no ornament: a program of its own, without the motif loop
 #endif
-    float diffuse = 0.0;
-    if (LightingModel != 0) {
-        // Interpolation shortens the normal between vertices: renormalise before the dot product.
-        float d = dot(normalize(vNormal), -LightDirection);
-        diffuse = LightingModel == 2 ? abs(d) : max(0.0, d);
-    }
-    fragColor = vec4(clamp(materialColor * LightColor * (LightAmbient + diffuse), 0.0, 1.0), 1.0);
+#ifdef GOURAUD
+#ifdef ORNAMENT
+    vec3 color = clamp(materialColor * vFactor + vHighlight, 0.0, 1.0);
+#else
+    vec3 color = vColor;  // clamped per vertex
+#endif
+#else
+    vec3 lit, shine;
+    // Interpolation shortens the normal between vertices: renormalise before the dot products.
+    lightSum(vPosition, normalize(vNormal), materialColor, lit, shine);
+    vec3 color = clamp(lit + shine, 0.0, 1.0);
+#endif
+#ifdef GAMMA
+    color = pow(color, vec3(InverseGamma));
+#endif
+    fragColor = vec4(color, 1.0);
 }

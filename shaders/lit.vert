@@ -1,5 +1,14 @@
 // The sheet's vertex shader: positions to clip space, normals to world space by the normal
-// matrix transpose(inverse(model)) (eq. 5), colour and surface coordinates passed on.
+// matrix transpose(inverse(model)) (eq. 5), the world position for LIGHTING.md's point and spot
+// lights and the eye, colour and surface coordinates passed on.
+//
+// GOURAUD (--shading vertex): LIGHTING.md's sum is evaluated here, per vertex, with the vertex's
+// normal and position (shaders/lighting.glsl), and the fragment shader interpolates it
+// (perspective-correct, GL's default). Without an ornament that is the vertex's clamped C_f. On
+// a pisanka C_m varies inside a triangle (the ornament is generated per fragment), so the vertex
+// passes on the two parts that do not depend on C_m instead: the light factor
+// sum_i att_i * spot_i * C_i * (A_i + d_i) and the highlight sum_i att_i * spot_i * C_i * k_s * s_i
+// (each with the chosen terms), and the fragment forms C_f = clamp(C_m * factor + highlight).
 layout(location = POSITION_LOCATION) in vec3 position;
 layout(location = COLOR_LOCATION) in vec3 color;
 layout(location = NORMAL_LOCATION) in vec3 normal;
@@ -8,16 +17,38 @@ layout(location = SURFACE_LOCATION) in vec2 surface;
 uniform mat4 projectionMatrix;
 uniform mat4 modelViewMatrix;
 uniform mat3 normalMatrix;
+uniform mat4 modelMatrix;
 
 out vec3 vNormal;
+out vec3 vPosition;  // world space
 out vec3 kolorek;
 out vec2 vSurface;
 out float vRho;
+#ifdef GOURAUD
+#ifdef ORNAMENT
+out vec3 vFactor;
+out vec3 vHighlight;
+#else
+out vec3 vColor;
+#endif
+#endif
 
 void main() {
     gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
     vNormal = normalMatrix * normal;
+    vPosition = (modelMatrix * vec4(position, 1.0)).xyz;
     kolorek = color;
     vSurface = surface;
     vRho = length(position.yz);
+#ifdef GOURAUD
+    vec3 lit, shine;
+#ifdef ORNAMENT
+    lightSum(vPosition, normalize(vNormal), vec3(1.0), lit, shine);
+    vFactor = lit;
+    vHighlight = shine;
+#else
+    lightSum(vPosition, normalize(vNormal), color, lit, shine);
+    vColor = clamp(lit + shine, 0.0, 1.0);
+#endif
+#endif
 }

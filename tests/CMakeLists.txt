@@ -28,6 +28,7 @@ add_executable(lightlab_gl_tests
   gl/RendererTest.cpp
   gl/GoldenTest.cpp
   gl/ProbeTest.cpp
+  gl/LightModelProbeTest.cpp
 )
 target_include_directories(lightlab_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_gl_tests PRIVATE lightlab_render lightlab_platform lightlab_io GTest::gtest_main PkgConfig::STB)

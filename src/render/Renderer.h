@@ -1,12 +1,16 @@
 #pragma once
-// Draws a SceneState into the bound framebuffer: the object through the lighting shader, the
-// axes unlit. Needs a current OpenGL 3.3 core context for its whole life. Per frame it sets
-// uniforms and draws; it allocates nothing, looks no uniform up, uploads a mesh only when the
-// mesh's parameters changed and builds a program only when the pisanka's pattern changed.
+// Draws a SceneState into the bound framebuffer: the object through the lighting shader (the
+// whole model of LIGHTING.md: up to 8 lights, specular, terms, gamma, per fragment or per vertex),
+// the axes unlit, on the state's background colour, seen from its eye. Needs a current OpenGL 3.3
+// core context for its whole life. Per frame it sets uniforms and draws; it allocates nothing,
+// looks no uniform up, uploads a mesh only when the mesh's parameters changed and builds a
+// program only the first time a variant (see variant()) is drawn, or when the pisanka's pattern
+// changed.
 #include "core/SceneState.h"
 #include "render/GpuMesh.h"
 #include "render/ShaderProgram.h"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -22,18 +26,32 @@ public:
     static std::string contextDescription();
 
 private:
-    void prepareObject(const core::SceneState& state);
-    // The lit program of this ornament, built when the ornament (or the egg's length) changes.
-    const ShaderProgram& ornamentProgram(const core::Ornament& ornament, double length);
+    // The lit programs: one per variant, with or without an ornament. A variant is what only a
+    // program can leave out on llvmpipe, which runs both sides of a branch (see lighting.glsl):
+    // bit 0 gamma != 1, bit 1 vertex shading, bit 2 lights all directional, bit 3 specular light.
+    static constexpr std::size_t VARIANTS = 16;
+    static std::size_t variant(const core::SceneState& state);
+    struct OrnamentProgram {
+        std::optional<ShaderProgram> program;  // ORNAMENT defined, the pattern's colours as constants
+        std::optional<core::Ornament> ornament;  // the one `program` draws
+        double length = 0.0;
+    };
 
-    ShaderProgram mLit;          // the lighting equations
-    std::optional<ShaderProgram> mLitOrnament;  // the same with mOrnament's colours (ORNAMENT defined)
+    void prepareObject(const core::SceneState& state);
+    // The plain lit program of a variant, built the first time it is drawn.
+    const ShaderProgram& litProgram(std::size_t variant);
+    // The lit program of this ornament and variant, built when the ornament (or the egg's length)
+    // changes.
+    const ShaderProgram& ornamentProgram(std::size_t variant, const core::Ornament& ornament, double length);
+    // Every uniform of a lit program from the state.
+    static void setLighting(const ShaderProgram& program, const core::SceneState& state);
+
+    std::array<std::optional<ShaderProgram>, VARIANTS> mLit;
+    std::array<OrnamentProgram, VARIANTS> mLitOrnament;
     ShaderProgram mUnlit;
     GpuMesh mAxes;
     std::optional<GpuMesh> mObject;
     core::MeshParams mObjectParams;
-    std::optional<core::Ornament> mOrnament;  // the one mLitOrnament draws
-    double mOrnamentLength = 0.0;
 };
 
 }  // namespace lightlab::render

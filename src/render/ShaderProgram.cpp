@@ -21,8 +21,8 @@ std::string infoLog(GLuint object, bool isProgram) {
     return log;
 }
 
-Shader compile(GLenum type, std::initializer_list<std::string_view> files,
-               std::initializer_list<std::string_view> defines, std::string_view generated) {
+Shader compile(GLenum type, std::initializer_list<std::string_view> files, std::span<const std::string_view> defines,
+               std::string_view generated) {
     // Source string 0 is the version line and the defines; file k (from 1) follows "#line 1 k",
     // so a message "k:LINE(COL)" from the driver means line LINE of file k.
     std::vector<std::string> pieces{"#version 330 core\n"};
@@ -58,7 +58,7 @@ Shader compile(GLenum type, std::initializer_list<std::string_view> files,
 ShaderProgram::ShaderProgram(std::initializer_list<std::string_view> vertexFiles,
                              std::initializer_list<std::string_view> fragmentFiles,
                              std::span<const std::string_view> uniforms,
-                             std::initializer_list<std::string_view> defines, std::string_view generatedFragment) {
+                             std::span<const std::string_view> defines, std::string_view generatedFragment) {
     const Shader vertex = compile(GL_VERTEX_SHADER, vertexFiles, defines, {});
     const Shader fragment = compile(GL_FRAGMENT_SHADER, fragmentFiles, defines, generatedFragment);
     glAttachShader(mProgram.id(), vertex.id());
@@ -94,5 +94,20 @@ void ShaderProgram::set(std::string_view name, const glm::mat3& value) const {
 }
 void ShaderProgram::set(std::string_view name, const glm::mat4& value) const {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(value));
+}
+
+void ShaderProgram::setAt(std::size_t uniform, int value) const { glUniform1i(mLocations.at(uniform).second, value); }
+void ShaderProgram::setAt(std::size_t uniform, float value) const { glUniform1f(mLocations.at(uniform).second, value); }
+void ShaderProgram::setAt(std::size_t uniform, const glm::vec3& value) const {
+    glUniform3fv(mLocations.at(uniform).second, 1, glm::value_ptr(value));
+}
+void ShaderProgram::setAt(std::size_t uniform, const glm::vec4& value) const {
+    glUniform4fv(mLocations.at(uniform).second, 1, glm::value_ptr(value));
+}
+void ShaderProgram::setAt(std::size_t uniform, const glm::mat3& value) const {
+    glUniformMatrix3fv(mLocations.at(uniform).second, 1, GL_FALSE, glm::value_ptr(value));
+}
+void ShaderProgram::setAt(std::size_t uniform, const glm::mat4& value) const {
+    glUniformMatrix4fv(mLocations.at(uniform).second, 1, GL_FALSE, glm::value_ptr(value));
 }
 }  // namespace lightlab::render

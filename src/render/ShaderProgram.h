@@ -6,6 +6,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <initializer_list>
 #include <span>
 #include <string>
@@ -25,7 +26,7 @@ public:
     ShaderProgram(std::initializer_list<std::string_view> vertexFiles,
                   std::initializer_list<std::string_view> fragmentFiles,
                   std::span<const std::string_view> uniforms,
-                  std::initializer_list<std::string_view> defines = {}, std::string_view generatedFragment = {});
+                  std::span<const std::string_view> defines = {}, std::string_view generatedFragment = {});
 
     GLuint id() const { return mProgram.id(); }
     void use() const { glUseProgram(mProgram.id()); }
@@ -36,6 +37,15 @@ public:
     void set(std::string_view name, const glm::vec3& value) const;
     void set(std::string_view name, const glm::mat3& value) const;
     void set(std::string_view name, const glm::mat4& value) const;
+
+    // Setters by position in the `uniforms` list given at construction: no name to search for,
+    // for the many uniforms set every frame (the lights).
+    void setAt(std::size_t uniform, int value) const;
+    void setAt(std::size_t uniform, float value) const;
+    void setAt(std::size_t uniform, const glm::vec3& value) const;
+    void setAt(std::size_t uniform, const glm::vec4& value) const;
+    void setAt(std::size_t uniform, const glm::mat3& value) const;
+    void setAt(std::size_t uniform, const glm::mat4& value) const;
 
     // How many glGetUniformLocation calls this program has made (all of them at construction).
     static std::size_t uniformLookups();

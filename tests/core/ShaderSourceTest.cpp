@@ -72,7 +72,7 @@ TEST(ShaderSource, GeneratedOrnamentHasEveryLayerInOrderWithExactConstants) {
 }
 
 TEST(ShaderSource, EveryFileIsEmbeddedAsItIs) {
-    for (const char* name : {"locations.glsl", "ornament.glsl", "lit.vert", "lit.frag", "unlit.vert", "unlit.frag"}) {
+    for (const char* name : {"locations.glsl", "ornament.glsl", "lighting.glsl", "lit.vert", "lit.frag", "unlit.vert", "unlit.frag"}) {
         const char* embedded = lightlab::render::embeddedShader(name);
         ASSERT_NE(embedded, nullptr) << name;
         EXPECT_EQ(std::string(embedded), readFile(name)) << name;

@@ -123,6 +123,49 @@ TEST_F(RendererTest, AFrameAllocatesNothingLooksNothingUpUploadsNothing) {
     }
 }
 
+// The same with LIGHTING.md's whole model: 8 lights of every kind, specular, gamma, a moving eye,
+// per fragment and per vertex, with and without an ornament (each program variant built once,
+// lazily, when first drawn).
+TEST_F(RendererTest, EightLightsAllocateNothingLookNothingUpUploadNothing) {
+    for (core::Shading shading : {core::Shading::Fragment, core::Shading::Vertex})
+        for (core::Stage stage : {core::Stage::Ellipsoid, core::Stage::Pisanka}) {
+            core::SceneState s;
+            s.stage = stage;
+            s.shading = shading;
+            s.specular = 0.5f;
+            s.gamma = 2.2f;
+            s.specularModel = core::SpecularModel::BlinnPhong;
+            s.lights.assign(core::MAX_LIGHTS, core::LightSource{});
+            for (int i = 0; i < core::MAX_LIGHTS; ++i) {
+                core::LightSource& l = s.lights[std::size_t(i)];
+                l.kind = core::LightKind((i + 1) % 3);  // light 0 a point light: the program stays
+                l.position = {2.0f, 2.0f, float(i) - 4.0f};
+                l.direction = glm::normalize(-l.position);
+                l.color = glm::vec3(0.2f);
+            }
+            draw(s);  // warm up: the program of this shading built, the mesh uploaded
+            const std::size_t lookups = render::ShaderProgram::uniformLookups(), uploads = render::GpuMesh::uploads();
+            sFramebuffer->bind();
+            gAllocations = 0;
+            gCounting = true;
+            for (int i = 0; i < 10; ++i) {
+                s.rotateY += 5;
+                s.eye.x += 0.1f;
+                s.lights[std::size_t(i % core::MAX_LIGHTS)].position.y += 0.1f;
+                // Fewer lights, never past the capacity; light 0 stays a point light, so the variant
+                // (all lights directional or not) and with it the program stay.
+                s.lights.resize(std::size_t(1 + i % core::MAX_LIGHTS));
+                s.background = glm::vec3(0.1f * float(i));
+                sRenderer->render(s, WIDTH, HEIGHT);
+            }
+            glFinish();
+            gCounting = false;
+            EXPECT_EQ(gAllocations.load(), 0) << core::stageName(stage) << ", shading " << int(shading);
+            EXPECT_EQ(render::ShaderProgram::uniformLookups(), lookups);
+            EXPECT_EQ(render::GpuMesh::uploads(), uploads);
+        }
+}
+
 TEST_F(RendererTest, FlatEllipsoidFacesMatchTheReference) {
     core::SceneState s;
     s.stage = core::Stage::Ellipsoid;  // MakeEgg(1.3, 0.7, 50, 10), normals from the quads

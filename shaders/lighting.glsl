@@ -1,0 +1,100 @@
+// The sum of LIGHTING.md (src/core/LightModel.h is its CPU twin), shared by the fragment shader
+// (per fragment) and, for Gouraud shading, the vertex shader (per vertex). Everything in world
+// space. Kept consistent with the uniforms src/render/Renderer.cpp sets, which prepares each light
+// so that one loop serves every kind without a branch (see Light) and --terms need none either:
+// Lights[i].ambient is 0 without the ambient term, DiffuseWeight is 1 or 0, and SpecularStrength
+// is k_s or 0.
+//
+// Per light, in this order: C_m * C_i * (A_i + d_i), then C_i * (k_s * s_i), each times
+// att_i * spot_i (exactly 1 for a directional light). With one directional light and k_s = 0
+// this is the sheet's C_m * C_l * (A_l + A_d) operation for operation, so its pictures stay
+// the same bit for bit.
+//
+// Why no branch on the kind: llvmpipe (Mesa's CPU driver, the one the tests and benchmarks run
+// on) runs both sides of every `if` for 8 fragments at a time, masked, and a loop's body once more
+// than it iterates where the test comes first; only the loop's back edge really jumps. So the kinds
+// share one body, selected per light by uniforms, and the loop tests at its end (a scene has at
+// least one light). What only a program can skip is a define (Renderer.cpp picks the program):
+//   DIRECTIONAL  every light is directional: no distance, attenuation or spot code;
+//   SPECULAR     k_s > 0 and the specular term kept (otherwise SpecularStrength is 0 anyway).
+#define MAX_LIGHTS 8
+
+struct Light {
+    vec3 color;        // C_i
+    float ambient;     // A_i (0 without the ambient term)
+    vec4 source;       // directional: (-L_i, 0), l = -L_i of unit length; point, spot: (P_i, 1)
+    vec3 attenuation;  // (k_c, k_l, k_q); directional: unused
+    vec3 axis;         // spot: -S_i, unit length, so that dot(l, axis) = dot(-l, S_i); others: 0
+    vec3 spot;         // spot: (cos(outer), 1 / (cos(inner) - cos(outer)), 1 if inner == outer, else 0);
+                       // others: (-2, 1, 0), which makes spot_i exactly 1
+};
+
+uniform Light Lights[MAX_LIGHTS];
+uniform int LightCount;  // 1 to MAX_LIGHTS
+uniform vec3 Eye;
+uniform float DiffuseWeight;
+uniform float SpecularStrength;
+uniform float Shininess;
+uniform bool BlinnPhong;
+uniform bool TwoSided;
+
+// One light's share, given l (unit, towards the light) and its weight att_i * spot_i: the
+// material's part C_m * C_i * (A_i + d_i) into `lit`, the highlight C_i * (k_s * s_i) into `shine`.
+// v is the unit vector towards the eye and nv = dot(n, v), the same for every light.
+void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 materialColor, inout vec3 lit,
+              inout vec3 shine) {
+    float nl = dot(n, l);
+    // Two-sided: n is flipped for this light where it faces away (a multiplication by -1: exact).
+    float side = TwoSided && nl < 0.0 ? -1.0 : 1.0;
+    nl *= side;
+    float d = max(0.0, nl);
+    vec3 share = materialColor * light.color * (light.ambient + d * DiffuseWeight);
+    lit += share * weight;
+#ifdef SPECULAR
+    {
+        // Both models from lv = dot(l, v) and the flipped normal's dot(n, v), without forming r or h
+        // (llvmpipe would compute both sides of a branch): Phong's dot(r, v) with
+        // r = 2 dot(n, l) n - l, and Blinn-Phong's dot(n, h) with h = (l + v) / length(l + v), where
+        // length(l + v)^2 = 2 + 2 lv for unit l and v (0 where l = -v: no highlight, as the reference's).
+        float lv = dot(l, v);
+        float sideNV = side * nv;
+        float lengthSquared = 2.0 + 2.0 * lv;
+        float base = BlinnPhong ? (nl + sideNV) * (lengthSquared > 0.0 ? inversesqrt(lengthSquared) : 0.0)
+                                : 2.0 * nl * sideNV - lv;
+        // No highlight on a face turned away from the light (a select, not a branch per fragment).
+        float s = nl > 0.0 ? pow(max(0.0, base), Shininess) : 0.0;
+        shine += light.color * (SpecularStrength * s * weight);
+    }
+#endif
+}
+
+// The unclamped sum at world point p with unit normal n, in two parts (see addLight).
+void lightSum(vec3 p, vec3 n, vec3 materialColor, out vec3 lit, out vec3 shine) {
+    lit = vec3(0.0);
+    shine = vec3(0.0);
+    vec3 v = normalize(Eye - p);
+    float nv = dot(n, v);
+    int i = 0;
+    do {
+        Light light = Lights[i];
+#ifdef DIRECTIONAL
+        addLight(light, n, light.source.xyz, v, nv, 1.0, materialColor, lit, shine);
+#else
+        bool positional = light.source.w > 0.0;
+        // Directional: toLight = -L_i exactly (p * 0 = 0), kept as it is (already unit length).
+        vec3 toLight = light.source.xyz - p * light.source.w;
+        float distanceSquared = dot(toLight, toLight);
+        // A light at p itself: l = 0, as the reference's (instead of NaN).
+        float inverse = !positional ? 1.0 : distanceSquared > 0.0 ? inversesqrt(distanceSquared) : 0.0;
+        vec3 l = toLight * inverse;
+        float distance = distanceSquared * inverse;
+        vec3 k = light.attenuation;
+        float weight = positional ? 1.0 / (k.x + distance * (k.y + distance * k.z)) : 1.0;
+        float c = dot(l, light.axis);  // dot(-l, S_i)
+        vec3 spot = light.spot;
+        weight *= spot.z > 0.5 ? (c >= spot.x ? 1.0 : 0.0) : clamp((c - spot.x) * spot.y, 0.0, 1.0);
+        addLight(light, n, l, v, nv, weight, materialColor, lit, shine);
+#endif
+        ++i;
+    } while (i < LightCount);
+}
