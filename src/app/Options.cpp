@@ -286,6 +286,19 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes)
             throw UsageError(e.what());
         }
     }
+    // A stage or an egg preset given here brings its own parts, as it does without a file: the
+    // file's lights, object, colour, normals, k_s and shininess give way to the stage's, its
+    // egg's sizes to the preset's (options given here still override both).
+    const auto drop = [&](std::initializer_list<std::string_view> names) {
+        std::erase_if(input.settings, [&](const core::Setting& s) {
+            return std::find(names.begin(), names.end(), s.parameter->name) != names.end();
+        });
+    };
+    if (o["--stage"]) {
+        input.lights.reset();
+        drop({"object", "normals", "object-color", "specular", "shininess"});
+    }
+    if (o["--egg-preset"]) drop({"egg-breadth", "egg-shift", "egg-d4"});
     for (const core::Parameter& p : core::parameters()) {
         const std::string name = optionName(p);
         if (p.type == core::ParameterType::Flag) {
@@ -324,10 +337,13 @@ CommandLine interpret(Command command, const Given& o) {
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--save-scene"]) {
-        if (!core::endsWithIgnoringCase(*v, ".toml")) throw UsageError("--save-scene must name a .toml file" + got(*v));
+        const std::filesystem::path path(*v);
+        const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
+        if (!named || !core::endsWithIgnoringCase(*v, ".toml")) throw UsageError("--save-scene must name a .toml file" + got(*v));
         std::error_code error;
         if (!std::filesystem::is_directory(io::folderOf(*v), error))
             throw UsageError("--save-scene: the folder " + core::quoted(io::folderOf(*v).string()) + " does not exist");
+        if (std::filesystem::is_directory(path, error)) throw UsageError("--save-scene names a folder, not a file" + got(*v));
         c.saveScene = *v;
     }
 

@@ -333,16 +333,28 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
     return "";
 }
 
-// Checks numbers against a range, in the float they are drawn with.
+// Checks a number against a range.
 bool inRange(double v, double lo, double hi, bool upperOpen) {
     if (!std::isfinite(v)) return false;
     if (!std::isfinite(lo)) return true;  // any finite number (a direction, normalised in double)
     return v >= lo && (upperOpen ? v < hi : v <= hi);
 }
 
+// Checks a value against its type and range. A number kept as a float (`asFloat`: all but the
+// egg's sizes and the directions, which are used in double) is checked as that float, and the
+// value becomes it: 1e-50 is 0 and 89.999999999 is 90 once stored.
 void check(ParameterType type, double lo, double hi, std::span<const std::string_view> choices, bool nonZero,
-           bool ordered, bool upperOpen, Value& value, const std::string& message) {
+           bool ordered, bool upperOpen, bool asFloat, Value& value, const std::string& message) {
     const auto fail = [&] { throw ParameterError(message); };
+    const auto toFloat = [&](double& v) {
+        if (!asFloat || !std::isfinite(lo)) return;
+        const float f = float(v);
+        if (!std::isfinite(f)) fail();
+        v = double(f);
+    };
+    if (auto* d = std::get_if<double>(&value)) toFloat(*d);
+    if (auto* v = std::get_if<std::vector<double>>(&value))
+        for (double& x : *v) toFloat(x);
     switch (type) {
         case T::Flag:
             if (!std::holds_alternative<bool>(value)) fail();
@@ -446,12 +458,14 @@ std::string allowedText(const LightField& f) {
 }
 
 void checkParameter(const Parameter& p, ParameterValue& value) {
-    check(p.type, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, value, allowedText(p));
+    check(p.type, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, !isDoubleParameter(p), value, allowedText(p));
 }
 
 void checkLightField(const LightField& f, ParameterValue& value) {
-    check(f.type, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen, value, allowedText(f));
+    check(f.type, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen, true, value, allowedText(f));
 }
+
+bool isDoubleParameter(const Parameter& p) { return p.name.starts_with("egg-"); }
 
 ParameterValue parseParameter(const Parameter& p, const std::string& text) {
     Value value;
@@ -494,7 +508,7 @@ ParameterValue parseParameter(const Parameter& p, const std::string& text) {
 }
 
 std::string formatParameter(const Parameter& p, const ParameterValue& value) {
-    const bool isDouble = p.name.starts_with("egg-");  // the egg's parameters are doubles, the others floats
+    const bool isDouble = isDoubleParameter(p);
     return std::visit(
         [&](const auto& v) -> std::string {
             using V = std::decay_t<decltype(v)>;
@@ -569,9 +583,12 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
         if (const Setting* setting = input.find(p.name); setting && p.name != "stage") apply(*setting);
 
     if (auto problem = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4)) {
-        const std::string name = "egg-" + problem->parameter;
-        const Setting* setting = input.find(name);
-        throw ParameterError((setting ? setting->origin : "--" + name) + ": no valid egg: " + problem->message);
+        // Named by the parameter at fault where it was given, else by the one given that made it so.
+        const Setting* setting = input.find("egg-" + problem->parameter);
+        for (const char* given : {"egg-length", "egg-preset", "egg-breadth", "egg-shift", "egg-d4"})
+            if (!setting) setting = input.find(given);
+        const std::string origin = setting ? setting->origin : "--egg-" + problem->parameter;
+        throw ParameterError(origin + ": no valid egg: " + problem->message);
     }
     if (auto problem = validateLights(s.lights))
         throw ParameterError((input.lights ? input.lightsOrigin + ": " : std::string()) + *problem);

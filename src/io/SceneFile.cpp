@@ -1,5 +1,6 @@
 #include "io/SceneFile.h"
 
+#include "core/EggPresets.h"
 #include "core/Text.h"
 #include "io/AtomicFile.h"
 #include "io/Toml.h"
@@ -44,7 +45,8 @@ public:
                                        ", expected a parameter of lightlab's options (lightlab render --help) or "
                                        "[[light]] tables");
             ParameterValue value = read(*p, node);
-            input.add({p, std::move(value), place(key.source()) + ": " + name, describe(node)});
+            const std::string written = p->type == ParameterType::Path ? "" : describe(node);
+            input.add({p, std::move(value), place(key.source()) + ": " + name, written});
         }
         return input;
     }
@@ -72,8 +74,10 @@ private:
                 if (node.is_boolean()) return node.value_or(false);
                 return std::nullopt;
             case ParameterType::Number:
-            case ParameterType::Integer:
                 if (node.is_number()) return *node.value<double>();
+                return std::nullopt;
+            case ParameterType::Integer:  // 50, not 50.0 (as the command line)
+                if (node.is_integer()) return *node.value<double>();
                 return std::nullopt;
             case ParameterType::Choice:
             case ParameterType::Path:
@@ -94,9 +98,13 @@ private:
                 // ["ambient", "specular"], or one string as on the command line ("ambient,specular")
                 std::vector<std::string> names;
                 if (const auto* s = node.as_string()) {
-                    std::istringstream parts(s->get());
-                    for (std::string part; std::getline(parts, part, ',');) names.push_back(part);
-                    return names;
+                    const std::string& text = s->get();
+                    for (std::size_t start = 0;;) {  // every part, empty ones too (refused as the command line's)
+                        const std::size_t comma = text.find(',', start);
+                        names.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+                        if (comma == std::string::npos) return names;
+                        start = comma + 1;
+                    }
                 }
                 const auto* array = node.as_array();
                 if (!array) return std::nullopt;
@@ -124,7 +132,8 @@ private:
             // A pattern file is found beside the scene file; a preset is a name.
             std::string& path = std::get<std::string>(*value);
             if (core::endsWithIgnoringCase(path, ".toml") && std::filesystem::path(path).is_relative())
-                path = (mFolder / path).lexically_normal().string();
+                // Not lexically_normal: "link/.." is the kernel's to resolve, through the link.
+                if (!mFolder.empty() && mFolder != ".") path = (mFolder / path).string();
         }
         return *value;
     }
@@ -206,6 +215,7 @@ private:
             }
             f.set(light, *value);
         }
+        if (auto problem = core::validateLight(light)) fail(t.source(), where + ": " + *problem);
         return light;
     }
 
@@ -261,8 +271,13 @@ core::SceneInput loadScene(const std::string& path) {
 
 std::string writeScene(const core::SceneState& s, const std::filesystem::path& folder) {
     std::string out = "# A lightlab scene: lightlab render --scene THIS.toml draws it (docs: README, \"Scene files\").\n";
+    // An egg that is its preset at its length is written as the two (so that another
+    // --egg-length scales the preset); one changed after the preset, with all its sizes.
+    const core::EggPreset* preset = core::findEggPreset(s.eggPreset);
+    const bool presetEgg = preset && core::scaledEgg(*preset, s.egg.length) == s.egg;
     for (const core::Parameter& p : core::parameters()) {
         if (p.lightZero) continue;  // in the [[light]] tables
+        if (presetEgg && (p.name == "egg-breadth" || p.name == "egg-shift" || p.name == "egg-d4")) continue;
         auto value = p.get(s);
         if (!value) continue;  // left to the stage
         if (p.type == ParameterType::Path && !s.patternFile.empty()) {

@@ -3,6 +3,7 @@
 #include "core/Text.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -108,6 +109,8 @@ std::string readSmallFile(const std::string& path, std::size_t limit, const std:
 
 
 AsciiToml::AsciiToml(std::string_view text) {
+    // A byte-order mark (Windows editors write one) is no character of the TOML text.
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
     mText.reserve(text.size());
     scanToml(text, [&](const TomlChar& c) {
         if (!c.utf8) return problem(c.line, c.column, "a byte that is not UTF-8: the file must be UTF-8 text");
@@ -135,9 +138,9 @@ AsciiToml::AsciiToml(std::string_view text) {
 // A value as the message echoes it: a number as written back, anything else by its type.
 std::string describe(const toml::node& node) {
     if (const auto v = node.value<double>(); v && node.is_number()) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.9g", *v);
-        return text;
+        char text[64];  // the shortest text that reads back as the same double: 1.0000000001 stays so
+        const auto end = std::to_chars(text, text + sizeof text, *v).ptr;
+        return std::string(text, end);
     }
     if (const auto* text = node.as_string()) return "the string " + core::quoted(text->get());
     if (node.is_boolean()) return node.value_or(false) ? "true" : "false";

@@ -82,6 +82,13 @@ TEST(Parameters, RangesAreCheckedWithTheirWords) {
     EXPECT_EQ(error("shininess", "0"), "must be a number in [1, 1024]");
     EXPECT_EQ(error("terms", "ambient,,diffuse"), "must be a comma-separated list of ambient, diffuse, specular (at least one)");
     EXPECT_EQ(error("specular-model", "blinn"), "must be one of phong, blinn-phong");
+    // Checked as the float it is stored in: these would pass in double.
+    EXPECT_EQ(error("eye", "1e-50,0,0"), "must be X,Y,Z, three numbers in [-50, 50], not all zero");
+    EXPECT_EQ(error("attenuation", "0,0,1e-50"), "must be C,L,Q, three numbers in [0, 1000], not all zero");
+    EXPECT_EQ(error("spot-angles", "10,89.999999999"), "must be INNER,OUTER, two numbers in [0, 90), the first <= the second");
+    EXPECT_EQ(error("ambient", "1.00000001"), "accepted");  // 1 as a float
+    EXPECT_EQ(std::get<double>(parseParameter(*findParameter("ambient"), "0.1")), double(0.1f));
+    EXPECT_EQ(std::get<double>(parseParameter(*findParameter("egg-length"), "0.1")), 0.1);  // the egg's in double
     EXPECT_EQ(error("spot-angles", "20,20"), "accepted");  // a hard edge
     EXPECT_EQ(error("spot-angles", "0,89.9"), "accepted");
     EXPECT_EQ(error("terms", "specular,ambient,specular"), "accepted");
