@@ -16,7 +16,11 @@
 // share one body, selected per light by uniforms, and the loop tests at its end (a scene has at
 // least one light). What only a program can skip is a define (Renderer.cpp picks the program):
 //   DIRECTIONAL  every light is directional: no distance, attenuation or spot code;
-//   SPECULAR     k_s > 0 and the specular term kept (otherwise SpecularStrength is 0 anyway).
+//   SPECULAR     k_s > 0 and the specular term kept (otherwise SpecularStrength is 0 anyway);
+//   BLINN_PHONG  the half vector h instead of the reflected r;  TWO_SIDED  n flipped per light;
+//   SHEET        one directional light and no highlight: the sheet's eq. 3 in its own order of
+//                operations, C_m * C_l * (A_l + A_d), so that its pictures keep their bits; other
+//                scenes sum C_i * (A_i + d_i) * att_i * spot_i and multiply by C_m once.
 #define MAX_LIGHTS 8
 
 struct Light {
@@ -35,8 +39,6 @@ uniform vec3 Eye;
 uniform float DiffuseWeight;
 uniform float SpecularStrength;
 uniform float Shininess;
-uniform bool BlinnPhong;
-uniform bool TwoSided;
 
 // One light's share, given l (unit, towards the light) and its weight att_i * spot_i: the
 // material's part C_m * C_i * (A_i + d_i) into `lit`, the highlight C_i * (k_s * s_i) into `shine`.
@@ -44,12 +46,22 @@ uniform bool TwoSided;
 void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 materialColor, inout vec3 lit,
               inout vec3 shine) {
     float nl = dot(n, l);
+#ifdef TWO_SIDED
     // Two-sided: n is flipped for this light where it faces away (a multiplication by -1: exact).
-    float side = TwoSided && nl < 0.0 ? -1.0 : 1.0;
+    float side = nl < 0.0 ? -1.0 : 1.0;
     nl *= side;
+#else
+    const float side = 1.0;
+#endif
     float d = max(0.0, nl);
+#ifdef SHEET
+    // The sheet's eq. 3 exactly as it always was: C_m * C_l * (A_l + A_d), times weight 1.
     vec3 share = materialColor * light.color * (light.ambient + d * DiffuseWeight);
     lit += share * weight;
+#else
+    // C_i * ((A_i + d_i) * att_i * spot_i); lightSum multiplies the sum by C_m once.
+    lit += light.color * ((light.ambient + d * DiffuseWeight) * weight);
+#endif
 #ifdef SPECULAR
     {
         // Both models from lv = dot(l, v) and the flipped normal's dot(n, v), without forming r or h
@@ -58,9 +70,12 @@ void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 
         // length(l + v)^2 = 2 + 2 lv for unit l and v (0 where l = -v: no highlight, as the reference's).
         float lv = dot(l, v);
         float sideNV = side * nv;
+#ifdef BLINN_PHONG
         float lengthSquared = 2.0 + 2.0 * lv;
-        float base = BlinnPhong ? (nl + sideNV) * (lengthSquared > 0.0 ? inversesqrt(lengthSquared) : 0.0)
-                                : 2.0 * nl * sideNV - lv;
+        float base = (nl + sideNV) * (lengthSquared > 0.0 ? inversesqrt(lengthSquared) : 0.0);
+#else
+        float base = 2.0 * nl * sideNV - lv;
+#endif
         // No highlight on a face turned away from the light (a select, not a branch per fragment).
         float s = nl > 0.0 ? pow(max(0.0, base), Shininess) : 0.0;
         shine += light.color * (SpecularStrength * s * weight);
@@ -97,4 +112,7 @@ void lightSum(vec3 p, vec3 n, vec3 materialColor, out vec3 lit, out vec3 shine) 
 #endif
         ++i;
     } while (i < LightCount);
+#ifndef SHEET
+    lit *= materialColor;
+#endif
 }

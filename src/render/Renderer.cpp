@@ -27,14 +27,12 @@ enum LitUniform : std::size_t {
     DIFFUSE_WEIGHT,
     SPECULAR_STRENGTH,
     SHININESS,
-    BLINN_PHONG,
-    TWO_SIDED,
     INVERSE_GAMMA,
     LIGHTS  // then Lights[i].<field> for each light i and field, LIGHT_FIELDS per light
 };
 constexpr std::string_view SCALAR_UNIFORMS[LIGHTS] = {
     "projectionMatrix", "modelViewMatrix",  "normalMatrix", "modelMatrix", "LightCount", "Eye",
-    "DiffuseWeight",    "SpecularStrength", "Shininess",    "BlinnPhong",  "TwoSided",   "InverseGamma"};
+    "DiffuseWeight",    "SpecularStrength", "Shininess",    "InverseGamma"};
 enum LightField : std::size_t { COLOR, AMBIENT, SOURCE, ATTENUATION, AXIS, SPOT, LIGHT_FIELDS };
 constexpr std::string_view LIGHT_FIELD_NAMES[LIGHT_FIELDS] = {"color",       "ambient", "source",
                                                               "attenuation", "axis",    "spot"};
@@ -127,21 +125,28 @@ std::size_t Renderer::variant(const core::SceneState& state) {
     for (const core::LightSource& light : state.lights)
         directional = directional && light.kind == core::LightKind::Directional;
     const bool specular = state.specular > 0.0f && state.effectiveTerms().specular;
+    const bool blinn = specular && state.specularModel == core::SpecularModel::BlinnPhong;
+    const bool sheet = directional && !specular && state.lights.size() == 1;
     return std::size_t(state.gamma != 1.0f) | std::size_t(state.shading == core::Shading::Vertex) << 1 |
-           std::size_t(directional) << 2 | std::size_t(specular) << 3;
+           std::size_t(directional) << 2 | std::size_t(specular) << 3 | std::size_t(blinn) << 4 |
+           std::size_t(state.twoSided) << 5 | std::size_t(sheet) << 6;
 }
 
 namespace {
-// The lit program of a variant (Renderer::variant's bits): GAMMA, GOURAUD, DIRECTIONAL, SPECULAR;
+// The lit program of a variant (Renderer::variant's bits): GAMMA, GOURAUD, DIRECTIONAL, SPECULAR,
+// BLINN_PHONG, TWO_SIDED, SHEET;
 // ORNAMENT with the pattern's ornamentColor() appended.
 ShaderProgram litVariant(std::size_t variant, std::string_view ornamentSource) {
-    std::array<std::string_view, 5> defines;
+    std::array<std::string_view, 8> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
     if (variant & 1) defines[count++] = "GAMMA";
     if (variant & 2) defines[count++] = "GOURAUD";
     if (variant & 4) defines[count++] = "DIRECTIONAL";
     if (variant & 8) defines[count++] = "SPECULAR";
+    if (variant & 16) defines[count++] = "BLINN_PHONG";
+    if (variant & 32) defines[count++] = "TWO_SIDED";
+    if (variant & 64) defines[count++] = "SHEET";
     const std::span<const std::string_view> used(defines.data(), count);
     if (ornamentSource.empty())
         return ShaderProgram({"locations.glsl", "lighting.glsl", "lit.vert"}, {"lighting.glsl", "lit.frag"},
@@ -186,8 +191,6 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
     p.setAt(DIFFUSE_WEIGHT, terms.diffuse ? 1.0f : 0.0f);
     p.setAt(SPECULAR_STRENGTH, terms.specular ? state.specular : 0.0f);
     p.setAt(SHININESS, state.shininess);
-    p.setAt(BLINN_PHONG, int(state.specularModel == core::SpecularModel::BlinnPhong));
-    p.setAt(TWO_SIDED, int(state.twoSided));
     p.setAt(INVERSE_GAMMA, 1.0f / state.gamma);
 }
 

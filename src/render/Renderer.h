@@ -28,8 +28,9 @@ public:
 private:
     // The lit programs: one per variant, with or without an ornament. A variant is what only a
     // program can leave out on llvmpipe, which runs both sides of a branch (see lighting.glsl):
-    // bit 0 gamma != 1, bit 1 vertex shading, bit 2 lights all directional, bit 3 specular light.
-    static constexpr std::size_t VARIANTS = 16;
+    // bit 0 gamma != 1, bit 1 vertex shading, bit 2 lights all directional, bit 3 specular light,
+    // bit 4 Blinn-Phong (with specular light), bit 5 two-sided, bit 6 the sheet's one light.
+    static constexpr std::size_t VARIANTS = 128;
     static std::size_t variant(const core::SceneState& state);
     struct OrnamentProgram {
         std::optional<ShaderProgram> program;  // ORNAMENT defined, the pattern's colours as constants
