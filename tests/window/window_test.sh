@@ -159,25 +159,25 @@ quit_window
 start_window --screenshot-dir "$work"
 expect_title "lightlab | diffuse | ambient 0.5 | rotate 0, 0 | cube, flat normals"
 press 5
-expect_title "lightlab | specular | ambient 0.5 | rotate 0, 0 | cube, flat normals | specular 0.8 phong, shininess 32 | fragment shading"
+expect_title "lightlab | specular | ambient 0.5 | rotate 0, 0 | cube, flat normals | specular 0.8 phong, shininess 128 | fragment shading"
 screenshot_matches --stage specular
 press m
-expect_title "| specular 0.8 blinn-phong, shininess 32 |"
+expect_title "| specular 0.8 blinn-phong, shininess 128 |"
 screenshot_matches --stage specular --specular-model blinn-phong
 press F4
-expect_title "| specular 0.9 blinn-phong, shininess 32 |"
+expect_title "| specular 0.9 blinn-phong, shininess 128 |"
 press F6
-expect_title "| specular 0.9 blinn-phong, shininess 64 |"
-screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 64
+expect_title "| specular 0.9 blinn-phong, shininess 256 |"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 256
 press v
-expect_title "shininess 64 | vertex shading"
-screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 64 --shading vertex
+expect_title "shininess 256 | vertex shading"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 256 --shading vertex
 press g
 expect_title "| vertex shading | gamma 2.2"
-screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 64 --shading vertex --gamma 2.2
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.9 --shininess 256 --shading vertex --gamma 2.2
 press F3 F3 F5 F5 F5
-expect_title "| specular 0.7 blinn-phong, shininess 8 |"
-screenshot_matches --stage specular --specular-model blinn-phong --specular 0.7 --shininess 8 --shading vertex --gamma 2.2
+expect_title "| specular 0.7 blinn-phong, shininess 32 |"
+screenshot_matches --stage specular --specular-model blinn-phong --specular 0.7 --shininess 32 --shading vertex --gamma 2.2
 press Up Right Right
 expect_title "rotate 5, 10"
 press 6
