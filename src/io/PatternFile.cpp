@@ -101,19 +101,9 @@ bool passes(const Range& r, double v) {
     return !r.whole || v == std::floor(v);
 }
 
-class Reader {
+class Reader : TomlReader<PatternError> {
 public:
-    explicit Reader(std::string source) : mSource(std::move(source)) {}
-
-    // Places in the text toml++ parsed are mapped back to the file's.
-    [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
-        failAt(mAscii ? mAscii->original(where.begin) : where.begin, what);
-    }
-    [[noreturn]] void failAt(toml::source_position at, const std::string& what) const {
-        std::ostringstream text;
-        text << core::escaped(mSource, 200) << ":" << at.line << ":" << at.column << ": " << what;
-        throw PatternError(text.str());
-    }
+    explicit Reader(std::string source) : TomlReader(std::move(source)) {}
 
     // Fails at the first key of the table that is not one of `known`, suggesting the nearest:
     // "WHERE: unknown key 'widht' (did you mean 'width'?), expected EXPECTED".
@@ -199,16 +189,7 @@ public:
     }
 
     Pattern pattern(std::string_view text) {
-        const AsciiToml ascii(text);
-        if (const auto& problem = ascii.problem()) failAt(problem->first, problem->second);
-        mAscii = &ascii;
-        toml::table root;
-        try {
-            root = toml::parse(ascii.text(), mSource);
-        } catch (const toml::parse_error& e) {
-            // toml++'s own words may echo a long key or value: cut them like every echo.
-            fail(e.source(), core::oneLine(e.description(), 120) + unclosedBracketHint(ascii, e.source()));
-        }
+        const toml::table root = parse(text);
         onlyKeys(root, {"name", "description", "background", "layer"}, "",
                  "name, description, background and [[layer]] tables");
         Pattern p;
@@ -251,8 +232,6 @@ public:
     }
 
 private:
-    std::string mSource;
-    const AsciiToml* mAscii = nullptr;      // while pattern() parses
     std::vector<glm::vec3> mLayerColors;  // each [[layer]]'s, as pattern() reads them
 
 public:

@@ -14,20 +14,12 @@ namespace {
 using core::ParameterType;
 using core::ParameterValue;
 
-class Reader {
+class Reader : TomlReader<SceneError> {
 public:
-    Reader(std::string source, std::filesystem::path folder) : mSource(std::move(source)), mFolder(std::move(folder)) {}
+    Reader(std::string source, std::filesystem::path folder) : TomlReader(std::move(source)), mFolder(std::move(folder)) {}
 
     core::SceneInput scene(std::string_view text) {
-        const AsciiToml ascii(text);
-        if (const auto& problem = ascii.problem()) failAt(problem->first, problem->second);
-        mAscii = &ascii;
-        toml::table root;
-        try {
-            root = toml::parse(ascii.text(), mSource);
-        } catch (const toml::parse_error& e) {
-            fail(e.source(), core::oneLine(e.description(), 120) + unclosedBracketHint(ascii, e.source()));
-        }
+        const toml::table root = parse(text);
         core::SceneInput input;
         std::vector<std::string_view> known;
         for (const core::Parameter& p : core::parameters()) known.push_back(p.name);
@@ -36,7 +28,7 @@ public:
             const std::string name(key.str());
             if (name == "light") {
                 input.lights = lights(node);
-                input.lightsOrigin = core::escaped(mSource, 200);
+                input.lightsOrigin = core::escaped(source(), 200);
                 continue;
             }
             const core::Parameter* p = core::findParameter(name);
@@ -52,20 +44,6 @@ public:
     }
 
 private:
-    [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
-        failAt(mAscii ? mAscii->original(where.begin) : where.begin, what);
-    }
-    [[noreturn]] void failAt(toml::source_position at, const std::string& what) const {
-        throw SceneError(place(at) + ": " + what);
-    }
-    std::string place(toml::source_position at) const {
-        std::ostringstream text;
-        text << core::escaped(mSource, 200) << ":" << at.line << ":" << at.column;
-        return text.str();
-    }
-    std::string place(const toml::source_region& where) const {
-        return place(mAscii ? mAscii->original(where.begin) : where.begin);
-    }
 
     // A TOML value in the shape a parameter's type takes, or nothing.
     std::optional<ParameterValue> shaped(ParameterType type, const toml::node& node) const {
@@ -219,9 +197,7 @@ private:
         return light;
     }
 
-    std::string mSource;
     std::filesystem::path mFolder;
-    const AsciiToml* mAscii = nullptr;
 };
 
 // A TOML basic string.

@@ -181,4 +181,8 @@ std::string unclosedBracketHint(const AsciiToml& ascii, const toml::source_regio
 }
 
 
+std::string tomlPlace(const std::string& source, toml::source_position at) {
+    return core::escaped(source, 200) + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
+}
+
 }  // namespace lightlab::io

@@ -1,6 +1,8 @@
 #pragma once
 // What the TOML readers (pattern and scene files) share: the file read with every check, the text
 // as toml++ may get it (ASCII only), and the words of their messages.
+#include "core/Text.h"
+
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -67,5 +69,40 @@ std::string suggestion(std::string_view written, const std::vector<std::string_v
 // toml++ reports an array left open by the next table header it cannot read as a value; this
 // says which '[' is not closed instead (or nothing).
 std::string unclosedBracketHint(const AsciiToml& ascii, const toml::source_region& where);
+
+// "SOURCE:LINE:COLUMN", the source's name escaped.
+std::string tomlPlace(const std::string& source, toml::source_position at);
+
+// What the pattern and scene readers share: the text parsed as toml++ may get it, and every error
+// thrown as Error("SOURCE:LINE:COLUMN: what"), at the place in the file (not in the escaped text).
+template <class Error>
+class TomlReader {
+protected:
+    explicit TomlReader(std::string source) : mSource(std::move(source)) {}
+
+    toml::table parse(std::string_view text) {
+        mAscii.emplace(text);
+        if (const auto& problem = mAscii->problem()) failAt(problem->first, problem->second);
+        try {
+            return toml::parse(mAscii->text(), mSource);
+        } catch (const toml::parse_error& e) {
+            // toml++'s own words may echo a long key or value: cut them like every echo.
+            fail(e.source(), core::oneLine(e.description(), 120) + unclosedBracketHint(*mAscii, e.source()));
+        }
+    }
+    [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
+        failAt(original(where.begin), what);
+    }
+    [[noreturn]] void failAt(toml::source_position at, const std::string& what) const {
+        throw Error(tomlPlace(mSource, at) + ": " + what);
+    }
+    std::string place(const toml::source_region& where) const { return tomlPlace(mSource, original(where.begin)); }
+    const std::string& source() const { return mSource; }
+
+private:
+    toml::source_position original(toml::source_position at) const { return mAscii ? mAscii->original(at) : at; }
+    std::string mSource;
+    std::optional<AsciiToml> mAscii;  // the text toml++ parsed
+};
 
 }  // namespace lightlab::io
