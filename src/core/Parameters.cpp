@@ -92,7 +92,11 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].position); }, .lightZero = true},
     {.name = "attenuation", .type = T::Triple, .valueName = "C,L,Q", .lo = 0, .hi = 1000, .defaultText = "1,0,0",
      .help = "light 0's k_c, k_l, k_q: att = 1 / (k_c + k_l d + k_q d^2) (point and spot lights)", .nonZero = true,
-     .set = [](SceneState& s, const Value& v) { light0(s).attenuation = vec(v); },
+     .set =
+         [](SceneState& s, const Value& v) {
+             // A directional light has none (what it holds would be lost on writing the scene).
+             if (light0(s).kind != LightKind::Directional) light0(s).attenuation = vec(v);
+         },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].attenuation); }, .lightZero = true},
     {.name = "spot-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF,
      .help = "with --light-pos: makes light 0 a spot light pointing this way", .nonZero = true,
@@ -109,6 +113,7 @@ const Parameter PARAMETERS[] = {
      .help = "light 0's spot half-angles in degrees, soft between them", .ordered = true, .upperOpen = true,
      .set =
          [](SceneState& s, const Value& v) {
+             if (light0(s).kind != LightKind::Spot) return;  // only a spot light has a cone
              light0(s).innerDegrees = float(numbers(v)[0]);
              light0(s).outerDegrees = float(numbers(v)[1]);
          },
