@@ -139,12 +139,11 @@ bool pastTheSheet(const core::SceneState& s) {
            s.terms != core::Terms{};
 }
 
-// The parts of the sum that --terms keeps, as it writes them: "ambient,specular" ("none" for none).
-std::string termNames(const core::Terms& t, const std::string& separator) {
-    std::string names;
-    for (auto [on, name] : {std::pair{t.ambient, "ambient"}, {t.diffuse, "diffuse"}, {t.specular, "specular"}})
-        if (on) names += (names.empty() ? "" : separator) + name;
-    return names.empty() ? "none" : names;
+// The parts of the sum that --terms keeps: "ambient, specular" ("none" for none).
+std::string termList(const core::Terms& t) {
+    std::string list;
+    for (const std::string& name : core::termNames(t)) list.append(list.empty() ? "" : ", ").append(name);
+    return list.empty() ? "none" : list;
 }
 
 // A number for probe's lines: six significant digits, as the stream writes the sheet's.
@@ -254,7 +253,7 @@ glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core
     const glm::dvec3 n = glm::normalize(glm::dvec3(core::normalMatrix(core::modelMatrix(s)) * hit.objectNormal));
     out << "  eye e             " << triple(s.eye) << "\n"
         << "  v                 normalize(e - p) = " << triple(r.v) << "\n";
-    if (terms != core::Terms{}) out << "  terms             " << termNames(terms, ", ") << " (the sum keeps only these)\n";
+    if (terms != core::Terms{}) out << "  terms             " << termList(terms) << " (the sum keeps only these)\n";
     if (specular)
         out << "  k_s (specular)    " << number(s.specular) << ", alpha (shininess) " << number(s.shininess) << ", "
             << (s.specularModel == core::SpecularModel::Phong ? "Phong" : "Blinn-Phong") << "\n";

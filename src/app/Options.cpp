@@ -193,9 +193,8 @@ public:
         return mTop ? mTop->flag(name) : std::nullopt;
     }
     bool has(const std::string& name) const {
-        const auto flags = flagNames();
-        const bool isFlag = std::find(flags.begin(), flags.end(), name) != flags.end();
-        return isFlag ? flag(name).value_or(false) : bool((*this)[name]);
+        const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
+        return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
     }
 
 private:

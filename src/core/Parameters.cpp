@@ -19,11 +19,6 @@ using T = ParameterType;
 using Value = ParameterValue;
 constexpr double INF = std::numeric_limits<double>::infinity();
 
-constexpr std::array<std::string_view, STAGES> STAGE_CHOICES = {"ambient",  "diffuse", "ellipsoid", "pisanka",
-                                                                "specular", "point",   "spot",      "lights"};
-constexpr std::array<std::string_view, OBJECT_KINDS> OBJECT_CHOICES = {"cube", "ellipsoid", "hugelschaffer",
-                                                                       "universal-egg", "pisanka"};
-constexpr std::array<std::string_view, 2> NORMALS_CHOICES = {"flat", "smooth"};
 constexpr std::array<std::string_view, 2> SPECULAR_MODEL_CHOICES = {"phong", "blinn-phong"};
 constexpr std::array<std::string_view, 2> SHADING_CHOICES = {"fragment", "vertex"};
 constexpr std::array<std::string_view, 3> TERM_CHOICES = {"ambient", "diffuse", "specular"};
@@ -55,13 +50,13 @@ LightSource& light0(SceneState& s) { return s.lights[0]; }
 
 // The rows. Setters get values already checked against the row's type and range.
 const Parameter PARAMETERS[] = {
-    {.name = "stage", .type = T::Choice, .valueName = "S", .choices = STAGE_CHOICES, .defaultText = "diffuse",
+    {.name = "stage", .type = T::Choice, .valueName = "S", .choices = STAGE_NAMES, .defaultText = "diffuse",
      .help = "the lab's stage: the sheet's four, then specular, point and spot lights, several lights",
-     .set = [](SceneState& s, const Value& v) { applyStage(s, Stage(indexOf(STAGE_CHOICES, v))); },
+     .set = [](SceneState& s, const Value& v) { applyStage(s, *parseStage(text(v))); },
      .get = [](const SceneState& s) -> std::optional<Value> { return std::string(stageName(s.stage)); }},
-    {.name = "object", .type = T::Choice, .valueName = "O", .choices = OBJECT_CHOICES,
+    {.name = "object", .type = T::Choice, .valueName = "O", .choices = OBJECT_NAMES,
      .help = "overrides the stage's object",
-     .set = [](SceneState& s, const Value& v) { s.object = ObjectKind(indexOf(OBJECT_CHOICES, v)); },
+     .set = [](SceneState& s, const Value& v) { s.object = *parseObject(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.object) return std::nullopt;
          return std::string(objectName(*s.object));
@@ -200,9 +195,9 @@ const Parameter PARAMETERS[] = {
          if (!s.slices) return std::nullopt;
          return double(*s.slices);
      }},
-    {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_CHOICES,
+    {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_NAMES,
      .defaultText = "flat; eggs smooth", .help = "flat (per quad, eq. 7-12) or smooth (analytic)",
-     .set = [](SceneState& s, const Value& v) { s.normals = NormalMode(indexOf(NORMALS_CHOICES, v)); },
+     .set = [](SceneState& s, const Value& v) { s.normals = *parseNormals(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.normals) return std::nullopt;
          return std::string(normalsName(*s.normals));
@@ -259,13 +254,7 @@ const Parameter PARAMETERS[] = {
              const auto has = [&](std::string_view n) { return std::find(names.begin(), names.end(), n) != names.end(); };
              s.terms = {has("ambient"), has("diffuse"), has("specular")};
          },
-     .get = [](const SceneState& s) -> std::optional<Value> {
-         std::vector<std::string> names;
-         if (s.terms.ambient) names.emplace_back("ambient");
-         if (s.terms.diffuse) names.emplace_back("diffuse");
-         if (s.terms.specular) names.emplace_back("specular");
-         return names;
-     }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return termNames(s.terms); }},
     {.name = "background", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
      .help = "the background colour (1,1,1 for printed handouts)",
      .set = [](SceneState& s, const Value& v) { s.background = vec(v); },
@@ -418,6 +407,14 @@ std::vector<std::string> split(const std::string& text) {
 }  // namespace
 
 std::span<const Parameter> parameters() { return PARAMETERS; }
+
+std::vector<std::string> termNames(const Terms& terms) {
+    std::vector<std::string> names;
+    for (auto [on, name] : {std::pair{terms.ambient, TERM_CHOICES[0]}, {terms.diffuse, TERM_CHOICES[1]},
+                            {terms.specular, TERM_CHOICES[2]}})
+        if (on) names.emplace_back(name);
+    return names;
+}
 
 const Parameter* findParameter(std::string_view name) {
     for (const Parameter& p : PARAMETERS)

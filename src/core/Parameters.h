@@ -71,6 +71,9 @@ ParameterValue parseParameter(const Parameter& p, const std::string& text);
 // Checks (and normalises: a direction keeps its length, a list drops nothing) a value of the
 // right shape from another source (a scene file); throws ParameterError(allowedText(p)).
 void checkParameter(const Parameter& p, ParameterValue& value);
+// The terms kept, as --terms writes them: {"ambient", "specular"}.
+std::vector<std::string> termNames(const Terms& terms);
+
 // Whether a parameter is kept in double (the egg's sizes), not float.
 bool isDoubleParameter(const Parameter& p);
 // The value as the command line writes it ("0.5", "1,0.5,0", "ambient,specular", "true"),

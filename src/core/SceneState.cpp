@@ -11,12 +11,6 @@
 namespace lightlab::core {
 namespace {
 
-constexpr std::array<std::string_view, STAGES> STAGE_NAMES = {"ambient",  "diffuse", "ellipsoid", "pisanka",
-                                                              "specular", "point",   "spot",      "lights"};
-constexpr std::array<std::string_view, 5> OBJECT_NAMES = {"cube", "ellipsoid", "hugelschaffer", "universal-egg",
-                                                          "pisanka"};
-constexpr std::array<std::string_view, 2> NORMALS_NAMES = {"flat", "smooth"};
-
 template <class Enum, std::size_t N>
 std::optional<Enum> parseName(const std::array<std::string_view, N>& names, std::string_view text) {
     for (std::size_t i = 0; i < N; ++i)

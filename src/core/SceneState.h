@@ -8,6 +8,7 @@
 #include "core/Ornament.h"
 #include "core/Revolution.h"
 
+#include <array>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <optional>
@@ -124,6 +125,14 @@ Profile objectProfile(const MeshParams& p);
 // Sets the stage and what it brings: its object, colour and normals (the stage's defaults), its
 // lights, specular strength and shininess. Light 0's ambient A_l stays (F1 / F2 set it).
 void applyStage(SceneState& s, Stage stage);
+
+// The names of the stages, objects and normal modes, in their enums' order (the options' and
+// scene files' words).
+inline constexpr std::array<std::string_view, STAGES> STAGE_NAMES = {"ambient",  "diffuse", "ellipsoid", "pisanka",
+                                                                     "specular", "point",   "spot",      "lights"};
+inline constexpr std::array<std::string_view, OBJECT_KINDS> OBJECT_NAMES = {"cube", "ellipsoid", "hugelschaffer",
+                                                                            "universal-egg", "pisanka"};
+inline constexpr std::array<std::string_view, 2> NORMALS_NAMES = {"flat", "smooth"};
 
 std::string_view stageName(Stage);
 std::string_view objectName(ObjectKind);

@@ -73,17 +73,10 @@ private:
                 return v;
             }
             case ParameterType::List: {
-                // ["ambient", "specular"], or one string as on the command line ("ambient,specular")
+                // ["ambient", "specular"], or one string as on the command line ("ambient,specular"),
+                // which read() parses as the command line does
                 std::vector<std::string> names;
-                if (const auto* s = node.as_string()) {
-                    const std::string& text = s->get();
-                    for (std::size_t start = 0;;) {  // every part, empty ones too (refused as the command line's)
-                        const std::size_t comma = text.find(',', start);
-                        names.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-                        if (comma == std::string::npos) return names;
-                        start = comma + 1;
-                    }
-                }
+                if (const auto* s = node.as_string()) return s->get();
                 const auto* array = node.as_array();
                 if (!array) return std::nullopt;
                 for (const toml::node& item : *array) {
@@ -102,7 +95,10 @@ private:
         auto value = shaped(p.type, node);
         if (!value) fail(node.source(), std::string(p.name) + must);
         try {
-            core::checkParameter(p, *value);
+            if (const auto* text = std::get_if<std::string>(&*value); text && p.type == ParameterType::List)
+                *value = core::parseParameter(p, *text);
+            else
+                core::checkParameter(p, *value);
         } catch (const core::ParameterError&) {
             fail(node.source(), std::string(p.name) + must);
         }
