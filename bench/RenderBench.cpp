@@ -12,10 +12,20 @@
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <sys/resource.h>
 
 using namespace lightlab;
 
 namespace {
+
+// The CPU time of every thread of the process (llvmpipe's rasterizer threads included), in
+// milliseconds: steadier than the wall clock on a shared machine.
+double processCpuMs() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) * 1e-3; };
+    return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
 
 void renderFrames(benchmark::State& state, const core::SceneState& scene) {
     platform::EglContext context;  // before any GL object
@@ -26,11 +36,13 @@ void renderFrames(benchmark::State& state, const core::SceneState& scene) {
     renderer.render(s, 800, 600);  // the one upload
     glFinish();
     const std::size_t lookups = render::ShaderProgram::uniformLookups(), uploads = render::GpuMesh::uploads();
+    const double cpuStart = processCpuMs();
     for (auto _ : state) {
         s.rotateY += 1.0f;  // a turning object, as with the arrow keys held
         renderer.render(s, 800, 600);
         glFinish();
     }
+    state.counters["cpu_ms_per_frame"] = (processCpuMs() - cpuStart) / double(state.iterations());
     state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["triangles"] = double(core::makeObjectMesh(core::meshParams(s)).triangleCount());
     state.counters["lookups_per_frame"] = double(render::ShaderProgram::uniformLookups() - lookups) / double(state.iterations());

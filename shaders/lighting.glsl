@@ -1,21 +1,20 @@
 // The sum of LIGHTING.md (src/core/LightModel.h is its CPU twin), shared by the fragment shader
 // (per fragment) and, for Gouraud shading, the vertex shader (per vertex). Everything in world
 // space. Kept consistent with the uniforms src/render/Renderer.cpp sets, which prepares each light
-// so that one loop serves every kind without a branch (see Light) and --terms need none either:
-// Lights[i].ambient is 0 without the ambient term, DiffuseWeight is 1 or 0, and SpecularStrength
-// is k_s or 0.
+// (see Light) so that --terms need no branch: Lights[i].ambient is 0 without the ambient term,
+// DiffuseWeight is 1 or 0, and SpecularStrength is k_s or 0.
 //
 // Per light, in this order: C_m * C_i * (A_i + d_i), then C_i * (k_s * s_i), each times
 // att_i * spot_i (exactly 1 for a directional light). With one directional light and k_s = 0
 // this is the sheet's C_m * C_l * (A_l + A_d) operation for operation, so its pictures stay
 // the same bit for bit.
 //
-// Why no branch on the kind: llvmpipe (Mesa's CPU driver, the one the tests and benchmarks run
-// on) runs both sides of every `if` for 8 fragments at a time, masked, and a loop's body once more
-// than it iterates where the test comes first; only the loop's back edge really jumps. So the kinds
-// share one body, selected per light by uniforms, and the loop tests at its end (a scene has at
-// least one light). What only a program can skip is a define (Renderer.cpp picks the program):
-//   DIRECTIONAL  every light is directional: no distance, attenuation or spot code;
+// Why the lights are unrolled, each with its kind written in: llvmpipe (Mesa's CPU driver, the one
+// the tests and benchmarks run on) runs both sides of every `if` for 8 fragments at a time,
+// masked, and loads an array element at a loop counter's index lane by lane. So Renderer.cpp gives
+// each program a LIGHTS define that lists the scene's lights in order, one LIGHT_<KIND>(i) each;
+// a point light then has no spot code, a directional light no distance, and every Lights[i] is
+// read at a constant index. What else only a program can skip is a define too:
 //   SPECULAR     k_s > 0 and the specular term kept (otherwise SpecularStrength is 0 anyway);
 //   BLINN_PHONG  the half vector h instead of the reflected r;  TWO_SIDED  n flipped per light;
 //   SHEET        one directional light and no highlight: the sheet's eq. 3 in its own order of
@@ -26,15 +25,13 @@
 struct Light {
     vec3 color;        // C_i
     float ambient;     // A_i (0 without the ambient term)
-    vec4 source;       // directional: (-L_i, 0), l = -L_i of unit length; point, spot: (P_i, 1)
-    vec3 attenuation;  // (k_c, k_l, k_q); directional: unused
-    vec3 axis;         // spot: -S_i, unit length, so that dot(l, axis) = dot(-l, S_i); others: 0
-    vec3 spot;         // spot: (cos(outer), 1 / (cos(inner) - cos(outer)), 1 if inner == outer, else 0);
-                       // others: (-2, 1, 0), which makes spot_i exactly 1
+    vec3 source;       // directional: -L_i, l itself, of unit length; point, spot: P_i
+    vec3 attenuation;  // point, spot: (k_c, k_l, k_q)
+    vec3 axis;         // spot: -S_i, unit length, so that dot(l, axis) = dot(-l, S_i)
+    vec2 spot;         // soft spot: (cos(outer), 1 / (cos(inner) - cos(outer))); hard: (cos(outer), 0)
 };
 
 uniform Light Lights[MAX_LIGHTS];
-uniform int LightCount;  // 1 to MAX_LIGHTS
 uniform vec3 Eye;
 uniform float DiffuseWeight;
 uniform float SpecularStrength;
@@ -83,35 +80,40 @@ void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 
 #endif
 }
 
-// The unclamped sum at world point p with unit normal n, in two parts (see addLight).
+// The kinds of positionalLight, constants once LIGHTS has written the call.
+const int POINT = 0, SPOT = 1, HARD_SPOT = 2;  // HARD_SPOT: inner == outer, spot_i a step
+
+// A point or spot light's l, att_i and spot_i at world point p, then its share (addLight).
+void positionalLight(Light light, int kind, vec3 p, vec3 n, vec3 v, float nv, vec3 materialColor, inout vec3 lit,
+                     inout vec3 shine) {
+    vec3 toLight = light.source - p;
+    float distanceSquared = dot(toLight, toLight);
+    // A light at p itself: l = 0, as the reference's (instead of NaN).
+    float inverse = distanceSquared > 0.0 ? inversesqrt(distanceSquared) : 0.0;
+    vec3 l = toLight * inverse;
+    float distance = distanceSquared * inverse;
+    vec3 k = light.attenuation;
+    float weight = 1.0 / (k.x + distance * (k.y + distance * k.z));
+    if (kind != POINT) {
+        float c = dot(l, light.axis);  // dot(-l, S_i)
+        weight *= kind == HARD_SPOT ? (c >= light.spot.x ? 1.0 : 0.0)
+                                    : clamp((c - light.spot.x) * light.spot.y, 0.0, 1.0);
+    }
+    addLight(light, n, l, v, nv, weight, materialColor, lit, shine);
+}
+
+// The unclamped sum at world point p with unit normal n, in two parts (see addLight), light by
+// light in the scene's order.
 void lightSum(vec3 p, vec3 n, vec3 materialColor, out vec3 lit, out vec3 shine) {
     lit = vec3(0.0);
     shine = vec3(0.0);
     vec3 v = normalize(Eye - p);
     float nv = dot(n, v);
-    int i = 0;
-    do {
-        Light light = Lights[i];
-#ifdef DIRECTIONAL
-        addLight(light, n, light.source.xyz, v, nv, 1.0, materialColor, lit, shine);
-#else
-        bool positional = light.source.w > 0.0;
-        // Directional: toLight = -L_i exactly (p * 0 = 0), kept as it is (already unit length).
-        vec3 toLight = light.source.xyz - p * light.source.w;
-        float distanceSquared = dot(toLight, toLight);
-        // A light at p itself: l = 0, as the reference's (instead of NaN).
-        float inverse = !positional ? 1.0 : distanceSquared > 0.0 ? inversesqrt(distanceSquared) : 0.0;
-        vec3 l = toLight * inverse;
-        float distance = distanceSquared * inverse;
-        vec3 k = light.attenuation;
-        float weight = positional ? 1.0 / (k.x + distance * (k.y + distance * k.z)) : 1.0;
-        float c = dot(l, light.axis);  // dot(-l, S_i)
-        vec3 spot = light.spot;
-        weight *= spot.z > 0.5 ? (c >= spot.x ? 1.0 : 0.0) : clamp((c - spot.x) * spot.y, 0.0, 1.0);
-        addLight(light, n, l, v, nv, weight, materialColor, lit, shine);
-#endif
-        ++i;
-    } while (i < LightCount);
+#define LIGHT_DIRECTIONAL(i) addLight(Lights[i], n, Lights[i].source, v, nv, 1.0, materialColor, lit, shine);
+#define LIGHT_POINT(i) positionalLight(Lights[i], POINT, p, n, v, nv, materialColor, lit, shine);
+#define LIGHT_SPOT(i) positionalLight(Lights[i], SPOT, p, n, v, nv, materialColor, lit, shine);
+#define LIGHT_HARD_SPOT(i) positionalLight(Lights[i], HARD_SPOT, p, n, v, nv, materialColor, lit, shine);
+    LIGHTS
 #ifndef SHEET
     lit *= materialColor;
 #endif

@@ -22,7 +22,6 @@ enum LitUniform : std::size_t {
     MODEL_VIEW,
     NORMAL_MATRIX,
     MODEL,
-    LIGHT_COUNT,
     EYE,
     DIFFUSE_WEIGHT,
     SPECULAR_STRENGTH,
@@ -31,8 +30,8 @@ enum LitUniform : std::size_t {
     LIGHTS  // then Lights[i].<field> for each light i and field, LIGHT_FIELDS per light
 };
 constexpr std::string_view SCALAR_UNIFORMS[LIGHTS] = {
-    "projectionMatrix", "modelViewMatrix",  "normalMatrix", "modelMatrix", "LightCount", "Eye",
-    "DiffuseWeight",    "SpecularStrength", "Shininess",    "InverseGamma"};
+    "projectionMatrix", "modelViewMatrix", "normalMatrix", "modelMatrix",
+    "Eye",              "DiffuseWeight",   "SpecularStrength", "Shininess", "InverseGamma"};
 enum LightField : std::size_t { COLOR, AMBIENT, SOURCE, ATTENUATION, AXIS, SPOT, LIGHT_FIELDS };
 constexpr std::string_view LIGHT_FIELD_NAMES[LIGHT_FIELDS] = {"color",       "ambient", "source",
                                                               "attenuation", "axis",    "spot"};
@@ -71,28 +70,41 @@ double cosDegrees(float degrees) { return std::cos(double(degrees) * std::number
 struct LightUniforms {
     glm::vec3 color{0.0f};
     float ambient = 0.0f;
-    glm::vec4 source{0.0f};
+    glm::vec3 source{0.0f};
     glm::vec3 attenuation{1, 0, 0}, axis{0.0f};
-    glm::vec3 spot{-2, 1, 0};  // spot_i = clamp((c + 2) * 1, 0, 1) = 1 for every c in [-1, 1]
+    glm::vec2 spot{0.0f};
 };
+
+// A light's kind as the program writes it in (lighting.glsl's LIGHT_<KIND>).
+enum class ProgramLight : std::uint32_t { Directional, Point, Spot, HardSpot };
+constexpr std::string_view PROGRAM_LIGHT_MACROS[] = {"LIGHT_DIRECTIONAL", "LIGHT_POINT", "LIGHT_SPOT",
+                                                     "LIGHT_HARD_SPOT"};
+ProgramLight programLight(const core::LightSource& light) {
+    switch (light.kind) {
+    case core::LightKind::Directional: return ProgramLight::Directional;
+    case core::LightKind::Point: return ProgramLight::Point;
+    case core::LightKind::Spot: break;
+    }
+    return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
+}
+constexpr std::uint32_t KEY_FLAGS = 6, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
     u.color = light.color;
     u.ambient = ambientTerm ? light.ambient : 0.0f;
     if (light.kind == core::LightKind::Directional) {
-        u.source = glm::vec4(-unitVector(light.direction), 0.0f);
+        u.source = -unitVector(light.direction);
         return u;
     }
-    u.source = glm::vec4(light.position, 1.0f);
+    u.source = light.position;
     u.attenuation = light.attenuation;
     if (light.kind == core::LightKind::Spot) {
         u.axis = -unitVector(light.direction);
         const double cosOuter = cosDegrees(light.outerDegrees);
         const bool hard = light.innerDegrees == light.outerDegrees;
         // cos of the angles on the CPU, and the division as a factor: no trigonometry per fragment.
-        u.spot = {float(cosOuter), hard ? 0.0f : float(1.0 / (cosDegrees(light.innerDegrees) - cosOuter)),
-                  hard ? 1.0f : 0.0f};
+        u.spot = {float(cosOuter), hard ? 0.0f : float(1.0 / (cosDegrees(light.innerDegrees) - cosOuter))};
     }
     return u;
 }
@@ -102,7 +114,7 @@ LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
 Renderer::Renderer()
     : mUnlit({"locations.glsl", "unlit.vert"}, {"unlit.frag"}, UNLIT_UNIFORMS),
       mAxes(core::makeAxes(core::AXES_LENGTH)) {
-    litProgram(variant(core::SceneState{}));  // the default: a broken shader fails at once, not at the first frame
+    litProgram(programKey(core::SceneState{}));  // the default: a broken shader fails at once, not at the first frame
 }
 
 std::string Renderer::contextDescription() {
@@ -120,33 +132,44 @@ void Renderer::prepareObject(const core::SceneState& state) {
     mObjectParams = params;
 }
 
-std::size_t Renderer::variant(const core::SceneState& state) {
+Renderer::ProgramKey Renderer::programKey(const core::SceneState& state) {
+    const std::size_t count = std::min(state.lights.size(), std::size_t(core::MAX_LIGHTS));
     bool directional = true;
-    for (const core::LightSource& light : state.lights)
-        directional = directional && light.kind == core::LightKind::Directional;
+    ProgramKey layout = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const ProgramLight kind = programLight(state.lights[i]);
+        directional = directional && kind == ProgramLight::Directional;
+        layout |= ProgramKey(kind) << (2 * i);
+    }
     const bool specular = state.specular > 0.0f && state.effectiveTerms().specular;
     const bool blinn = specular && state.specularModel == core::SpecularModel::BlinnPhong;
-    const bool sheet = directional && !specular && state.lights.size() == 1;
-    return std::size_t(state.gamma != 1.0f) | std::size_t(state.shading == core::Shading::Vertex) << 1 |
-           std::size_t(directional) << 2 | std::size_t(specular) << 3 | std::size_t(blinn) << 4 |
-           std::size_t(state.twoSided) << 5 | std::size_t(sheet) << 6;
+    const bool sheet = directional && !specular && count == 1;
+    return ProgramKey(state.gamma != 1.0f) | ProgramKey(state.shading == core::Shading::Vertex) << 1 |
+           ProgramKey(specular) << 2 | ProgramKey(blinn) << 3 | ProgramKey(state.twoSided) << 4 |
+           ProgramKey(sheet) << 5 | ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
 namespace {
-// The lit program of a variant (Renderer::variant's bits): GAMMA, GOURAUD, DIRECTIONAL, SPECULAR,
-// BLINN_PHONG, TWO_SIDED, SHEET;
-// ORNAMENT with the pattern's ornamentColor() appended.
-ShaderProgram litVariant(std::size_t variant, std::string_view ornamentSource) {
-    std::array<std::string_view, 8> defines;
+// The lit program of a key (Renderer::programKey's bits): GAMMA, GOURAUD, SPECULAR, BLINN_PHONG,
+// TWO_SIDED, SHEET, and LIGHTS as "LIGHT_POINT(0) LIGHT_SPOT(1) ..."; ORNAMENT with the
+// pattern's ornamentColor() appended.
+ShaderProgram litVariant(std::uint32_t key, std::string_view ornamentSource) {
+    constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA", "GOURAUD", "SPECULAR", "BLINN_PHONG", "TWO_SIDED", "SHEET"};
+    std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
-    if (variant & 1) defines[count++] = "GAMMA";
-    if (variant & 2) defines[count++] = "GOURAUD";
-    if (variant & 4) defines[count++] = "DIRECTIONAL";
-    if (variant & 8) defines[count++] = "SPECULAR";
-    if (variant & 16) defines[count++] = "BLINN_PHONG";
-    if (variant & 32) defines[count++] = "TWO_SIDED";
-    if (variant & 64) defines[count++] = "SHEET";
+    for (std::uint32_t bit = 0; bit < KEY_FLAGS; ++bit)
+        if (key >> bit & 1) defines[count++] = FLAGS[bit];
+    std::string lights = "LIGHTS";
+    const std::uint32_t lightCount = key >> KEY_FLAGS & ((1u << KEY_COUNT_BITS) - 1);
+    for (std::uint32_t i = 0; i < lightCount; ++i) {
+        lights += ' ';
+        lights += PROGRAM_LIGHT_MACROS[key >> (KEY_LIGHTS + 2 * i) & 3];
+        lights += '(';
+        lights += char('0' + i);
+        lights += ')';
+    }
+    defines[count++] = lights;
     const std::span<const std::string_view> used(defines.data(), count);
     if (ornamentSource.empty())
         return ShaderProgram({"locations.glsl", "lighting.glsl", "lit.vert"}, {"lighting.glsl", "lit.frag"},
@@ -156,17 +179,17 @@ ShaderProgram litVariant(std::size_t variant, std::string_view ornamentSource) {
 }
 }  // namespace
 
-const ShaderProgram& Renderer::litProgram(std::size_t variant) {
-    std::optional<ShaderProgram>& program = mLit[variant];
-    if (!program) program.emplace(litVariant(variant, {}));
-    return *program;
+const ShaderProgram& Renderer::litProgram(ProgramKey key) {
+    auto found = mLit.find(key);
+    if (found == mLit.end()) found = mLit.emplace(key, litVariant(key, {})).first;
+    return found->second;
 }
 
-const ShaderProgram& Renderer::ornamentProgram(std::size_t variant, const core::Ornament& ornament, double length) {
-    OrnamentProgram& o = mLitOrnament[variant];
+const ShaderProgram& Renderer::ornamentProgram(ProgramKey key, const core::Ornament& ornament, double length) {
+    OrnamentProgram& o = mLitOrnament[key];
     if (!o.program || !(*o.ornament == ornament) || length != o.length) {
         // A new pattern: a program of its own, with the motifs as constants (built once, not per frame).
-        o.program.emplace(litVariant(variant, ornamentShaderSource(ornament, float(length))));
+        o.program.emplace(litVariant(key, ornamentShaderSource(ornament, float(length))));
         o.ornament = ornament;
         o.length = length;
     }
@@ -175,7 +198,7 @@ const ShaderProgram& Renderer::ornamentProgram(std::size_t variant, const core::
 
 void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state) {
     const core::Terms terms = state.effectiveTerms();
-    // In the state's order, as the reference sums (one loop in the shader serves every kind).
+    // In the state's order, as the reference sums (and as programKey wrote the kinds).
     const std::size_t count = std::min(state.lights.size(), std::size_t(core::MAX_LIGHTS));
     for (std::size_t i = 0; i < count; ++i) {
         const LightUniforms u = lightUniforms(state.lights[i], terms.ambient);
@@ -186,7 +209,6 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
         p.setAt(lightUniform(i, AXIS), u.axis);
         p.setAt(lightUniform(i, SPOT), u.spot);
     }
-    p.setAt(LIGHT_COUNT, int(count));
     p.setAt(EYE, state.eye);
     p.setAt(DIFFUSE_WEIGHT, terms.diffuse ? 1.0f : 0.0f);
     p.setAt(SPECULAR_STRENGTH, terms.specular ? state.specular : 0.0f);
@@ -210,7 +232,7 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
 
     const core::Ornament* ornament = state.ornament();
     const ShaderProgram& lit =
-        ornament ? ornamentProgram(variant(state), *ornament, state.objectLength()) : litProgram(variant(state));
+        ornament ? ornamentProgram(programKey(state), *ornament, state.objectLength()) : litProgram(programKey(state));
     lit.use();
     lit.setAt(PROJECTION, projection);
     lit.setAt(MODEL_VIEW, view * model);

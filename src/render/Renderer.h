@@ -4,13 +4,14 @@
 // the axes unlit, on the state's background colour, seen from its eye. Needs a current OpenGL 3.3
 // core context for its whole life. Per frame it sets uniforms and draws; it allocates nothing,
 // looks no uniform up, uploads a mesh only when the mesh's parameters changed and builds a
-// program only the first time a variant (see variant()) is drawn, or when the pisanka's pattern
-// changed.
+// program only the first time a program key (see programKey()) is drawn, or when the pisanka's
+// pattern changed.
 #include "core/SceneState.h"
 #include "render/GpuMesh.h"
 #include "render/ShaderProgram.h"
 
-#include <array>
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -26,12 +27,13 @@ public:
     static std::string contextDescription();
 
 private:
-    // The lit programs: one per variant, with or without an ornament. A variant is what only a
-    // program can leave out on llvmpipe, which runs both sides of a branch (see lighting.glsl):
-    // bit 0 gamma != 1, bit 1 vertex shading, bit 2 lights all directional, bit 3 specular light,
-    // bit 4 Blinn-Phong (with specular light), bit 5 two-sided, bit 6 the sheet's one light.
-    static constexpr std::size_t VARIANTS = 128;
-    static std::size_t variant(const core::SceneState& state);
+    // The lit programs: one per key, with or without an ornament. A key is what only a program
+    // can leave out on llvmpipe, which runs both sides of a branch (see lighting.glsl): bit 0
+    // gamma != 1, bit 1 vertex shading, bit 2 specular light, bit 3 Blinn-Phong (with specular
+    // light), bit 4 two-sided, bit 5 the sheet's one light; bits 6 to 9 the number of lights;
+    // from bit 10, two bits a light, its kind (the lights' layout, written into the program).
+    using ProgramKey = std::uint32_t;
+    static ProgramKey programKey(const core::SceneState& state);
     struct OrnamentProgram {
         std::optional<ShaderProgram> program;  // ORNAMENT defined, the pattern's colours as constants
         std::optional<core::Ornament> ornament;  // the one `program` draws
@@ -39,16 +41,16 @@ private:
     };
 
     void prepareObject(const core::SceneState& state);
-    // The plain lit program of a variant, built the first time it is drawn.
-    const ShaderProgram& litProgram(std::size_t variant);
-    // The lit program of this ornament and variant, built when the ornament (or the egg's length)
+    // The plain lit program of a key, built the first time it is drawn.
+    const ShaderProgram& litProgram(ProgramKey key);
+    // The lit program of this ornament and key, built when the ornament (or the egg's length)
     // changes.
-    const ShaderProgram& ornamentProgram(std::size_t variant, const core::Ornament& ornament, double length);
+    const ShaderProgram& ornamentProgram(ProgramKey key, const core::Ornament& ornament, double length);
     // Every uniform of a lit program from the state.
     static void setLighting(const ShaderProgram& program, const core::SceneState& state);
 
-    std::array<std::optional<ShaderProgram>, VARIANTS> mLit;
-    std::array<OrnamentProgram, VARIANTS> mLitOrnament;
+    std::map<ProgramKey, ShaderProgram> mLit;  // looked up per frame: no allocation
+    std::map<ProgramKey, OrnamentProgram> mLitOrnament;
     ShaderProgram mUnlit;
     GpuMesh mAxes;
     std::optional<GpuMesh> mObject;

@@ -26,7 +26,11 @@ Shader compile(GLenum type, std::initializer_list<std::string_view> files, std::
     // Source string 0 is the version line and the defines; file k (from 1) follows "#line 1 k",
     // so a message "k:LINE(COL)" from the driver means line LINE of file k.
     std::vector<std::string> pieces{"#version 330 core\n"};
-    for (std::string_view define : defines) pieces[0] += "#define " + std::string(define) + " 1\n";
+    for (std::string_view define : defines) {
+        pieces[0] += "#define ";
+        pieces[0] += define;
+        pieces[0] += define.find(' ') == std::string_view::npos ? " 1\n" : "\n";
+    }
     std::string legend;
     int number = 1;
     for (std::string_view file : files) {
@@ -98,6 +102,9 @@ void ShaderProgram::set(std::string_view name, const glm::mat4& value) const {
 
 void ShaderProgram::setAt(std::size_t uniform, int value) const { glUniform1i(mLocations.at(uniform).second, value); }
 void ShaderProgram::setAt(std::size_t uniform, float value) const { glUniform1f(mLocations.at(uniform).second, value); }
+void ShaderProgram::setAt(std::size_t uniform, const glm::vec2& value) const {
+    glUniform2fv(mLocations.at(uniform).second, 1, glm::value_ptr(value));
+}
 void ShaderProgram::setAt(std::size_t uniform, const glm::vec3& value) const {
     glUniform3fv(mLocations.at(uniform).second, 1, glm::value_ptr(value));
 }

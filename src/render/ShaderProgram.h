@@ -5,6 +5,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <initializer_list>
@@ -18,7 +19,7 @@ namespace lightlab::render {
 class ShaderProgram {
 public:
     // Each stage is a list of embedded files joined in order after "#version 330 core" and a
-    // "#define NAME 1" for each of `defines`; `generatedFragment`, when given, follows the
+    // "#define NAME 1" for each "NAME" of `defines` ("#define NAME VALUE" for a "NAME VALUE"); `generatedFragment`, when given, follows the
     // fragment files as one more piece. A "#line 1 N" before piece N makes the driver's messages
     // point into it. Throws std::runtime_error naming the pieces, with the info log, when
     // compiling or linking fails. `uniforms` are the names to look up (a name the driver
@@ -42,6 +43,7 @@ public:
     // for the many uniforms set every frame (the lights).
     void setAt(std::size_t uniform, int value) const;
     void setAt(std::size_t uniform, float value) const;
+    void setAt(std::size_t uniform, const glm::vec2& value) const;
     void setAt(std::size_t uniform, const glm::vec3& value) const;
     void setAt(std::size_t uniform, const glm::vec4& value) const;
     void setAt(std::size_t uniform, const glm::mat3& value) const;

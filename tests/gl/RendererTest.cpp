@@ -124,8 +124,9 @@ TEST_F(RendererTest, AFrameAllocatesNothingLooksNothingUpUploadsNothing) {
 }
 
 // The same with LIGHTING.md's whole model: 8 lights of every kind, specular, gamma, a moving eye,
-// per fragment and per vertex, with and without an ornament (each program variant built once,
-// lazily, when first drawn).
+// per fragment and per vertex, with and without an ornament. Each program is built once, lazily,
+// when its key (the lights' number and kinds among it) is first drawn: the frames are drawn once
+// to build them, then again, counted.
 TEST_F(RendererTest, EightLightsAllocateNothingLookNothingUpUploadNothing) {
     for (core::Shading shading : {core::Shading::Fragment, core::Shading::Vertex})
         for (core::Stage stage : {core::Stage::Ellipsoid, core::Stage::Pisanka}) {
@@ -138,27 +139,30 @@ TEST_F(RendererTest, EightLightsAllocateNothingLookNothingUpUploadNothing) {
             s.lights.assign(core::MAX_LIGHTS, core::LightSource{});
             for (int i = 0; i < core::MAX_LIGHTS; ++i) {
                 core::LightSource& l = s.lights[std::size_t(i)];
-                l.kind = core::LightKind((i + 1) % 3);  // light 0 a point light: the program stays
+                l.kind = core::LightKind((i + 1) % 3);
                 l.position = {2.0f, 2.0f, float(i) - 4.0f};
                 l.direction = glm::normalize(-l.position);
+                l.innerDegrees = i == 5 ? l.outerDegrees : 10.0f;  // a hard spot among them
                 l.color = glm::vec3(0.2f);
             }
-            draw(s);  // warm up: the program of this shading built, the mesh uploaded
+            core::SceneState warm = s;  // copied before counting: a copy allocates
+            const auto frames = [&](core::SceneState& state) {
+                sFramebuffer->bind();
+                for (int i = 0; i < 10; ++i) {
+                    state.rotateY += 5;
+                    state.eye.x += 0.1f;
+                    state.lights[std::size_t(i % core::MAX_LIGHTS)].position.y += 0.1f;
+                    state.lights.resize(std::size_t(1 + i % core::MAX_LIGHTS));  // within the capacity
+                    state.background = glm::vec3(0.1f * float(i));
+                    sRenderer->render(state, WIDTH, HEIGHT);
+                }
+                glFinish();
+            };
+            frames(warm);  // every program of these frames built, the mesh uploaded
             const std::size_t lookups = render::ShaderProgram::uniformLookups(), uploads = render::GpuMesh::uploads();
-            sFramebuffer->bind();
             gAllocations = 0;
             gCounting = true;
-            for (int i = 0; i < 10; ++i) {
-                s.rotateY += 5;
-                s.eye.x += 0.1f;
-                s.lights[std::size_t(i % core::MAX_LIGHTS)].position.y += 0.1f;
-                // Fewer lights, never past the capacity; light 0 stays a point light, so the variant
-                // (all lights directional or not) and with it the program stay.
-                s.lights.resize(std::size_t(1 + i % core::MAX_LIGHTS));
-                s.background = glm::vec3(0.1f * float(i));
-                sRenderer->render(s, WIDTH, HEIGHT);
-            }
-            glFinish();
+            frames(s);
             gCounting = false;
             EXPECT_EQ(gAllocations.load(), 0) << core::stageName(stage) << ", shading " << int(shading);
             EXPECT_EQ(render::ShaderProgram::uniformLookups(), lookups);
