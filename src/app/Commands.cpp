@@ -99,19 +99,27 @@ std::string hexColor(glm::vec3 c) {
     return text;
 }
 
-// The next free lightlab-screenshot-NNN.png in dir; with -o FILE, FILE first, then FILE's stem
-// numbered (shot.png, shot-002.png, ...), so that no screenshot overwrites another.
-std::string nextScreenshotPath(const std::string& dir, const std::string& output) {
-    const std::filesystem::path first = output;
-    if (!output.empty() && !std::filesystem::exists(first)) return output;
-    for (int n = output.empty() ? 1 : 2;; ++n) {
+// The next free lightlab-KIND-NNN.EXT in dir; with a FILE given (-o, --scene-out), FILE first,
+// then FILE's stem numbered (shot.png, shot-002.png, ...), so that no file overwrites another.
+std::string nextNumberedPath(const std::string& dir, const std::string& given, const std::string& kind,
+                             const std::string& extension) {
+    const std::filesystem::path first = given;
+    if (!given.empty() && !std::filesystem::exists(first)) return given;
+    for (int n = given.empty() ? 1 : 2;; ++n) {
         char number[16];
         std::snprintf(number, sizeof number, "%03d", n);
         const std::filesystem::path p =
-            output.empty() ? std::filesystem::path(dir) / ("lightlab-screenshot-" + std::string(number) + ".png")
-                           : first.parent_path() / (first.stem().string() + "-" + number + first.extension().string());
+            given.empty() ? std::filesystem::path(dir) / ("lightlab-" + kind + "-" + std::string(number) + extension)
+                          : first.parent_path() / (first.stem().string() + "-" + number + first.extension().string());
         if (!std::filesystem::exists(p)) return p.string();
     }
+}
+
+// Writes the text to path atomically (a temporary file, then a rename): whole or not at all.
+void writeTextFile(const std::string& path, const std::string& text) {
+    io::writeFileAtomically(path, [&](std::FILE* file) {
+        if (std::fputs(text.c_str(), file) < 0) throw std::runtime_error("cannot write " + absolute(path));
+    });
 }
 
 // A parameter's value in the state as the command line writes it ("0.9", "blinn-phong").
@@ -355,7 +363,10 @@ int runView(const CommandLine& c) {
               << "keys: arrows rotate, F1/F2 ambient -/+0.1, 1-8 stages (ambient, diffuse, ellipsoid, pisanka, "
                  "specular, point, spot, lights), N flat/smooth normals, O object, E egg preset, P pattern, "
                  "M phong/blinn-phong, V fragment/vertex shading, G gamma 1/2.2, F3/F4 specular -/+0.1, "
-                 "F5/F6 shininess /2 *2, F12 screenshot, Esc quit"
+                 "F5/F6 shininess /2 *2, T two-sided, A axes, +/- zoom, Home reset view, F11 full screen, "
+                 "F12 screenshot, Ctrl+S save scene, Esc quit\n"
+                 "mouse: left drag orbits the eye, wheel nearer/further, right drag turns the object, "
+                 "Shift+drag moves light 0"
               << std::endl;
     // Every frame is drawn offscreen exactly as `lightlab render` draws it, then copied into the
     // back buffer: the window's own pixel format must not round differently from the PNG's.
@@ -376,6 +387,15 @@ int runView(const CommandLine& c) {
             dirty = false;
         }
         window.waitEvents();
+        window.framebufferSize(width, height);
+        for (const platform::Pointer& p : window.takePointer()) {
+            const bool changed = p.kind == platform::Pointer::Kind::Wheel ? core::applyWheel(state, p.steps)
+                                                                          : core::applyDrag(state, p.drag, p.dx, p.dy, height);
+            if (changed) {
+                if (p.drag == core::Drag::Turn) window.setTitle(windowTitle(state));
+                dirty = true;
+            }
+        }
         for (core::Key key : window.takeKeys()) {
             const auto action = core::actionForKey(key);
             if (!action) continue;
@@ -392,6 +412,27 @@ int runView(const CommandLine& c) {
                 state.objectColor.reset();
                 window.setTitle(windowTitle(state));
                 dirty = true;
+            } else if (*action == core::Action::ToggleFullScreen) {
+                window.toggleFullScreen();
+                dirty = true;
+            } else if (*action == core::Action::SaveScene) {
+                // The scene of the picture the window shows: its size is the framebuffer's.
+                window.framebufferSize(width, height);
+                core::SceneState saved = state;
+                if (width >= core::MIN_SIZE && height >= core::MIN_SIZE) {
+                    saved.width = width;
+                    saved.height = height;
+                }
+                const std::string given = c.sceneOut;
+                const std::string dir = c.output.empty() ? c.screenshotDir : io::folderOf(c.output).string();
+                const std::string path = nextNumberedPath(dir, given, "scene", ".toml");
+                try {
+                    writeTextFile(path, io::writeScene(saved, io::folderOf(path)));
+                    std::cout << "lightlab: saved scene " << absolute(path) << " (lightlab render --scene "
+                              << core::escaped(path) << " draws this picture)" << std::endl;
+                } catch (const std::exception& e) {
+                    std::cerr << "lightlab: " << e.what() << std::endl;  // the window goes on
+                }
             } else if (*action == core::Action::Screenshot) {
                 // Read the back buffer after the copy, before the swap: what the window shows.
                 window.framebufferSize(width, height);
@@ -399,7 +440,7 @@ int runView(const CommandLine& c) {
                 drawFrame(width, height);
                 glReadBuffer(GL_BACK);
                 const core::Image image = render::readPixels(width, height);
-                const std::string path = nextScreenshotPath(c.screenshotDir, c.output);
+                const std::string path = nextNumberedPath(c.screenshotDir, c.output, "screenshot", ".png");
                 try {
                     io::writePng(path, image);
                     std::cout << "lightlab: saved screenshot " << absolute(path) << std::endl;
@@ -429,10 +470,7 @@ int runRender(const CommandLine& c) {
     std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
               << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
     if (!c.saveScene.empty()) {
-        const std::string text = io::writeScene(state, io::folderOf(c.saveScene));
-        io::writeFileAtomically(c.saveScene, [&](std::FILE* file) {
-            if (std::fputs(text.c_str(), file) < 0) throw std::runtime_error("cannot write " + absolute(c.saveScene));
-        });
+        writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene)));
         std::cout << "lightlab: wrote " << absolute(c.saveScene) << " (the scene: lightlab render --scene "
                   << core::escaped(c.saveScene) << " draws this picture again)" << std::endl;
     }

@@ -79,7 +79,21 @@ const OptionSpec COMMAND_OPTIONS[] = {
     {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
+    {"--scene-out", "FILE.toml", "Ctrl+S's first scene file (the next ones are numbered after it; default: "
+                                 "lightlab-scene-NNN.toml beside the screenshots)", VIEW},
 };
+
+// A scene file to write (--save-scene, --scene-out): a .toml file in a folder that exists.
+std::string sceneFileToWrite(const std::string& option, const std::string& value) {
+    const std::filesystem::path path(value);
+    const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
+    if (!named || !core::endsWithIgnoringCase(value, ".toml")) throw UsageError(option + " must name a .toml file" + got(value));
+    std::error_code error;
+    if (!std::filesystem::is_directory(io::folderOf(value), error))
+        throw UsageError(option + ": the folder " + core::quoted(io::folderOf(value).string()) + " does not exist");
+    if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(value));
+    return value;
+}
 
 // "--ambient" for core's "ambient".
 std::string optionName(const core::Parameter& p) { return "--" + std::string(p.name); }
@@ -335,16 +349,8 @@ CommandLine interpret(Command command, const Given& o) {
     c.state = interpretScene(o, c.notes);
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
-    if (auto v = o["--save-scene"]) {
-        const std::filesystem::path path(*v);
-        const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
-        if (!named || !core::endsWithIgnoringCase(*v, ".toml")) throw UsageError("--save-scene must name a .toml file" + got(*v));
-        std::error_code error;
-        if (!std::filesystem::is_directory(io::folderOf(*v), error))
-            throw UsageError("--save-scene: the folder " + core::quoted(io::folderOf(*v).string()) + " does not exist");
-        if (std::filesystem::is_directory(path, error)) throw UsageError("--save-scene names a folder, not a file" + got(*v));
-        c.saveScene = *v;
-    }
+    if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
+    if (auto v = o["--scene-out"]) c.sceneOut = sceneFileToWrite("--scene-out", *v);
 
     if (auto v = o["-o,--output"]) {
         checkOutput(command, *v);

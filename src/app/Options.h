@@ -19,6 +19,7 @@ struct CommandLine {
     std::string screenshotDir;  // view: where F12 saves when -o is not given
     double scale = 1.0;         // export: positions times this
     std::string saveScene;      // render: also write the scene here (--save-scene), if not empty
+    std::string sceneOut;       // view: Ctrl+S's first scene file (--scene-out), if not empty
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
     // Remarks that are no error, for stderr: options that change nothing in what this command
     // makes, a pattern's dyes out of wax-resist order.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 namespace lightlab::core {
 namespace {
@@ -62,6 +63,13 @@ std::optional<Action> actionForKey(Key key) {
         case Key::M: return Action::ToggleSpecularModel;
         case Key::V: return Action::ToggleShading;
         case Key::G: return Action::ToggleGamma;
+        case Key::Home: return Action::ResetView;
+        case Key::Plus: return Action::ZoomIn;
+        case Key::Minus: return Action::ZoomOut;
+        case Key::T: return Action::ToggleTwoSided;
+        case Key::A: return Action::ToggleAxes;
+        case Key::F11: return Action::ToggleFullScreen;
+        case Key::CtrlS: return Action::SaveScene;
         case Key::F12: return Action::Screenshot;
         case Key::Escape: return Action::Quit;
     }
@@ -115,12 +123,107 @@ bool applyAction(SceneState& s, Action action) {
         case Action::SpecularUp: s.specular = steppedUnit(s.specular, SPECULAR_KEY_STEPS, +1); break;
         case Action::ShininessDown: s.shininess = scaledShininess(s.shininess, -1); break;
         case Action::ShininessUp: s.shininess = scaledShininess(s.shininess, +1); break;
+        case Action::ResetView: {
+            const SceneState start;
+            s.eye = start.eye;
+            s.rotateX = start.rotateX;
+            s.rotateY = start.rotateY;
+            s.zoom = start.zoom;
+            return s.eye != before.eye || s.rotateX != before.rotateX || s.rotateY != before.rotateY ||
+                   s.zoom != before.zoom;
+        }
+        case Action::ZoomIn: s.zoom = std::min(s.zoom * ZOOM_KEY_FACTOR, MAX_ZOOM); return s.zoom != before.zoom;
+        case Action::ZoomOut: s.zoom = std::max(s.zoom / ZOOM_KEY_FACTOR, MIN_ZOOM); return s.zoom != before.zoom;
+        case Action::ToggleTwoSided: s.twoSided = !s.twoSided; return true;
+        case Action::ToggleAxes: s.axes = !s.axes; return true;
         case Action::NextPattern:
+        case Action::ToggleFullScreen:
+        case Action::SaveScene:
         case Action::Screenshot:
         case Action::Quit: return false;
     }
     return s.rotateX != before.rotateX || s.rotateY != before.rotateY || s.lights[0].ambient != before.lights[0].ambient ||
            s.specular != before.specular || s.shininess != before.shininess;
+}
+
+namespace {
+
+constexpr double DEGREES = 3.14159265358979323846 / 180.0;
+
+// v (not zero) moved around the origin: its azimuth about Y by `right` degrees, towards the
+// screen's right for a viewer at v, and its elevation by `up` degrees, kept within the poles'
+// MAX_ELEVATION_DEGREES. Its length stays.
+glm::dvec3 orbited(glm::dvec3 v, double right, double up) {
+    const double r = glm::length(v);
+    const double azimuth = std::atan2(v.x, v.z) + right * DEGREES;
+    const double limit = MAX_ELEVATION_DEGREES * DEGREES;
+    const double elevation = std::clamp(std::asin(std::clamp(v.y / r, -1.0, 1.0)) + up * DEGREES, -limit, limit);
+    return r * glm::dvec3(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                          std::cos(elevation) * std::cos(azimuth));
+}
+
+// v turned by `degrees` about the unit axis, right-handed (Rodrigues' formula).
+glm::dvec3 rotated(glm::dvec3 v, glm::dvec3 axis, double degrees) {
+    const double c = std::cos(degrees * DEGREES), sn = std::sin(degrees * DEGREES);
+    return v * c + glm::cross(axis, v) * sn + axis * glm::dot(axis, v) * (1.0 - c);
+}
+
+// A rotation kept within --rotate-x's range: past it, the same angle within one turn.
+float turned(float degrees, double by) {
+    const double next = double(degrees) + by;
+    return float(std::abs(next) > 36000.0 ? std::fmod(next, 360.0) : next);
+}
+
+}  // namespace
+
+bool applyDrag(SceneState& s, Drag drag, double dx, double dy, int viewportHeight) {
+    if (dx == 0.0 && dy == 0.0) return false;
+    const SceneState before = s;
+    switch (drag) {
+        case Drag::Orbit:
+            // Within --eye's range (a far eye near a pole could leave it).
+            s.eye = glm::vec3(glm::clamp(orbited(glm::dvec3(s.eye), dx * ORBIT_DEGREES_PER_PIXEL, -dy * ORBIT_DEGREES_PER_PIXEL),
+                                         -MAX_EYE_DISTANCE, MAX_EYE_DISTANCE));
+            break;
+        case Drag::Turn:
+            s.rotateY = turned(s.rotateY, dx * TURN_DEGREES_PER_PIXEL);
+            s.rotateX = turned(s.rotateX, -dy * TURN_DEGREES_PER_PIXEL);
+            break;
+        case Drag::MoveLight: {
+            // In the viewer's frame: right and up as the screen shows them.
+            const glm::dvec3 eye(s.eye);
+            const glm::dvec3 forward = glm::normalize(-eye);
+            const glm::dvec3 up0 = std::abs(forward.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
+            const glm::dvec3 right = glm::normalize(glm::cross(forward, up0));
+            const glm::dvec3 up = glm::cross(right, forward);
+            LightSource& light = s.lights[0];
+            if (light.kind == LightKind::Directional) {
+                // Where the light comes from turns about the screen's vertical, then its horizontal.
+                const glm::dvec3 toLight = -glm::dvec3(light.direction);
+                const glm::dvec3 turned = rotated(rotated(toLight, up, dx * ORBIT_DEGREES_PER_PIXEL), right,
+                                                  -dy * ORBIT_DEGREES_PER_PIXEL);
+                light.direction = glm::vec3(-turned);
+                break;
+            }
+            // In the plane through the light facing the eye, as far as the cursor moves there.
+            const glm::dvec3 position(light.position);
+            const double depth = std::max(glm::dot(position - eye, forward), 0.1);
+            const double perPixel = 2.0 * depth * std::tan(22.5 * DEGREES) / double(s.zoom) / std::max(viewportHeight, 1);
+            const glm::dvec3 moved = position + perPixel * (dx * right - dy * up);
+            light.position = glm::vec3(glm::clamp(moved, -1000.0, 1000.0));
+            break;
+        }
+    }
+    return !(s == before);
+}
+
+bool applyWheel(SceneState& s, double steps) {
+    const double r = glm::length(glm::dvec3(s.eye));
+    const double next = std::clamp(r * std::pow(WHEEL_FACTOR, steps), MIN_EYE_DISTANCE, MAX_EYE_DISTANCE);
+    if (next == r || r == 0.0) return false;
+    const glm::vec3 before = s.eye;
+    s.eye = glm::vec3(glm::dvec3(s.eye) * (next / r));
+    return s.eye != before;
 }
 
 }  // namespace lightlab::core

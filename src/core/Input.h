@@ -15,7 +15,9 @@ constexpr float GAMMA_KEY_VALUE = float(2.2);  // G: gamma 1 <-> this, the float
 enum class Key {
     Up, Down, Left, Right, F1, F2, F3, F4, F5, F6,
     Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
-    N, O, E, P, M, V, G, F12, Escape
+    N, O, E, P, M, V, G, F12, Escape,
+    Home, Plus, Minus, T, A, F11,
+    CtrlS  // S with Control held
 };
 
 enum class Action {
@@ -44,15 +46,42 @@ enum class Action {
     SpecularUp,           // F4: k_s + 0.1
     ShininessDown,        // F5: alpha halved, kept in [1, 1024]
     ShininessUp,          // F6: alpha doubled
+    ResetView,            // Home: the eye, the rotation and the zoom as they start
+    ZoomIn,               // +: zoom * 1.25, kept in [MIN_ZOOM, MAX_ZOOM]
+    ZoomOut,              // -: zoom / 1.25
+    ToggleTwoSided,       // T: one-sided <-> two-sided light
+    ToggleAxes,           // A: the axes shown or not
+    ToggleFullScreen,     // F11 (the app's: the window fills its monitor or comes back)
+    SaveScene,            // Ctrl+S (the app writes the state as a scene file)
     Screenshot,     // F12 (the app saves it; the state does not change)
     Quit,           // Esc
 };
 
 std::optional<Action> actionForKey(Key key);
 
-// Applies a state-changing action; NextPattern, Screenshot and Quit are the app's and leave the
-// state as it is.
+// Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, Screenshot and Quit
+// are the app's and leave the state as it is.
 // Returns true when the state changed (the picture must be redrawn).
 bool applyAction(SceneState& state, Action action);
+
+// The mouse. The window hands over every movement made with a button held, in pixels (x to the
+// right, y down, as windows count them), and every turn of the wheel.
+enum class Drag {
+    Orbit,      // left button: the eye circles the origin, moving the way the mouse moves
+    Turn,       // right button: rot_y with x, rot_x against y (dragging up is the Up arrow)
+    MoveLight,  // Shift and a button: light 0 follows the mouse. A directional light's "from"
+                // turns about the screen's vertical and horizontal (it comes from where the mouse
+                // goes); a point or spot light moves in the screen's plane through it
+};
+constexpr double ORBIT_DEGREES_PER_PIXEL = 0.4, TURN_DEGREES_PER_PIXEL = 0.5;
+constexpr double MAX_ELEVATION_DEGREES = 89.0;  // the eye stops short of the poles
+constexpr double WHEEL_FACTOR = 0.9;            // the eye's distance per step of the wheel (towards you: nearer)
+constexpr double MIN_EYE_DISTANCE = 1.0, MAX_EYE_DISTANCE = 50.0;  // 50: --eye's range holds
+constexpr float ZOOM_KEY_FACTOR = 1.25f;
+
+// A drag of (dx, dy) pixels in a viewport `viewportHeight` pixels high. True when the state changed.
+bool applyDrag(SceneState& state, Drag drag, double dx, double dy, int viewportHeight);
+// `steps` turns of the wheel, positive away from the user (nearer). True when the state changed.
+bool applyWheel(SceneState& state, double steps);
 
 }  // namespace lightlab::core

@@ -14,7 +14,8 @@ namespace {
 
 std::string gLastError;
 
-std::optional<core::Key> translate(int key) {
+std::optional<core::Key> translate(int key, int mods) {
+    if (key == GLFW_KEY_S) return mods & GLFW_MOD_CONTROL ? std::optional(core::Key::CtrlS) : std::nullopt;
     switch (key) {
         case GLFW_KEY_UP: return core::Key::Up;
         case GLFW_KEY_DOWN: return core::Key::Down;
@@ -41,6 +42,12 @@ std::optional<core::Key> translate(int key) {
         case GLFW_KEY_M: return core::Key::M;
         case GLFW_KEY_V: return core::Key::V;
         case GLFW_KEY_G: return core::Key::G;
+        case GLFW_KEY_HOME: return core::Key::Home;
+        case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: return core::Key::Plus;  // + is Shift and = on most keyboards
+        case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: return core::Key::Minus;
+        case GLFW_KEY_T: return core::Key::T;
+        case GLFW_KEY_A: return core::Key::A;
+        case GLFW_KEY_F11: return core::Key::F11;
         case GLFW_KEY_F12: return core::Key::F12;
         case GLFW_KEY_ESCAPE: return core::Key::Escape;
         default: return std::nullopt;
@@ -72,9 +79,39 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     glfwMakeContextCurrent(mWindow);
     glfwSwapInterval(1);
     mKeys.reserve(64);
-    glfwSetKeyCallback(mWindow, [](GLFWwindow* w, int key, int, int action, int) {
+    mPointer.reserve(256);
+    glfwSetKeyCallback(mWindow, [](GLFWwindow* w, int key, int, int action, int mods) {
         if (action == GLFW_RELEASE) return;  // a press, or a repeat while the key is held
-        if (auto k = translate(key)) owner(w)->mKeys.push_back(*k);
+        if (auto k = translate(key, mods)) owner(w)->mKeys.push_back(*k);
+    });
+    glfwSetMouseButtonCallback(mWindow, [](GLFWwindow* w, int button, int action, int mods) {
+        GlfwWindow& self = *owner(w);
+        if (action == GLFW_RELEASE) {
+            self.mDragging.reset();
+            return;
+        }
+        if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
+        glfwGetCursorPos(w, &self.mCursorX, &self.mCursorY);
+        self.mDragging = mods & GLFW_MOD_SHIFT                ? core::Drag::MoveLight
+                         : button == GLFW_MOUSE_BUTTON_LEFT ? core::Drag::Orbit
+                                                            : core::Drag::Turn;
+    });
+    glfwSetCursorPosCallback(mWindow, [](GLFWwindow* w, double x, double y) {
+        GlfwWindow& self = *owner(w);
+        if (self.mDragging) {
+            // Screen units to framebuffer pixels (they differ on a high-density screen).
+            int windowWidth = 1, windowHeight = 1, width = 1, height = 1;
+            glfwGetWindowSize(w, &windowWidth, &windowHeight);
+            glfwGetFramebufferSize(w, &width, &height);
+            const double sx = windowWidth > 0 ? double(width) / windowWidth : 1.0;
+            const double sy = windowHeight > 0 ? double(height) / windowHeight : 1.0;
+            self.mPointer.push_back({Pointer::Kind::Drag, *self.mDragging, (x - self.mCursorX) * sx, (y - self.mCursorY) * sy});
+        }
+        self.mCursorX = x;
+        self.mCursorY = y;
+    });
+    glfwSetScrollCallback(mWindow, [](GLFWwindow* w, double, double steps) {
+        owner(w)->mPointer.push_back({Pointer::Kind::Wheel, core::Drag::Orbit, 0.0, 0.0, steps});
     });
     glfwSetFramebufferSizeCallback(mWindow, [](GLFWwindow* w, int, int) { owner(w)->mDamaged = true; });
     glfwSetWindowRefreshCallback(mWindow, [](GLFWwindow* w) { owner(w)->mDamaged = true; });
@@ -97,6 +134,26 @@ std::vector<core::Key> GlfwWindow::takeKeys() {
     keys.swap(mKeys);
     mKeys.reserve(64);
     return keys;
+}
+
+std::vector<Pointer> GlfwWindow::takePointer() {
+    std::vector<Pointer> events;
+    events.swap(mPointer);
+    mPointer.reserve(256);
+    return events;
+}
+
+void GlfwWindow::toggleFullScreen() {
+    if (glfwGetWindowMonitor(mWindow)) {
+        glfwSetWindowMonitor(mWindow, nullptr, mWindowedX, mWindowedY, mWindowedWidth, mWindowedHeight, GLFW_DONT_CARE);
+        return;
+    }
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+    if (!mode) return;
+    glfwGetWindowPos(mWindow, &mWindowedX, &mWindowedY);
+    glfwGetWindowSize(mWindow, &mWindowedWidth, &mWindowedHeight);
+    glfwSetWindowMonitor(mWindow, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
 bool GlfwWindow::takeDamage() { return std::exchange(mDamaged, false); }

@@ -1,14 +1,25 @@
 #pragma once
-// A GLFW window with a current OpenGL 3.3 core context. It hands the app keys as core::Key and
-// its framebuffer size in pixels; nothing of GLFW leaves this file pair.
+// A GLFW window with a current OpenGL 3.3 core context. It hands the app keys as core::Key, the
+// mouse as Pointer events and its framebuffer size in pixels; nothing of GLFW leaves this file
+// pair.
 #include "core/Input.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 struct GLFWwindow;
 
 namespace lightlab::platform {
+
+// What the mouse did: a movement with a button held (in framebuffer pixels, y down), or a turn of
+// the wheel (steps, positive away from the user).
+struct Pointer {
+    enum class Kind { Drag, Wheel } kind = Kind::Drag;
+    core::Drag drag = core::Drag::Orbit;  // left: Orbit, right: Turn, either with Shift: MoveLight
+    double dx = 0.0, dy = 0.0;            // Drag
+    double steps = 0.0;                   // Wheel
+};
 
 class GlfwWindow {
 public:
@@ -27,12 +38,20 @@ public:
     void waitEvents();
     // Keys pressed (and auto-repeated while held) since the last call, in order.
     std::vector<core::Key> takeKeys();
+    // What the mouse did since the last call, in order.
+    std::vector<Pointer> takePointer();
+    // Fills the monitor the window is on, or comes back to the size and place it had.
+    void toggleFullScreen();
     // True once after the window needs redrawing (resized or exposed).
     bool takeDamage();
 
 private:
     GLFWwindow* mWindow = nullptr;
     std::vector<core::Key> mKeys;
+    std::vector<Pointer> mPointer;
+    std::optional<core::Drag> mDragging;  // the drag of the button held, if one is
+    double mCursorX = 0.0, mCursorY = 0.0;
+    int mWindowedX = 0, mWindowedY = 0, mWindowedWidth = 0, mWindowedHeight = 0;  // before full screen
     bool mDamaged = true;
 };
 

@@ -1,6 +1,8 @@
 // Keys -> actions -> state, without a window.
 #include "core/Input.h"
 
+#include <cmath>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 using namespace lightlab::core;
@@ -206,4 +208,104 @@ TEST(Input, TheNewKeysLeaveTheRestAlone) {
     EXPECT_EQ(s.lights[0].ambient, 0.5f);
     EXPECT_EQ(s.rotateX, 0.0f);
     EXPECT_EQ(s.lights.size(), 1u);
+}
+
+// The mouse: each drag moves its part of the state the way the mouse went, and only that part.
+TEST(Mouse, LeftDragOrbitsTheEyeTheWayTheMouseGoes) {
+    SceneState s;
+    const glm::vec3 start = s.eye;
+    ASSERT_TRUE(applyDrag(s, Drag::Orbit, 50, 0, 600));  // to the right
+    const glm::vec3 forward = glm::normalize(-start), right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+    EXPECT_GT(glm::dot(s.eye - start, right), 0.5f);                      // the eye went right
+    EXPECT_NEAR(glm::length(s.eye), glm::length(start), 1e-4f);           // around the origin
+    EXPECT_NEAR(s.eye.y, start.y, 1e-5f);                                 // at the same height
+    const glm::vec3 side = s.eye;
+    ASSERT_TRUE(applyDrag(s, Drag::Orbit, 0, -50, 600));  // up
+    EXPECT_GT(s.eye.y, side.y + 0.5f);
+    EXPECT_EQ(s.rotateX, 0.0f);
+    EXPECT_EQ(s.rotateY, 0.0f);
+    EXPECT_EQ(s.lights, SceneState{}.lights);
+}
+
+TEST(Mouse, OrbitStopsShortOfThePolesAndStaysInTheEyesRange) {
+    SceneState s;
+    applyDrag(s, Drag::Orbit, 0, -100000, 600);  // far past the top
+    const double elevation = std::asin(double(s.eye.y) / glm::length(glm::dvec3(s.eye))) * 180.0 / 3.14159265358979;
+    EXPECT_NEAR(elevation, MAX_ELEVATION_DEGREES, 1e-3);
+    EXPECT_TRUE(s.eye.x != 0.0f || s.eye.z != 0.0f);
+    s.eye = {50, 50, 50};
+    applyDrag(s, Drag::Orbit, 0, -400, 600);
+    for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(s.eye[i]), 50.0f);
+}
+
+TEST(Mouse, RightDragTurnsTheObjectAsTheArrowsDo) {
+    SceneState s;
+    ASSERT_TRUE(applyDrag(s, Drag::Turn, 20, -10, 600));  // right and up: Right and Up arrows
+    EXPECT_FLOAT_EQ(s.rotateY, float(20 * TURN_DEGREES_PER_PIXEL));
+    EXPECT_FLOAT_EQ(s.rotateX, float(10 * TURN_DEGREES_PER_PIXEL));
+    EXPECT_EQ(s.eye, SceneState{}.eye);
+    s.rotateY = 35999.0f;
+    applyDrag(s, Drag::Turn, 100, 0, 600);
+    EXPECT_LE(std::abs(s.rotateY), 36000.0f);  // within --rotate-y's range
+}
+
+TEST(Mouse, ShiftDragMovesLightZero) {
+    SceneState s;  // the sheet's light, straight down
+    ASSERT_TRUE(applyDrag(s, Drag::MoveLight, 40, 0, 600));
+    const glm::vec3 forward = glm::normalize(-s.eye), right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+    EXPECT_GT(glm::dot(-s.lights[0].direction, right), 0.1f);  // it comes from the right now
+    EXPECT_NEAR(glm::length(s.lights[0].direction), 1.0f, 1e-5f);
+    EXPECT_EQ(s.eye, SceneState{}.eye);
+
+    applyStage(s, Stage::Point);
+    const glm::vec3 at = s.lights[0].position;
+    ASSERT_TRUE(applyDrag(s, Drag::MoveLight, 0, -30, 600));  // up the screen
+    const glm::vec3 up = glm::cross(right, forward);
+    EXPECT_GT(glm::dot(s.lights[0].position - at, up), 0.05f);
+    EXPECT_NEAR(glm::dot(s.lights[0].position - at, right), 0.0f, 1e-4f);
+    EXPECT_EQ(s.lights[0].kind, LightKind::Point);
+}
+
+TEST(Mouse, TheWheelMovesTheEyeNearerOrFurtherWithinItsRange) {
+    SceneState s;
+    const glm::vec3 start = s.eye;
+    ASSERT_TRUE(applyWheel(s, 1));
+    EXPECT_NEAR(glm::length(s.eye), glm::length(start) * WHEEL_FACTOR, 1e-4);
+    EXPECT_NEAR(glm::dot(glm::normalize(s.eye), glm::normalize(start)), 1.0f, 1e-6f);  // along its line
+    applyWheel(s, 1000);
+    EXPECT_NEAR(glm::length(s.eye), MIN_EYE_DISTANCE, 1e-5);
+    EXPECT_FALSE(applyWheel(s, 1));
+    applyWheel(s, -1000);
+    EXPECT_NEAR(glm::length(s.eye), MAX_EYE_DISTANCE, 1e-3);
+    EXPECT_FALSE(applyDrag(s, Drag::Orbit, 0, 0, 600));
+}
+
+TEST(Input, PresentersKeys) {
+    SceneState s;
+    ASSERT_TRUE(applyAction(s, *actionForKey(Key::Plus)));
+    EXPECT_FLOAT_EQ(s.zoom, ZOOM_KEY_FACTOR);
+    for (int i = 0; i < 50; ++i) applyAction(s, Action::ZoomIn);
+    EXPECT_EQ(s.zoom, MAX_ZOOM);
+    for (int i = 0; i < 50; ++i) applyAction(s, *actionForKey(Key::Minus));
+    EXPECT_EQ(s.zoom, MIN_ZOOM);
+    EXPECT_FALSE(applyAction(s, Action::ZoomOut));
+    ASSERT_TRUE(applyAction(s, *actionForKey(Key::T)));
+    EXPECT_TRUE(s.twoSided);
+    ASSERT_TRUE(applyAction(s, *actionForKey(Key::A)));
+    EXPECT_FALSE(s.axes);
+    applyDrag(s, Drag::Orbit, 30, 20, 600);
+    applyDrag(s, Drag::Turn, 30, 20, 600);
+    applyAction(s, Action::ZoomIn);
+    ASSERT_TRUE(applyAction(s, *actionForKey(Key::Home)));
+    EXPECT_EQ(s.eye, SceneState{}.eye);
+    EXPECT_EQ(s.rotateX, 0.0f);
+    EXPECT_EQ(s.rotateY, 0.0f);
+    EXPECT_EQ(s.zoom, 1.0f);
+    EXPECT_TRUE(s.twoSided);  // the view only
+    EXPECT_FALSE(applyAction(s, Action::ResetView));
+    for (Key k : {Key::F11, Key::CtrlS}) {
+        const SceneState before = s;
+        EXPECT_FALSE(applyAction(s, *actionForKey(k)));
+        EXPECT_EQ(s, before);
+    }
 }

@@ -2,7 +2,8 @@
 # The window under Xvfb with real key presses (xdotool, through XTEST): after F2 three times and
 # the arrows, F12's screenshot must equal `lightlab render` with --ambient and --rotate-* set to
 # match, pixel for pixel; likewise after the stage keys, N, a held key and a resize, and after the
-# keys of LIGHTING.md's model (5-8, M, V, G, F3-F6).
+# keys of LIGHTING.md's model (5-8, M, V, G, F3-F6); and the mouse's drags and wheel and the
+# presenter's keys, each checked through a Ctrl+S scene rendered against F12's screenshot.
 # Usage: window_test.sh PATH/TO/lightlab
 set -euo pipefail
 bin=$(readlink -f "$1")
@@ -221,4 +222,85 @@ for shot in shot shot-002; do
 done
 quit_window
 echo "ok: -o shot.png, then shot-002.png, both equal to lightlab render"
-echo "window test passed: $shots screenshots equal to lightlab render, and two numbered after -o"
+
+# The mouse and the presenter's keys (real pointer events through XTEST). After each drag, wheel
+# turn or key, Ctrl+S saves the scene and F12 the picture: `lightlab render --scene` of the scene
+# must equal the screenshot pixel for pixel, and what the mouse moved must have gone its way.
+mkdir "$work/mouse"
+start_window --screenshot-dir "$work/mouse" --width 640 --height 480
+saves=0
+# save_both: Ctrl+S, then F12, then the comparison; $scene is the scene file.
+save_both() {
+    saves=$((saves + 1))
+    scene=$(printf '%s/mouse/lightlab-scene-%03d.toml' "$work" "$saves")
+    local shot
+    shot=$(printf '%s/mouse/lightlab-screenshot-%03d.png' "$work" "$saves")
+    xdotool key ctrl+s
+    for _ in $(seq 100); do grep -q "saved scene $scene" "$work/app.log" && break; sleep 0.1; done
+    grep -q "saved scene $scene" "$work/app.log" || fail "Ctrl+S did not report saving $scene"
+    xdotool key F12
+    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
+    grep -q "saved screenshot $shot" "$work/app.log" || fail "F12 did not report saving $shot"
+    "$bin" render --scene "$scene" -o "$work/mouse/ref-$saves.png" >/dev/null || fail "lightlab render --scene $scene failed"
+    local diff
+    diff=$(compare -metric AE "$shot" "$work/mouse/ref-$saves.png" null: 2>&1 || true)
+    [ "$diff" = "0" ] || fail "the screenshot after $1 differs from 'lightlab render --scene' of its Ctrl+S scene in $diff pixels"
+    echo "ok: after $1, lightlab render --scene of Ctrl+S's scene equals F12's screenshot"
+}
+# vec KEY: the three numbers of "KEY = [x, y, z]" in $scene; scalar KEY: the number of "KEY = v".
+vec() { awk -v k="$1" '$1 == k { sub(/.*\[/, ""); sub(/\].*/, ""); gsub(/,/, " "); $1 = $1; print; exit }' "$scene"; }
+scalar() { awk -v k="$1" '$1 == k { print $3; exit }' "$scene"; }
+# holds "AWK-CONDITION" VALUES...: the condition on $1, $2, ... is true.
+holds() { local c=$1; shift; awk -v values="$*" "BEGIN { split(values, v, \" \"); exit !($c) }"; }
+# drag BUTTON DX DY: press in the middle, move there in steps, release.
+drag() {
+    xdotool mousemove --window "$wid" 320 240 mousedown "$1"
+    for i in 1 2 3 4 5; do xdotool mousemove --window "$wid" $((320 + $2 * i / 5)) $((240 + $3 * i / 5)); sleep 0.05; done
+    xdotool mouseup "$1"
+    sleep 0.5
+}
+
+save_both "nothing"
+[ "$(vec eye)" = "5 5 5" ] || fail "the eye starts at '$(vec eye)', not 5 5 5"
+drag 1 80 0
+save_both "a left drag to the right"
+e=$(vec eye)
+# From (5, 5, 5) the screen's right is (1, 0, -1): the eye went right, at the same height and distance.
+holds 'v[1] - v[3] > 1 && v[2] > 4.99 && v[2] < 5.01 && (v[1]^2 + v[2]^2 + v[3]^2 - 75)^2 < 0.01' $e ||
+    fail "a left drag to the right left the eye at $e"
+drag 1 0 -60
+save_both "a left drag upwards"
+holds 'v[2] > 6' $(vec eye) || fail "a left drag upwards left the eye at $(vec eye)"
+before=$(vec eye)
+xdotool mousemove --window "$wid" 320 240 click 4 click 4
+sleep 0.5
+save_both "two wheel turns away"
+e=$(vec eye)
+holds 'v[1]^2 + v[2]^2 + v[3]^2 < 0.9 * 0.9 * (v[4]^2 + v[5]^2 + v[6]^2) + 0.01' $e $before ||
+    fail "the wheel left the eye at $e, from $before: not nearer"
+drag 3 40 -20
+save_both "a right drag right and up"
+holds 'v[1] > 0 && v[2] > 0' "$(scalar rotate-x)" "$(scalar rotate-y)" ||
+    fail "a right drag right and up left rotate-x $(scalar rotate-x), rotate-y $(scalar rotate-y)"
+xdotool keydown shift
+drag 1 60 0
+xdotool keyup shift
+save_both "a Shift drag to the right"
+d=$(vec direction)
+e=$(vec eye)
+# The light now comes from the screen's right: -direction . right > 0, right = (e.z, 0, -e.x) / |...|.
+holds '-(v[1] * v[6] - v[3] * v[4]) > 0.1' $d $e || fail "a Shift drag to the right left light 0's direction at $d (eye $e)"
+holds 'v[1] == 0 && v[2] == 0' "$(scalar rotate-x | awk '{print $1 - 10}')" "$(scalar rotate-y | awk '{print $1 - 20}')" ||
+    fail "the Shift drag turned the object too"
+press plus plus t a
+save_both "+ + T A"
+[ "$(scalar zoom)" = "1.5625" ] || fail "+ + left zoom $(scalar zoom), not 1.5625"
+grep -q '^two-sided = true' "$scene" || fail "T did not make the light two-sided"
+grep -q '^no-axes = true' "$scene" || fail "A did not hide the axes"
+press minus Home
+save_both "- Home"
+[ "$(vec eye)" = "5 5 5" ] && [ "$(scalar zoom)" = "1" ] && [ "$(scalar rotate-x)" = "0" ] ||
+    fail "Home left the eye at $(vec eye), zoom $(scalar zoom), rotate-x $(scalar rotate-x)"
+quit_window
+
+echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, and $saves Ctrl+S scenes equal to F12's screenshots"
