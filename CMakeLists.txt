@@ -25,6 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev, its backends included
 
 # ---- libFuzzer targets (fuzz/, scripts/fuzz.sh; preset fuzz): clang only --------------------
 # Every target is instrumented for coverage and ASan + UBSan; the fuzz executables link
@@ -113,14 +114,21 @@ add_library(lightlab_platform STATIC
   src/platform/GlfwWindow.cpp
   src/platform/MemoryLimit.cpp
 )
-target_link_libraries(lightlab_platform PUBLIC lightlab_core PkgConfig::EPOXY glfw)
+target_link_libraries(lightlab_platform PUBLIC lightlab_core PkgConfig::EPOXY glfw PkgConfig::IMGUI)
+
+# ---- ui: the teacher's panel (Dear ImGui), GL-free but for its renderer ---------------------
+add_library(lightlab_ui STATIC
+  src/ui/Panel.cpp
+  src/ui/ImGuiLayer.cpp
+)
+target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # ---- app --------------------------------------------------------------------------------------
 add_library(lightlab_app STATIC
   src/app/Options.cpp
   src/app/Commands.cpp
 )
-target_link_libraries(lightlab_app PUBLIC lightlab_render lightlab_platform lightlab_io CLI11::CLI11)
+target_link_libraries(lightlab_app PUBLIC lightlab_render lightlab_platform lightlab_io lightlab_ui CLI11::CLI11)
 
 add_executable(lightlab src/app/main.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_app)

@@ -7,7 +7,7 @@ PACKAGES=(
   libglfw3-dev libglm-dev libepoxy-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgl-dev
   libegl1 libegl-mesa0 libgl1 libglx-mesa0
   libpng-dev libcli11-dev libtomlplusplus-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libstb-dev libtinyobjloader-dev libassimp-dev nlohmann-json3-dev
+  libimgui-dev libgtest-dev libgmock-dev libbenchmark-dev libstb-dev libtinyobjloader-dev libassimp-dev nlohmann-json3-dev
   xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
   clang libclang-rt-14-dev
 )

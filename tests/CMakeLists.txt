@@ -29,9 +29,10 @@ add_executable(lightlab_gl_tests
   gl/GoldenTest.cpp
   gl/ProbeTest.cpp
   gl/LightModelProbeTest.cpp
+  ui/PanelTest.cpp
 )
 target_include_directories(lightlab_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lightlab_gl_tests PRIVATE lightlab_render lightlab_platform lightlab_io GTest::gtest_main PkgConfig::STB)
+target_link_libraries(lightlab_gl_tests PRIVATE lightlab_render lightlab_platform lightlab_io lightlab_ui GTest::gtest_main PkgConfig::STB)
 # Under the sanitizers, processes that load Mesa run without LeakSanitizer: Mesa's driver is
 # dlopen'ed and unloaded again at eglTerminate, so its never-freed caches are reported with no
 # module to suppress them by. AddressSanitizer's other checks and UBSan stay on; the CPU tests
@@ -55,7 +56,7 @@ gtest_discover_tests(lightlab_cli_tests PROPERTIES LABELS cli ENVIRONMENT "${LIG
 # Tier 3: the window under Xvfb, with real key presses from xdotool.
 add_test(NAME window.keys_match_render
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:lightlab>)
-set_tests_properties(window.keys_match_render PROPERTIES LABELS window TIMEOUT 180 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
+set_tests_properties(window.keys_match_render PROPERTIES LABELS window TIMEOUT 400 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
 
 # Mesh files read back by independent libraries: assimp (all four formats), tinyobjloader (OBJ),
 # nlohmann::json for the glTF structure rules.

@@ -13,6 +13,8 @@
 #include "platform/GlfwWindow.h"
 #include "render/Framebuffer.h"
 #include "render/Renderer.h"
+#include "ui/ImGuiLayer.h"
+#include "ui/Panel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -358,37 +360,80 @@ int runView(const CommandLine& c) {
     core::SceneState state = c.state;
     platform::GlfwWindow window(state.width, state.height, windowTitle(state));  // before any GL object
     render::Renderer renderer;
+    ui::ImGuiLayer imgui(c.uiScale > 0.0f ? c.uiScale : window.contentScale());
+    platform::GlfwImGui imguiInput(window);
+    ui::Panel panel;
+    bool panelShown = c.panel;
     std::optional<render::Framebuffer> offscreen;
     std::cout << "lightlab: " << render::Renderer::contextDescription() << "\n"
               << "keys: arrows rotate, F1/F2 ambient -/+0.1, 1-8 stages (ambient, diffuse, ellipsoid, pisanka, "
                  "specular, point, spot, lights), N flat/smooth normals, O object, E egg preset, P pattern, "
                  "M phong/blinn-phong, V fragment/vertex shading, G gamma 1/2.2, F3/F4 specular -/+0.1, "
-                 "F5/F6 shininess /2 *2, T two-sided, A axes, +/- zoom, Home reset view, F11 full screen, "
-                 "F12 screenshot, Ctrl+S save scene, Esc quit\n"
+                 "F5/F6 shininess /2 *2, T two-sided, A axes, +/- zoom, Home reset view, Tab panel, F11 full screen, "
+                 "F12 screenshot, Shift+F12 screenshot with the panel, Ctrl+S save scene, Esc quit\n"
                  "mouse: left drag orbits the eye, wheel nearer/further, right drag turns the object, "
                  "Shift+drag moves light 0"
               << std::endl;
-    // Every frame is drawn offscreen exactly as `lightlab render` draws it, then copied into the
-    // back buffer: the window's own pixel format must not round differently from the PNG's.
-    auto drawFrame = [&](int width, int height) {
-        if (!offscreen || offscreen->width() != width || offscreen->height() != height) offscreen.emplace(width, height);
-        offscreen->bind();
-        renderer.render(state, width, height);
+    // Every frame is drawn offscreen exactly as `lightlab render` draws it (again only when the
+    // state or the size changed), then copied into the back buffer: the window's own pixel format
+    // must not round differently from the PNG's. The panel is drawn over the copy.
+    std::optional<core::SceneState> drawn;
+    auto drawScene = [&](int width, int height) {
+        if (!offscreen || offscreen->width() != width || offscreen->height() != height) {
+            offscreen.emplace(width, height);
+            drawn.reset();
+        }
+        if (!drawn || !(*drawn == state)) {
+            offscreen->bind();
+            renderer.render(state, width, height);
+            drawn = state;
+        }
         offscreen->blitToWindow();
+    };
+    // The panel over the picture; its edits apply to the state (drawn at the next frame).
+    int panelFrames = 0;  // frames still to draw for the panel to settle after an event
+    auto drawPanel = [&](int width, int height) {
+        if (!panelShown) return;
+        imguiInput.newFrame();
+        imgui.beginFrame(width, height);
+        if (panel.draw(state)) {
+            window.setTitle(windowTitle(state));
+            panelFrames = 2;
+        }
+        imgui.endFrame();
+    };
+    auto saveScreenshot = [&](const core::Image& image) {
+        const std::string path = nextNumberedPath(c.screenshotDir, c.output, "screenshot", ".png");
+        try {
+            io::writePng(path, image);
+            std::cout << "lightlab: saved screenshot " << absolute(path) << std::endl;
+        } catch (const std::exception& e) {
+            std::cerr << "lightlab: " << e.what() << std::endl;  // the window goes on
+        }
     };
     bool dirty = true;
     while (!window.shouldClose()) {
         int width = 0, height = 0;
         window.framebufferSize(width, height);
         if (window.takeDamage()) dirty = true;
-        if (dirty && width > 0 && height > 0) {  // a minimised window has a 0 x 0 framebuffer
-            drawFrame(width, height);
+        if ((dirty || panelFrames > 0) && width > 0 && height > 0) {  // a minimised window has a 0 x 0 framebuffer
+            if (panelFrames > 0) --panelFrames;
+            drawScene(width, height);
+            drawPanel(width, height);
             window.swapBuffers();
             dirty = false;
         }
-        window.waitEvents();
+        if (panelFrames > 0 || !(drawn && *drawn == state)) {
+            window.pollEvents();  // the panel changed the state or is settling: draw again at once
+            dirty = true;
+        } else {
+            window.waitEvents();
+        }
+        if (window.takeActivity() && panelShown) panelFrames = std::max(panelFrames, 2);  // the panel may answer
         window.framebufferSize(width, height);
+        const bool panelHasMouse = panelShown && ui::ImGuiLayer::wantsMouse();
         for (const platform::Pointer& p : window.takePointer()) {
+            if (panelHasMouse) continue;  // a drag on the panel is the panel's
             const bool changed = p.kind == platform::Pointer::Kind::Wheel ? core::applyWheel(state, p.steps)
                                                                           : core::applyDrag(state, p.drag, p.dx, p.dy, height);
             if (changed) {
@@ -396,11 +441,17 @@ int runView(const CommandLine& c) {
                 dirty = true;
             }
         }
+        const bool panelHasKeys = panelShown && ui::ImGuiLayer::wantsKeyboard();
         for (core::Key key : window.takeKeys()) {
+            if (panelHasKeys) continue;  // typed into a field of the panel
             const auto action = core::actionForKey(key);
             if (!action) continue;
             if (*action == core::Action::Quit) {
                 window.close();
+            } else if (*action == core::Action::TogglePanel) {
+                panelShown = !panelShown;
+                dirty = true;
+                panelFrames = 2;
             } else if (*action == core::Action::NextPattern) {
                 const std::vector<std::string> names = io::patternPresetNames();
                 const auto at = std::find(names.begin(), names.end(), state.patternName);
@@ -423,9 +474,8 @@ int runView(const CommandLine& c) {
                     saved.width = width;
                     saved.height = height;
                 }
-                const std::string given = c.sceneOut;
                 const std::string dir = c.output.empty() ? c.screenshotDir : io::folderOf(c.output).string();
-                const std::string path = nextNumberedPath(dir, given, "scene", ".toml");
+                const std::string path = nextNumberedPath(dir, c.sceneOut, "scene", ".toml");
                 try {
                     writeTextFile(path, io::writeScene(saved, io::folderOf(path)));
                     std::cout << "lightlab: saved scene " << absolute(path) << " (lightlab render --scene "
@@ -433,20 +483,15 @@ int runView(const CommandLine& c) {
                 } catch (const std::exception& e) {
                     std::cerr << "lightlab: " << e.what() << std::endl;  // the window goes on
                 }
-            } else if (*action == core::Action::Screenshot) {
-                // Read the back buffer after the copy, before the swap: what the window shows.
+            } else if (*action == core::Action::Screenshot || *action == core::Action::ScreenshotWindow) {
+                // Read the back buffer after the copy (F12: what `render` draws) or after the
+                // panel too (Shift+F12: the window as it looks), before the swap.
                 window.framebufferSize(width, height);
                 if (width <= 0 || height <= 0) continue;
-                drawFrame(width, height);
+                drawScene(width, height);
+                if (*action == core::Action::ScreenshotWindow) drawPanel(width, height);
                 glReadBuffer(GL_BACK);
-                const core::Image image = render::readPixels(width, height);
-                const std::string path = nextNumberedPath(c.screenshotDir, c.output, "screenshot", ".png");
-                try {
-                    io::writePng(path, image);
-                    std::cout << "lightlab: saved screenshot " << absolute(path) << std::endl;
-                } catch (const std::exception& e) {
-                    std::cerr << "lightlab: " << e.what() << std::endl;  // the window goes on
-                }
+                saveScreenshot(render::readPixels(width, height));
                 window.swapBuffers();
             } else if (core::applyAction(state, *action)) {
                 window.setTitle(windowTitle(state));

@@ -79,6 +79,8 @@ const OptionSpec COMMAND_OPTIONS[] = {
     {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
+    {"--panel", "show|hide", "the parameter panel at the start (default hide; Tab shows and hides it)", VIEW},
+    {"--ui-scale", "S", "the panel's size, 0.5..4 (default: the monitor's content scale; 2 for a projector)", VIEW},
     {"--scene-out", "FILE.toml", "Ctrl+S's first scene file (the next ones are numbered after it; default: "
                                  "lightlab-scene-NNN.toml beside the screenshots)", VIEW},
 };
@@ -351,6 +353,11 @@ CommandLine interpret(Command command, const Given& o) {
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
     if (auto v = o["--scene-out"]) c.sceneOut = sceneFileToWrite("--scene-out", *v);
+    if (auto v = o["--panel"]) {
+        if (*v != "show" && *v != "hide") throw UsageError("--panel must be one of show, hide" + got(*v));
+        c.panel = *v == "show";
+    }
+    if (auto v = o["--ui-scale"]) c.uiScale = float(numberIn("--ui-scale", *v, 0.5, 4.0));
 
     if (auto v = o["-o,--output"]) {
         checkOutput(command, *v);

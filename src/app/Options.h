@@ -20,6 +20,8 @@ struct CommandLine {
     double scale = 1.0;         // export: positions times this
     std::string saveScene;      // render: also write the scene here (--save-scene), if not empty
     std::string sceneOut;       // view: Ctrl+S's first scene file (--scene-out), if not empty
+    bool panel = false;         // view: the panel shown at the start (--panel show)
+    float uiScale = 0.0f;       // view: the panel's scale (--ui-scale); 0: the monitor's
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
     // Remarks that are no error, for stderr: options that change nothing in what this command
     // makes, a pattern's dyes out of wax-resist order.

@@ -70,6 +70,8 @@ std::optional<Action> actionForKey(Key key) {
         case Key::A: return Action::ToggleAxes;
         case Key::F11: return Action::ToggleFullScreen;
         case Key::CtrlS: return Action::SaveScene;
+        case Key::Tab: return Action::TogglePanel;
+        case Key::ShiftF12: return Action::ScreenshotWindow;
         case Key::F12: return Action::Screenshot;
         case Key::Escape: return Action::Quit;
     }
@@ -139,6 +141,8 @@ bool applyAction(SceneState& s, Action action) {
         case Action::NextPattern:
         case Action::ToggleFullScreen:
         case Action::SaveScene:
+        case Action::TogglePanel:
+        case Action::ScreenshotWindow:
         case Action::Screenshot:
         case Action::Quit: return false;
     }

@@ -16,8 +16,9 @@ enum class Key {
     Up, Down, Left, Right, F1, F2, F3, F4, F5, F6,
     Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
     N, O, E, P, M, V, G, F12, Escape,
-    Home, Plus, Minus, T, A, F11,
-    CtrlS  // S with Control held
+    Home, Plus, Minus, T, A, F11, Tab,
+    CtrlS,    // S with Control held
+    ShiftF12  // F12 with Shift held
 };
 
 enum class Action {
@@ -53,14 +54,16 @@ enum class Action {
     ToggleAxes,           // A: the axes shown or not
     ToggleFullScreen,     // F11 (the app's: the window fills its monitor or comes back)
     SaveScene,            // Ctrl+S (the app writes the state as a scene file)
+    TogglePanel,          // Tab (the app's: the parameter panel shown or hidden)
+    ScreenshotWindow,     // Shift+F12 (the app saves the window as it looks, panel included)
     Screenshot,     // F12 (the app saves it; the state does not change)
     Quit,           // Esc
 };
 
 std::optional<Action> actionForKey(Key key);
 
-// Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, Screenshot and Quit
-// are the app's and leave the state as it is.
+// Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, TogglePanel, the
+// screenshots and Quit are the app's and leave the state as it is.
 // Returns true when the state changed (the picture must be redrawn).
 bool applyAction(SceneState& state, Action action);
 

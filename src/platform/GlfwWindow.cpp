@@ -4,7 +4,9 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
 #include <epoxy/gl.h>
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -48,7 +50,8 @@ std::optional<core::Key> translate(int key, int mods) {
         case GLFW_KEY_T: return core::Key::T;
         case GLFW_KEY_A: return core::Key::A;
         case GLFW_KEY_F11: return core::Key::F11;
-        case GLFW_KEY_F12: return core::Key::F12;
+        case GLFW_KEY_TAB: return core::Key::Tab;
+        case GLFW_KEY_F12: return mods & GLFW_MOD_SHIFT ? core::Key::ShiftF12 : core::Key::F12;
         case GLFW_KEY_ESCAPE: return core::Key::Escape;
         default: return std::nullopt;
     }
@@ -81,11 +84,13 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     mKeys.reserve(64);
     mPointer.reserve(256);
     glfwSetKeyCallback(mWindow, [](GLFWwindow* w, int key, int, int action, int mods) {
+        owner(w)->mActive = true;
         if (action == GLFW_RELEASE) return;  // a press, or a repeat while the key is held
         if (auto k = translate(key, mods)) owner(w)->mKeys.push_back(*k);
     });
     glfwSetMouseButtonCallback(mWindow, [](GLFWwindow* w, int button, int action, int mods) {
         GlfwWindow& self = *owner(w);
+        self.mActive = true;
         if (action == GLFW_RELEASE) {
             self.mDragging.reset();
             return;
@@ -98,6 +103,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     });
     glfwSetCursorPosCallback(mWindow, [](GLFWwindow* w, double x, double y) {
         GlfwWindow& self = *owner(w);
+        self.mActive = true;
         if (self.mDragging) {
             // Screen units to framebuffer pixels (they differ on a high-density screen).
             int windowWidth = 1, windowHeight = 1, width = 1, height = 1;
@@ -111,10 +117,11 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
         self.mCursorY = y;
     });
     glfwSetScrollCallback(mWindow, [](GLFWwindow* w, double, double steps) {
+        owner(w)->mActive = true;
         owner(w)->mPointer.push_back({Pointer::Kind::Wheel, core::Drag::Orbit, 0.0, 0.0, steps});
     });
-    glfwSetFramebufferSizeCallback(mWindow, [](GLFWwindow* w, int, int) { owner(w)->mDamaged = true; });
-    glfwSetWindowRefreshCallback(mWindow, [](GLFWwindow* w) { owner(w)->mDamaged = true; });
+    glfwSetFramebufferSizeCallback(mWindow, [](GLFWwindow* w, int, int) { owner(w)->mDamaged = owner(w)->mActive = true; });
+    glfwSetWindowRefreshCallback(mWindow, [](GLFWwindow* w) { owner(w)->mDamaged = owner(w)->mActive = true; });
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -128,6 +135,7 @@ void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(mWindow
 void GlfwWindow::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(mWindow, &width, &height); }
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(mWindow); }
 void GlfwWindow::waitEvents() { glfwWaitEvents(); }
+void GlfwWindow::pollEvents() { glfwPollEvents(); }
 
 std::vector<core::Key> GlfwWindow::takeKeys() {
     std::vector<core::Key> keys;
@@ -155,6 +163,23 @@ void GlfwWindow::toggleFullScreen() {
     glfwGetWindowSize(mWindow, &mWindowedWidth, &mWindowedHeight);
     glfwSetWindowMonitor(mWindow, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
+
+float GlfwWindow::contentScale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(mWindow, &x, &y);
+    return std::max(x, y) > 0.0f ? std::max(x, y) : 1.0f;
+}
+
+void GlfwWindow::resize(int width, int height) { glfwSetWindowSize(mWindow, width, height); }
+
+GlfwImGui::GlfwImGui(GlfwWindow& window) {
+    if (!ImGui_ImplGlfw_InitForOpenGL(window.mWindow, true))
+        throw std::runtime_error("cannot connect the panel (Dear ImGui) to the window");
+}
+GlfwImGui::~GlfwImGui() { ImGui_ImplGlfw_Shutdown(); }
+void GlfwImGui::newFrame() { ImGui_ImplGlfw_NewFrame(); }
+
+bool GlfwWindow::takeActivity() { return std::exchange(mActive, false); }
 
 bool GlfwWindow::takeDamage() { return std::exchange(mDamaged, false); }
 

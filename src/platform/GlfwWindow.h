@@ -36,16 +36,24 @@ public:
     void swapBuffers();
     // Blocks until something happens (a key, a resize, an expose, a close).
     void waitEvents();
+    // Takes what has happened without waiting.
+    void pollEvents();
     // Keys pressed (and auto-repeated while held) since the last call, in order.
     std::vector<core::Key> takeKeys();
     // What the mouse did since the last call, in order.
     std::vector<Pointer> takePointer();
     // Fills the monitor the window is on, or comes back to the size and place it had.
     void toggleFullScreen();
+    // The monitor's content scale (2 on a high-density screen), for the panel's size.
+    float contentScale() const;
+    void resize(int width, int height);
     // True once after the window needs redrawing (resized or exposed).
     bool takeDamage();
+    // True once after any input or change of the window since the last call.
+    bool takeActivity();
 
 private:
+    friend class GlfwImGui;
     GLFWwindow* mWindow = nullptr;
     std::vector<core::Key> mKeys;
     std::vector<Pointer> mPointer;
@@ -53,6 +61,18 @@ private:
     double mCursorX = 0.0, mCursorY = 0.0;
     int mWindowedX = 0, mWindowedY = 0, mWindowedWidth = 0, mWindowedHeight = 0;  // before full screen
     bool mDamaged = true;
+    bool mActive = true;
+};
+
+// Dear ImGui's input from the window (its GLFW backend, which calls the window's own handlers
+// after its own), for the life of this object: made after ui::ImGuiLayer, gone before it.
+class GlfwImGui {
+public:
+    explicit GlfwImGui(GlfwWindow& window);
+    ~GlfwImGui();
+    GlfwImGui(const GlfwImGui&) = delete;
+    GlfwImGui& operator=(const GlfwImGui&) = delete;
+    void newFrame();  // before ui::ImGuiLayer::beginFrame
 };
 
 }  // namespace lightlab::platform

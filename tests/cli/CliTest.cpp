@@ -85,6 +85,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"render", "--scene", "scene.txt", "-o", "x.png"}, "--scene must name a .toml file"},
         BadInput{{"render", "--save-scene", "x.png", "-o", "x.png"}, "--save-scene must name a .toml file"},
         BadInput{{"view", "--scene-out", "x.png"}, "--scene-out must name a .toml file, got 'x.png'"},
+        BadInput{{"view", "--panel", "open"}, "--panel must be one of show, hide, got 'open'"},
+        BadInput{{"view", "--ui-scale", "9"}, "--ui-scale must be a number in [0.5, 4], got '9'"},
         BadInput{{"view", "--scene-out", "no/such/folder/x.toml"}, "--scene-out: the folder 'no/such/folder' does not exist"},
         BadInput{{"render", "--scene-out", "x.toml", "-o", "x.png"}, "--scene-out is not an option of render: it is for view"},
         BadInput{{"render", "--width", "15", "-o", "x.png"}, "--width must be an integer in [16, 8192]"},

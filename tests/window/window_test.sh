@@ -3,7 +3,8 @@
 # the arrows, F12's screenshot must equal `lightlab render` with --ambient and --rotate-* set to
 # match, pixel for pixel; likewise after the stage keys, N, a held key and a resize, and after the
 # keys of LIGHTING.md's model (5-8, M, V, G, F3-F6); and the mouse's drags and wheel and the
-# presenter's keys, each checked through a Ctrl+S scene rendered against F12's screenshot.
+# presenter's keys, each checked through a Ctrl+S scene rendered against F12's screenshot; and the
+# panel (Tab, Shift+F12, a field typed into).
 # Usage: window_test.sh PATH/TO/lightlab
 set -euo pipefail
 bin=$(readlink -f "$1")
@@ -303,4 +304,50 @@ save_both "- Home"
     fail "Home left the eye at $(vec eye), zoom $(scalar zoom), rotate-x $(scalar rotate-x)"
 quit_window
 
-echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, and $saves Ctrl+S scenes equal to F12's screenshots"
+
+# The panel: Tab shows it, and Shift+F12 saves the window as it looks (the panel's pixels), where
+# F12 still saves what `lightlab render` draws; typing into one of its fields goes to the field
+# (the digits typed there are not the stage keys); Tab hides it again.
+mkdir "$work/panel"
+start_window --screenshot-dir "$work/panel"
+panel_shots=0
+# panel_shot KEY: saves a screenshot with KEY (F12 or shift+F12); $shot is its file.
+panel_shot() {
+    panel_shots=$((panel_shots + 1))
+    shot=$(printf '%s/panel/lightlab-screenshot-%03d.png' "$work" "$panel_shots")
+    xdotool key "$1"
+    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
+    grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
+}
+differing() { compare -metric AE "$1" "$2" null: 2>&1 || true; }
+press Tab
+sleep 0.5
+panel_shot shift+F12
+with_panel=$shot
+panel_shot F12
+"$bin" render -o "$work/panel/ref.png" >/dev/null || fail "lightlab render failed"
+[ "$(differing "$shot" "$work/panel/ref.png")" = "0" ] || fail "with the panel shown, F12 is not what lightlab render draws"
+n=$(differing "$with_panel" "$shot")
+[ "$n" -gt 20000 ] || fail "Tab showed no panel: Shift+F12 differs from F12 in only $n pixels"
+echo "ok: Tab shows the panel (Shift+F12 differs from F12 in $n pixels; F12 equals lightlab render)"
+# Ctrl+click on rotate-x's slider makes it a text field: 123 typed there is its value, not the
+# keys 1, 2 and 3 (the stages ambient, diffuse, ellipsoid).
+xdotool mousemove --window "$wid" 110 253 keydown ctrl click 1 keyup ctrl
+sleep 0.5
+xdotool type --delay 80 123
+xdotool key Return
+expect_title "lightlab | diffuse | ambient 0.5 | rotate 123, 0 | cube"
+sleep 1  # until the field has taken the Return and given the keyboard back (a loaded machine lags)
+echo "ok: 123 typed into the panel's rotate-x field set rot_x, and changed no stage"
+press Tab
+sleep 0.5
+panel_shot shift+F12
+hidden=$shot
+panel_shot F12
+"$bin" render --rotate-x 123 -o "$work/panel/ref-123.png" >/dev/null || fail "lightlab render failed"
+[ "$(differing "$shot" "$work/panel/ref-123.png")" = "0" ] || fail "after the panel's edit, F12 is not lightlab render --rotate-x 123"
+[ "$(differing "$hidden" "$shot")" = "0" ] || fail "Tab again did not hide the panel: Shift+F12 differs from F12"
+echo "ok: Tab hides the panel again (Shift+F12 equals F12, which equals lightlab render --rotate-x 123)"
+quit_window
+
+echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, $saves Ctrl+S scenes equal to F12's screenshots, and the panel"

@@ -1,0 +1,331 @@
+#include "ui/Panel.h"
+
+#include "core/Parameters.h"
+#include "core/Shapes.h"
+#include "io/PatternFile.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <imgui.h>
+#include <sstream>
+
+namespace lightlab::ui {
+namespace {
+
+using core::ParameterType;
+using core::ParameterValue;
+
+// The panel's groups, each a list of the table's names in the table's order. A parameter the
+// table has and no group names falls into "More" (the test for the panel keeps them all shown).
+struct Group {
+    const char* title;
+    std::vector<std::string_view> names;
+};
+const std::vector<Group>& groups() {
+    static const std::vector<Group> all = {
+        {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y"}},
+        {"Egg and pattern", {"egg-a", "egg-b", "egg-length", "egg-preset", "egg-breadth", "egg-shift", "egg-d4", "pattern"}},
+        {"Material and model", {"specular", "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
+        {"Camera and picture", {"eye", "zoom", "width", "height", "background", "no-axes"}},
+    };
+    return all;
+}
+
+// The parameter a field of light 0 stands for (the table's light-zero rows), by the light's kind.
+std::string_view lightZeroParameter(std::string_view field, core::LightKind kind) {
+    if (field == "ambient") return "ambient";
+    if (field == "color") return "light-color";
+    if (field == "direction") return kind == core::LightKind::Spot ? "spot-dir" : "light-dir";
+    if (field == "position") return "light-pos";
+    if (field == "attenuation") return "attenuation";
+    if (field == "angles") return "spot-angles";
+    return {};
+}
+
+bool isColour(std::string_view name) { return name.ends_with("color") || name == "background"; }
+
+double toNumber(const ParameterValue& v) { return std::holds_alternative<double>(v) ? std::get<double>(v) : 0.0; }
+std::vector<double> toNumbers(const ParameterValue& v, std::size_t n) {
+    std::vector<double> out = std::holds_alternative<std::vector<double>>(v) ? std::get<std::vector<double>>(v)
+                                                                             : std::vector<double>{};
+    out.resize(n, 0.0);
+    return out;
+}
+std::string toText(const ParameterValue& v) { return std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : ""; }
+
+// A number widget over [lo, hi]: a slider where the range is one a hand can sweep (logarithmic
+// where it spans two decades from above 0), otherwise a drag.
+bool numbers(const char* label, double* values, int count, double lo, double hi, bool integer) {
+    const ImGuiDataType type = ImGuiDataType_Double;
+    const char* format = integer ? "%.0f" : "%.4g";
+    if (hi - lo <= 2000.0) {
+        const ImGuiSliderFlags flags =
+            (lo > 0.0 && hi / lo >= 100.0 ? ImGuiSliderFlags_Logarithmic : 0) | ImGuiSliderFlags_AlwaysClamp;
+        return ImGui::SliderScalarN(label, type, values, count, &lo, &hi, format, flags);
+    }
+    return ImGui::DragScalarN(label, type, values, count, float((hi - lo) / 20000.0), &lo, &hi, format,
+                              ImGuiSliderFlags_AlwaysClamp);
+}
+
+// The widget of a value of this shape; true when the user changed it (value updated).
+bool valueWidget(const char* label, ParameterType type, std::span<const std::string_view> choices, double lo,
+                 double hi, bool colour, const std::string& unset, ParameterValue& value) {
+    switch (type) {
+        case ParameterType::Number:
+        case ParameterType::Integer: {
+            double v = toNumber(value);
+            if (!numbers(label, &v, 1, lo, hi, type == ParameterType::Integer)) return false;
+            value = type == ParameterType::Integer ? double(std::lround(v)) : v;
+            return true;
+        }
+        case ParameterType::Flag: {
+            bool on = std::holds_alternative<bool>(value) && std::get<bool>(value);
+            if (!ImGui::Checkbox(label, &on)) return false;
+            value = on;
+            return true;
+        }
+        case ParameterType::Choice:
+        case ParameterType::Path: {
+            const std::string current = toText(value);
+            bool picked = false;
+            if (ImGui::BeginCombo(label, current.empty() ? unset.c_str() : current.c_str())) {
+                for (std::string_view choice : choices) {
+                    const std::string name(choice);
+                    if (ImGui::Selectable(name.c_str(), name == current) && name != current) {
+                        value = name;
+                        picked = true;
+                    }
+                }
+                ImGui::EndCombo();
+            }
+            return picked;
+        }
+        case ParameterType::Triple:
+        case ParameterType::Pair: {
+            const std::size_t n = type == ParameterType::Triple ? 3 : 2;
+            std::vector<double> v = toNumbers(value, n);
+            if (colour && n == 3) {
+                float c[3] = {float(v[0]), float(v[1]), float(v[2])};
+                if (!ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float)) return false;
+                value = std::vector<double>{c[0], c[1], c[2]};
+                return true;
+            }
+            if (!numbers(label, v.data(), int(n), lo, hi, false)) return false;
+            value = v;
+            return true;
+        }
+        case ParameterType::List: {
+            std::vector<std::string> kept =
+                std::holds_alternative<std::vector<std::string>>(value) ? std::get<std::vector<std::string>>(value)
+                                                                        : std::vector<std::string>{};
+            bool edited = false;
+            ImGui::TextUnformatted(label);
+            for (std::string_view choice : choices) {
+                const std::string name(choice);
+                bool on = std::find(kept.begin(), kept.end(), name) != kept.end();
+                ImGui::SameLine();
+                if (ImGui::Checkbox((name + "##" + label).c_str(), &on)) {
+                    edited = true;
+                    if (on) kept.push_back(name);
+                    else kept.erase(std::remove(kept.begin(), kept.end(), name), kept.end());
+                }
+            }
+            if (!edited) return false;
+            std::vector<std::string> ordered;  // in the choices' order, as --terms writes them
+            for (std::string_view choice : choices)
+                if (std::find(kept.begin(), kept.end(), std::string(choice)) != kept.end()) ordered.emplace_back(choice);
+            value = ordered;
+            return true;
+        }
+    }
+    return false;
+}
+
+// What only the whole state can say is wrong (the table's checks said nothing), or empty.
+std::string wholeStateProblem(const core::SceneState& s) {
+    if (auto egg = core::eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4))
+        return "egg-" + egg->parameter + ": no valid egg: " + egg->message;
+    if (auto lights = core::validateLights(s.lights)) return *lights;
+    return {};
+}
+
+// What the state draws where it leaves a parameter to the stage (get gives nothing).
+std::optional<ParameterValue> effective(const core::SceneState& s, std::string_view name) {
+    if (name == "object") return std::string(core::objectName(s.effectiveObject()));
+    if (name == "normals") return std::string(core::normalsName(s.effectiveNormals()));
+    if (name == "stacks") return double(s.effectiveStacks());
+    if (name == "slices") return double(s.effectiveSlices());
+    if (name == "egg-d4") return s.egg.effectiveD4();
+    if (name == "object-color") {
+        const glm::vec3 c = s.effectiveObjectColor();
+        return std::vector<double>{c.r, c.g, c.b};
+    }
+    return std::nullopt;
+}
+
+std::string triple(glm::vec3 v) {
+    char text[96];
+    v += 0.0f;  // -0 as 0
+    std::snprintf(text, sizeof text, "(%.3g, %.3g, %.3g)", double(v.x), double(v.y), double(v.z));
+    return text;
+}
+
+}  // namespace
+
+void Panel::parameter(core::SceneState& state, std::string_view name, bool& changed) {
+    const core::Parameter* p = core::findParameter(name);
+    if (!p || p->lightZero) return;
+    mShown.emplace_back(name);
+    std::optional<ParameterValue> current = p->get(state);
+    if (!current) current = effective(state, name);
+    ParameterValue value = current.value_or(ParameterValue{});
+    std::vector<std::string> presetNames;
+    std::vector<std::string_view> choices(p->choices.begin(), p->choices.end());
+    if (p->type == ParameterType::Path) {  // the pattern: the presets (a file stays as loaded)
+        presetNames = io::patternPresetNames();
+        choices.assign(presetNames.begin(), presetNames.end());
+    }
+    const std::string label(name);
+    if (!valueWidget(label.c_str(), p->type, choices, p->lo, p->hi, isColour(name), "the stage's", value)) {
+        if (ImGui::IsItemHovered() && !p->help.empty()) ImGui::SetTooltip("%s", std::string(p->help).c_str());
+        return;
+    }
+    try {
+        core::SceneState next = state;
+        if (p->type == ParameterType::Path) {
+            io::Pattern pattern = io::loadPattern(toText(value));  // a preset: embedded, parsed at build
+            next.pattern = std::move(pattern.ornament);
+            next.patternName = pattern.name;
+            next.patternFile.clear();
+        } else {
+            core::checkParameter(*p, value);
+            p->set(next, value);
+        }
+        if (std::string problem = wholeStateProblem(next); !problem.empty()) {
+            mProblem = problem;
+            return;
+        }
+        state = std::move(next);
+        mProblem.clear();
+        changed = true;
+    } catch (const std::exception& e) {
+        mProblem = label + " " + e.what();
+    }
+}
+
+void Panel::lights(core::SceneState& state, bool& changed) {
+    int remove = -1;
+    for (std::size_t i = 0; i < state.lights.size(); ++i) {
+        core::LightSource& light = state.lights[i];
+        ImGui::PushID(int(i));
+        const std::string title = "light " + std::to_string(i) + ": " + std::string(core::lightKindName(light.kind)) +
+                                  (i == 0 ? " (the sheet's)" : "");
+        if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            for (const core::LightField& f : core::lightFields()) {
+                if (!(f.kinds >> int(light.kind) & 1u)) continue;
+                if (i == 0)
+                    if (std::string_view p = lightZeroParameter(f.name, light.kind); !p.empty()) mShown.emplace_back(p);
+                ParameterValue value = f.get(light);
+                const std::string label(f.name);
+                if (!valueWidget(label.c_str(), f.type, f.choices, f.lo, f.hi, f.name == "color", "", value)) continue;
+                try {
+                    core::checkLightField(f, value);
+                    core::SceneState next = state;
+                    f.set(next.lights[i], value);
+                    if (std::string problem = wholeStateProblem(next); !problem.empty()) {
+                        mProblem = problem;
+                        continue;
+                    }
+                    state = std::move(next);
+                    mProblem.clear();
+                    changed = true;
+                } catch (const std::exception& e) {
+                    mProblem = "light " + std::to_string(i) + " " + label + " " + e.what();
+                }
+            }
+            if (state.lights.size() > 1 && ImGui::SmallButton("remove this light")) remove = int(i);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (remove >= 0) {
+        state.lights.erase(state.lights.begin() + remove);
+        changed = true;
+    }
+    if (state.lights.size() < std::size_t(core::MAX_LIGHTS) && ImGui::Button("add a light")) {
+        core::LightSource light;  // a white point light above and in front, where it lights the object
+        light.kind = core::LightKind::Point;
+        light.position = {2, 3, 2};
+        state.lights.push_back(light);
+        changed = true;
+    }
+}
+
+bool Panel::draw(core::SceneState& state) {
+    mShown.clear();
+    bool changed = false;
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 26, ImGui::GetIO().DisplaySize.y), ImGuiCond_FirstUseEver);
+    ImGui::Begin("lightlab");
+    ImGui::TextWrapped("%s", equationText(state).c_str());
+    if (!mProblem.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", mProblem.c_str());
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 8);
+    std::vector<bool> grouped(core::parameters().size());
+    for (const Group& g : groups()) {
+        const bool open = ImGui::CollapsingHeader(g.title, ImGuiTreeNodeFlags_DefaultOpen);
+        for (std::string_view name : g.names) {
+            const core::Parameter* p = core::findParameter(name);
+            if (p) grouped[std::size_t(p - core::parameters().data())] = true;
+            if (open) parameter(state, name, changed);
+        }
+    }
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lights(state, changed);
+    bool more = false;
+    for (std::size_t i = 0; i < grouped.size(); ++i) more = more || (!grouped[i] && !core::parameters()[i].lightZero);
+    if (more && ImGui::CollapsingHeader("More", ImGuiTreeNodeFlags_DefaultOpen))
+        for (std::size_t i = 0; i < grouped.size(); ++i)
+            if (!grouped[i]) parameter(state, core::parameters()[i].name, changed);
+    ImGui::PopItemWidth();
+    ImGui::End();
+    return changed;
+}
+
+std::string equationText(const core::SceneState& s) {
+    std::ostringstream out;
+    const core::Terms terms = s.effectiveTerms();
+    const glm::vec3 cm = s.effectiveObjectColor();
+    const bool sheet = s.lights.size() == 1 && s.lights[0].kind == core::LightKind::Directional && s.specular == 0.0f;
+    if (sheet) {
+        const core::LightSource& l = s.lights[0];
+        if (s.stage == core::Stage::Ambient || !terms.diffuse)
+            out << "C_f = C_m * C_l * A_l   (eq. 1)\n";
+        else
+            out << "C_f = C_m * C_l * (A_l + A_d),  A_d = " << (s.twoSided ? "|dot(n, l)|" : "max(0, dot(n, l))")
+                << "   (eq. 3)\n";
+        out << "C_m = " << triple(cm) << (s.ornament() ? " (the ornament's where it lies)" : "") << ", C_l = "
+            << triple(l.color) << ", A_l = " << l.ambient << ", l = -L = " << triple(-l.direction);
+    } else {
+        out << "C_f = clamp(sum_i att_i * spot_i * (C_m * C_i * (A_i + d_i) + C_i * k_s * s_i))\n"
+            << "d_i = " << (s.twoSided ? "|dot(n, l_i)|" : "max(0, dot(n, l_i))") << ", s_i = "
+            << (s.specularModel == core::SpecularModel::Phong ? "max(0, dot(r_i, v))^alpha" : "max(0, dot(n, h_i))^alpha")
+            << "\nC_m = " << triple(cm) << ", k_s = " << s.specular << ", alpha = " << s.shininess;
+        for (std::size_t i = 0; i < s.lights.size(); ++i) {
+            const core::LightSource& l = s.lights[i];
+            out << "\nlight " << i << ": " << core::lightKindName(l.kind) << ", C = " << triple(l.color)
+                << ", A = " << l.ambient;
+            if (l.kind == core::LightKind::Directional) out << ", l = -L = " << triple(-l.direction);
+            else out << ", P = " << triple(l.position) << ", att = 1 / (" << l.attenuation.x << " + " << l.attenuation.y
+                     << " d + " << l.attenuation.z << " d^2)";
+            if (l.kind == core::LightKind::Spot)
+                out << ", cone " << l.innerDegrees << " to " << l.outerDegrees << " degrees";
+        }
+    }
+    if (!(terms == core::Terms{})) out << "\nterms: " << (terms.ambient ? "ambient " : "") << (terms.diffuse ? "diffuse " : "")
+                                       << (terms.specular ? "specular" : "");
+    if (s.shading == core::Shading::Vertex) out << "\nper vertex (Gouraud): the corners' C_f interpolated";
+    if (s.gamma != 1.0f) out << "\nC_out = C_f^(1 / " << s.gamma << ")";
+    return out.str();
+}
+
+}  // namespace lightlab::ui

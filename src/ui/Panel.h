@@ -1,0 +1,43 @@
+#pragma once
+// The teacher's panel (Dear ImGui): a widget for every parameter of core::parameters(), in
+// groups, and one block per light from core::lightFields() (up to MAX_LIGHTS: added, removed,
+// each with its kind's fields), with the equation of the current model and its numbers beside
+// them. Every edit goes through the table's own checks (checkParameter, set, the egg's and the
+// lights' validity), so the panel can make no state that the command line could not; an edit
+// that is refused leaves the state and shows why, in one line.
+//
+// GL-free and window-free: it needs a current ImGui context (ui::ImGuiLayer in the window, a bare
+// context in the tests) and runs between ImGui::NewFrame and ImGui::Render.
+#include "core/SceneState.h"
+
+#include <string>
+#include <vector>
+
+namespace lightlab::ui {
+
+class Panel {
+public:
+    // Draws the panel and applies its edits. True when the state changed.
+    bool draw(core::SceneState& state);
+
+    // The parameters the last draw showed a widget for (the table's names; light 0's fields count
+    // as the parameters that set them, "ambient", "light-dir", ...), for the test that the panel
+    // shows every parameter of the table.
+    const std::vector<std::string>& shown() const { return mShown; }
+    // The last refused edit's reason, or empty.
+    const std::string& problem() const { return mProblem; }
+
+private:
+    void parameter(core::SceneState& state, std::string_view name, bool& changed);
+    void lights(core::SceneState& state, bool& changed);
+
+    std::vector<std::string> mShown;
+    std::string mProblem;
+};
+
+// The equation the current state sums, with its numbers: the sheet's eq. 3 (or eq. 1 in the
+// ambient stage) with C_m, C_l, A_l and l, or LIGHTING.md's sum with k_s, alpha, the lights'
+// kinds and gamma. Several lines.
+std::string equationText(const core::SceneState& state);
+
+}  // namespace lightlab::ui
