@@ -57,6 +57,7 @@ add_library(lightlab_core STATIC
   src/core/SceneState.cpp
   src/core/Input.cpp
   src/core/RayCast.cpp
+  src/core/Gizmos.cpp
   src/core/Text.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)

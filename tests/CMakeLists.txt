@@ -13,6 +13,7 @@ add_executable(lightlab_core_tests
   core/LightModelTest.cpp
   core/ParametersTest.cpp
   core/InputTest.cpp
+  core/GizmosTest.cpp
   core/SceneStateTest.cpp
   core/OrnamentTest.cpp
   core/ShaderSourceTest.cpp

@@ -13,6 +13,7 @@
 #include "platform/GlfwWindow.h"
 #include "render/Framebuffer.h"
 #include "render/Renderer.h"
+#include "core/Gizmos.h"
 #include "ui/ImGuiLayer.h"
 #include "ui/Panel.h"
 
@@ -25,6 +26,7 @@
 #include <iostream>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -356,6 +358,63 @@ std::string windowTitle(const core::SceneState& s) {
     return title;
 }
 
+// What `lightlab probe --at X,Y` prints for the pixel (x, y) of the state's picture, which holds
+// `rendered` there, with the mesh the state draws; the window's probe prints the same.
+void writeProbe(std::ostream& out, const core::SceneState& s, const core::Mesh& mesh, int x, int y, glm::vec3 rendered) {
+    out << "lightlab probe: pixel (" << x << ", " << y << ") of " << s.width << " x " << s.height << ", stage "
+        << core::stageName(s.stage) << ", " << core::objectName(s.effectiveObject()) << "\n";
+    const auto hit = core::castPixel(mesh, s, x, y);
+    if (!hit) {
+        const glm::vec3 background = unorm8(glm::dvec3(s.background));
+        out << "  the ray through this pixel misses the object: the background, "
+            << (background == glm::vec3(0.0f) ? "black " : "") << triple(background, 0)
+            << (s.axes ? ", or an axis where one crosses it" : "") << "\n"
+            << "  rendered          " << triple(rendered, 0) << "\n";
+        return;
+    }
+    const core::PixelExplanation e = core::explainHit(s, *hit);
+    out << "  surface point     object " << triple(hit->objectPosition) << ", world " << triple(hit->worldPosition)
+        << ", triangle " << hit->triangle << "\n"
+        << "  normal n          object " << triple(hit->objectNormal) << " -> world (normal matrix) "
+        << triple(e.worldNormal) << "\n"
+        << "  C_m (material)    " << triple(e.materialColor);
+    if (e.ornamentLayer >= 0) {
+        const core::Motif& motif = s.pattern.layers[std::size_t(e.ornamentLayer)];
+        out << "  (" << io::motifKindName(motif.kind) << ", motif " << e.ornamentLayer + 1 << " of "
+            << s.pattern.layers.size() << " in the pattern " << core::escaped(s.patternName) << ", dye "
+            << hexColor(motif.color) << ")";
+    }
+    else if (s.ornament()) out << "  (no ornament here: the background dye)";
+    out << "\n";
+    // The 8-bit reference is the model's output after gamma (the sheet's stages: eq. 1 or eq. 3).
+    glm::dvec3 output = e.output;
+    if (pastTheSheet(s)) {
+        output = explainModel(out, s, mesh, *hit, e);
+    } else {
+        const core::Light light = s.light();
+        out << "  C_l (light)       " << triple(light.color) << "\n"
+            << "  A_l (ambient)     " << light.ambient << "\n";
+        if (s.lightingModel() == core::LightingModel::Ambient) {
+            out << "  C_f = C_m * C_l * A_l (eq. 1)" << "\n";
+        } else {
+            out << "  L (direction)     " << triple(light.direction) << "\n"
+                      << "  dot(n, -L)        " << e.dotNL << "\n"
+                      << "  A_d               " << (s.twoSided ? "|dot(n, -L)|" : "max(0, dot(n, -L))") << " = "
+                      << e.diffuse << "\n"
+                      << "  C_f = C_m * C_l * (A_l + A_d) (eq. 3)\n";
+        }
+        out << "      = " << triple(e.unclamped) << ", clamped to [0, 1] " << triple(e.color) << "\n";
+    }
+    const glm::vec3 reference = unorm8(output);
+    out << "  reference, 8-bit  " << triple(reference, 0) << "\n"
+        << "  rendered          " << triple(rendered, 0);
+    const glm::vec3 difference = glm::abs(rendered - reference);
+    const float worst = std::max({difference.r, difference.g, difference.b});
+    out << "  (" << (worst <= 3.0f ? "within" : "NOT within") << " 3/255 of the reference";
+    if (worst > 3.0f && s.axes) out << "; an axis may cross this pixel: try --no-axes";
+    out << ")\n";
+}
+
 int runView(const CommandLine& c) {
     core::SceneState state = c.state;
     platform::GlfwWindow window(state.width, state.height, windowTitle(state));  // before any GL object
@@ -390,6 +449,56 @@ int runView(const CommandLine& c) {
         }
         offscreen->blitToWindow();
     };
+    // The probe: a surface point pinned by Ctrl+click (it keeps its object-space point, so it turns
+    // with the object), the text `lightlab probe` prints for it, and the mesh its ray was cast on.
+    std::optional<core::RayHit> probe;
+    std::optional<core::SceneState> probedFor;  // the state the probe's text is for
+    std::optional<core::Mesh> objectMesh;
+    core::MeshParams objectMeshParams;
+    auto meshOfState = [&]() -> const core::Mesh& {
+        const core::MeshParams params = core::meshParams(state);
+        if (!objectMesh || !(objectMeshParams == params)) {
+            objectMesh = core::makeObjectMesh(params);
+            objectMeshParams = params;
+        }
+        return *objectMesh;
+    };
+    // The state as the window shows it: its size is the framebuffer's.
+    auto shownState = [&](int width, int height) {
+        core::SceneState shown = state;
+        if (width >= core::MIN_SIZE && height >= core::MIN_SIZE) {
+            shown.width = width;
+            shown.height = height;
+        }
+        return shown;
+    };
+    // The probe's text at the pixel where its point is now, from the offscreen picture.
+    auto probeText = [&](int width, int height, int x, int y) {
+        const core::SceneState shown = shownState(width, height);
+        const core::Mesh& mesh = meshOfState();
+        probedFor = state;
+        std::ostringstream text;
+        const auto px = offscreen->pixel(x, y);
+        writeProbe(text, shown, mesh, x, y, glm::vec3(px[0], px[1], px[2]));
+        return text.str();
+    };
+    // The lines over the picture: the probe's arrows and the lights (each kind as the panel says).
+    std::optional<render::GpuMesh> overlay;
+    std::optional<core::SceneState> overlayFor;
+    unsigned overlayKinds = 0;
+    bool overlayProbe = false;
+    auto drawOverlay = [&](int width, int height) {
+        if (!probe && panel.lightGizmos == 0) return;
+        if (!overlay || !(*overlayFor == state) || overlayKinds != panel.lightGizmos || overlayProbe != bool(probe)) {
+            core::Mesh lines = core::lightGizmos(state, panel.lightGizmos);
+            if (probe) core::append(lines, core::probeArrows(state, *probe));
+            overlay.emplace(lines);
+            overlayFor = state;
+            overlayKinds = panel.lightGizmos;
+            overlayProbe = bool(probe);
+        }
+        renderer.drawOverlay(*overlay, state, width, height);
+    };
     // The panel over the picture; its edits apply to the state (drawn at the next frame).
     int panelFrames = 0;  // frames still to draw for the panel to settle after an event
     auto drawPanel = [&](int width, int height) {
@@ -419,6 +528,16 @@ int runView(const CommandLine& c) {
         if ((dirty || panelFrames > 0) && width > 0 && height > 0) {  // a minimised window has a 0 x 0 framebuffer
             if (panelFrames > 0) --panelFrames;
             drawScene(width, height);
+            if (probe && !(*probedFor == state)) {
+                // The probe follows its point: the terms where it is now, for the panel.
+                const glm::vec4 clip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye) *
+                                       glm::vec4(core::surfacePoint(state, *probe).position, 1.0f);
+                const int x = int((clip.x / clip.w + 1.0f) * 0.5f * float(width));
+                const int y = int((1.0f - clip.y / clip.w) * 0.5f * float(height));
+                if (clip.w > 0.0f && x >= 0 && x < width && y >= 0 && y < height) panel.setProbe(probeText(width, height, x, y));
+                else probedFor = state;
+            }
+            drawOverlay(width, height);
             drawPanel(width, height);
             window.swapBuffers();
             dirty = false;
@@ -434,6 +553,19 @@ int runView(const CommandLine& c) {
         const bool panelHasMouse = panelShown && ui::ImGuiLayer::wantsMouse();
         for (const platform::Pointer& p : window.takePointer()) {
             if (panelHasMouse) continue;  // a drag on the panel is the panel's
+            if (p.kind == platform::Pointer::Kind::Click) {
+                // Ctrl+click: a probe pinned where the ray meets the object, or none on the background.
+                if (width <= 0 || height <= 0 || p.x < 0 || p.x >= width || p.y < 0 || p.y >= height) continue;
+                drawScene(width, height);
+                probedFor = state;
+                const auto hit = core::castPixel(meshOfState(), shownState(width, height), p.x, p.y);
+                probe = hit;
+                const std::string text = probeText(width, height, p.x, p.y);
+                std::cout << text << std::flush;
+                panel.setProbe(hit ? text : std::string());
+                dirty = true;
+                continue;
+            }
             const bool changed = p.kind == platform::Pointer::Kind::Wheel ? core::applyWheel(state, p.steps)
                                                                           : core::applyDrag(state, p.drag, p.dx, p.dy, height);
             if (changed) {
@@ -448,6 +580,9 @@ int runView(const CommandLine& c) {
             if (!action) continue;
             if (*action == core::Action::Quit) {
                 window.close();
+            } else if (*action == core::Action::ToggleLightGizmos) {
+                panel.lightGizmos = panel.lightGizmos ? 0 : core::ALL_LIGHT_GIZMOS;
+                dirty = true;
             } else if (*action == core::Action::TogglePanel) {
                 panelShown = !panelShown;
                 dirty = true;
@@ -489,7 +624,10 @@ int runView(const CommandLine& c) {
                 window.framebufferSize(width, height);
                 if (width <= 0 || height <= 0) continue;
                 drawScene(width, height);
-                if (*action == core::Action::ScreenshotWindow) drawPanel(width, height);
+                if (*action == core::Action::ScreenshotWindow) {
+                    drawOverlay(width, height);
+                    drawPanel(width, height);
+                }
                 glReadBuffer(GL_BACK);
                 saveScreenshot(render::readPixels(width, height));
                 window.swapBuffers();
@@ -559,64 +697,11 @@ int runExport(const CommandLine& c) {
 }
 
 int runProbe(const CommandLine& c) {
-    const core::SceneState& s = c.state;
-    const int x = c.probeX, y = c.probeY;
-    const core::Image image = renderHeadless(s);
-    const auto px = image.at(x, y);
-    const glm::vec3 rendered(px[0], px[1], px[2]);
-    std::cout << "lightlab probe: pixel (" << x << ", " << y << ") of " << s.width << " x " << s.height << ", stage "
-              << core::stageName(s.stage) << ", " << core::objectName(s.effectiveObject()) << "\n";
-    const core::Mesh mesh = core::makeObjectMesh(core::meshParams(s));
-    const auto hit = core::castPixel(mesh, s, x, y);
-    if (!hit) {
-        const glm::vec3 background = unorm8(glm::dvec3(s.background));
-        std::cout << "  the ray through this pixel misses the object: the background, "
-                  << (background == glm::vec3(0.0f) ? "black " : "") << triple(background, 0)
-                  << (s.axes ? ", or an axis where one crosses it" : "") << "\n"
-                  << "  rendered          " << triple(rendered, 0) << std::endl;
-        return 0;
-    }
-    const core::PixelExplanation e = core::explainHit(s, *hit);
-    std::cout << "  surface point     object " << triple(hit->objectPosition) << ", world " << triple(hit->worldPosition)
-              << ", triangle " << hit->triangle << "\n"
-              << "  normal n          object " << triple(hit->objectNormal) << " -> world (normal matrix) "
-              << triple(e.worldNormal) << "\n"
-              << "  C_m (material)    " << triple(e.materialColor);
-    if (e.ornamentLayer >= 0) {
-        const core::Motif& motif = s.pattern.layers[std::size_t(e.ornamentLayer)];
-        std::cout << "  (" << io::motifKindName(motif.kind) << ", motif " << e.ornamentLayer + 1 << " of "
-                  << s.pattern.layers.size() << " in the pattern " << core::escaped(s.patternName) << ", dye "
-                  << hexColor(motif.color) << ")";
-    }
-    else if (s.ornament()) std::cout << "  (no ornament here: the background dye)";
-    std::cout << "\n";
-    // The 8-bit reference is the model's output after gamma (the sheet's stages: eq. 1 or eq. 3).
-    glm::dvec3 output = e.output;
-    if (pastTheSheet(s)) {
-        output = explainModel(std::cout, s, mesh, *hit, e);
-    } else {
-        const core::Light light = s.light();
-        std::cout << "  C_l (light)       " << triple(light.color) << "\n"
-                  << "  A_l (ambient)     " << light.ambient << "\n";
-        if (s.lightingModel() == core::LightingModel::Ambient) {
-            std::cout << "  C_f = C_m * C_l * A_l (eq. 1)" << "\n";
-        } else {
-            std::cout << "  L (direction)     " << triple(light.direction) << "\n"
-                      << "  dot(n, -L)        " << e.dotNL << "\n"
-                      << "  A_d               " << (s.twoSided ? "|dot(n, -L)|" : "max(0, dot(n, -L))") << " = "
-                      << e.diffuse << "\n"
-                      << "  C_f = C_m * C_l * (A_l + A_d) (eq. 3)\n";
-        }
-        std::cout << "      = " << triple(e.unclamped) << ", clamped to [0, 1] " << triple(e.color) << "\n";
-    }
-    const glm::vec3 reference = unorm8(output);
-    std::cout << "  reference, 8-bit  " << triple(reference, 0) << "\n"
-              << "  rendered          " << triple(rendered, 0);
-    const glm::vec3 difference = glm::abs(rendered - reference);
-    const float worst = std::max({difference.r, difference.g, difference.b});
-    std::cout << "  (" << (worst <= 3.0f ? "within" : "NOT within") << " 3/255 of the reference";
-    if (worst > 3.0f && s.axes) std::cout << "; an axis may cross this pixel: try --no-axes";
-    std::cout << ")" << std::endl;
+    const core::Image image = renderHeadless(c.state);
+    const auto px = image.at(c.probeX, c.probeY);
+    writeProbe(std::cout, c.state, core::makeObjectMesh(core::meshParams(c.state)), c.probeX, c.probeY,
+               glm::vec3(px[0], px[1], px[2]));
+    std::cout << std::flush;
     return 0;
 }
 

@@ -245,7 +245,7 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
         unused({"--stage"}, "--object chooses the object, and export writes no lighting");
     if (command == Command::Export) {
         unused({"--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
-                "--two-sided", "--no-axes", "--light-pos", "--attenuation", "--spot-dir", "--spot-angles", "--specular",
+                "--two-sided", "--no-axes", "--show-normals", "--light-pos", "--attenuation", "--spot-dir", "--spot-angles", "--specular",
                 "--shininess", "--specular-model", "--shading", "--eye", "--gamma", "--terms", "--background"},
                "export writes the object's shape and colours, not a picture");
         return notes;

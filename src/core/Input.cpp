@@ -71,6 +71,8 @@ std::optional<Action> actionForKey(Key key) {
         case Key::F11: return Action::ToggleFullScreen;
         case Key::CtrlS: return Action::SaveScene;
         case Key::Tab: return Action::TogglePanel;
+        case Key::K: return Action::ToggleNormalLines;
+        case Key::L: return Action::ToggleLightGizmos;
         case Key::ShiftF12: return Action::ScreenshotWindow;
         case Key::F12: return Action::Screenshot;
         case Key::Escape: return Action::Quit;
@@ -138,10 +140,12 @@ bool applyAction(SceneState& s, Action action) {
         case Action::ZoomOut: s.zoom = std::max(s.zoom / ZOOM_KEY_FACTOR, MIN_ZOOM); return s.zoom != before.zoom;
         case Action::ToggleTwoSided: s.twoSided = !s.twoSided; return true;
         case Action::ToggleAxes: s.axes = !s.axes; return true;
+        case Action::ToggleNormalLines: s.showNormals = !s.showNormals; return true;
         case Action::NextPattern:
         case Action::ToggleFullScreen:
         case Action::SaveScene:
         case Action::TogglePanel:
+        case Action::ToggleLightGizmos:
         case Action::ScreenshotWindow:
         case Action::Screenshot:
         case Action::Quit: return false;

@@ -16,7 +16,7 @@ enum class Key {
     Up, Down, Left, Right, F1, F2, F3, F4, F5, F6,
     Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
     N, O, E, P, M, V, G, F12, Escape,
-    Home, Plus, Minus, T, A, F11, Tab,
+    Home, Plus, Minus, T, A, F11, Tab, L, K,
     CtrlS,    // S with Control held
     ShiftF12  // F12 with Shift held
 };
@@ -52,6 +52,8 @@ enum class Action {
     ZoomOut,              // -: zoom / 1.25
     ToggleTwoSided,       // T: one-sided <-> two-sided light
     ToggleAxes,           // A: the axes shown or not
+    ToggleNormalLines,    // K: the normals drawn as short lines or not (--show-normals)
+    ToggleLightGizmos,    // L (the app's: the lights drawn over the picture, or not)
     ToggleFullScreen,     // F11 (the app's: the window fills its monitor or comes back)
     SaveScene,            // Ctrl+S (the app writes the state as a scene file)
     TogglePanel,          // Tab (the app's: the parameter panel shown or hidden)
@@ -62,8 +64,8 @@ enum class Action {
 
 std::optional<Action> actionForKey(Key key);
 
-// Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, TogglePanel, the
-// screenshots and Quit are the app's and leave the state as it is.
+// Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, TogglePanel,
+// ToggleLightGizmos, the screenshots and Quit are the app's and leave the state as it is.
 // Returns true when the state changed (the picture must be redrawn).
 bool applyAction(SceneState& state, Action action);
 

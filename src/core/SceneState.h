@@ -59,6 +59,7 @@ struct SceneState {
     std::optional<NormalMode> normals;       // overrides the stage's
     bool twoSided = false;                   // |A_d| (eq. 3 as written) instead of max(0, A_d)
     bool axes = true;
+    bool showNormals = false;                // the normals drawn as short lines (--show-normals)
     int width = 800, height = 600;           // the picture (headless) or the window
     float zoom = 1.0f;                       // narrows the field of view: 45 degrees at 1
     Ornament pattern = defaultOrnament();    // the pisanka's decoration

@@ -51,6 +51,8 @@ std::optional<core::Key> translate(int key, int mods) {
         case GLFW_KEY_A: return core::Key::A;
         case GLFW_KEY_F11: return core::Key::F11;
         case GLFW_KEY_TAB: return core::Key::Tab;
+        case GLFW_KEY_L: return core::Key::L;
+        case GLFW_KEY_K: return core::Key::K;
         case GLFW_KEY_F12: return mods & GLFW_MOD_SHIFT ? core::Key::ShiftF12 : core::Key::F12;
         case GLFW_KEY_ESCAPE: return core::Key::Escape;
         default: return std::nullopt;
@@ -97,6 +99,12 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
         }
         if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
         glfwGetCursorPos(w, &self.mCursorX, &self.mCursorY);
+        if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_CONTROL)) {  // a click, not a drag
+            const auto [sx, sy] = self.framebufferScale();
+            self.mPointer.push_back({Pointer::Kind::Click, core::Drag::Orbit, 0.0, 0.0, 0.0,
+                                     int(self.mCursorX * sx), int(self.mCursorY * sy)});
+            return;
+        }
         self.mDragging = mods & GLFW_MOD_SHIFT                ? core::Drag::MoveLight
                          : button == GLFW_MOUSE_BUTTON_LEFT ? core::Drag::Orbit
                                                             : core::Drag::Turn;
@@ -105,12 +113,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
         GlfwWindow& self = *owner(w);
         self.mActive = true;
         if (self.mDragging) {
-            // Screen units to framebuffer pixels (they differ on a high-density screen).
-            int windowWidth = 1, windowHeight = 1, width = 1, height = 1;
-            glfwGetWindowSize(w, &windowWidth, &windowHeight);
-            glfwGetFramebufferSize(w, &width, &height);
-            const double sx = windowWidth > 0 ? double(width) / windowWidth : 1.0;
-            const double sy = windowHeight > 0 ? double(height) / windowHeight : 1.0;
+            const auto [sx, sy] = self.framebufferScale();
             self.mPointer.push_back({Pointer::Kind::Drag, *self.mDragging, (x - self.mCursorX) * sx, (y - self.mCursorY) * sy});
         }
         self.mCursorX = x;
@@ -178,6 +181,13 @@ GlfwImGui::GlfwImGui(GlfwWindow& window) {
 }
 GlfwImGui::~GlfwImGui() { ImGui_ImplGlfw_Shutdown(); }
 void GlfwImGui::newFrame() { ImGui_ImplGlfw_NewFrame(); }
+
+std::pair<double, double> GlfwWindow::framebufferScale() const {
+    int windowWidth = 1, windowHeight = 1, width = 1, height = 1;
+    glfwGetWindowSize(mWindow, &windowWidth, &windowHeight);
+    glfwGetFramebufferSize(mWindow, &width, &height);
+    return {windowWidth > 0 ? double(width) / windowWidth : 1.0, windowHeight > 0 ? double(height) / windowHeight : 1.0};
+}
 
 bool GlfwWindow::takeActivity() { return std::exchange(mActive, false); }
 

@@ -6,19 +6,21 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct GLFWwindow;
 
 namespace lightlab::platform {
 
-// What the mouse did: a movement with a button held (in framebuffer pixels, y down), or a turn of
-// the wheel (steps, positive away from the user).
+// What the mouse did: a movement with a button held (in framebuffer pixels, y down), a turn of
+// the wheel (steps, positive away from the user), or a click with Ctrl held (where).
 struct Pointer {
-    enum class Kind { Drag, Wheel } kind = Kind::Drag;
+    enum class Kind { Drag, Wheel, Click } kind = Kind::Drag;
     core::Drag drag = core::Drag::Orbit;  // left: Orbit, right: Turn, either with Shift: MoveLight
     double dx = 0.0, dy = 0.0;            // Drag
     double steps = 0.0;                   // Wheel
+    int x = 0, y = 0;                     // Click: the framebuffer pixel, from the top-left corner
 };
 
 class GlfwWindow {
@@ -54,6 +56,8 @@ public:
 
 private:
     friend class GlfwImGui;
+    // Framebuffer pixels per screen unit, across and down (2 on a high-density screen).
+    std::pair<double, double> framebufferScale() const;
     GLFWwindow* mWindow = nullptr;
     std::vector<core::Key> mKeys;
     std::vector<Pointer> mPointer;

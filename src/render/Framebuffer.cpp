@@ -30,6 +30,15 @@ Framebuffer::Framebuffer(int width, int height) : mWidth(width), mHeight(height)
 
 void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id()); }
 
+std::array<std::uint8_t, 4> Framebuffer::pixel(int x, int y) const {
+    std::array<std::uint8_t, 4> rgba{};
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, mFramebuffer.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, mHeight - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return rgba;
+}
+
 void Framebuffer::blitToWindow() const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, mFramebuffer.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

@@ -4,6 +4,9 @@
 #include "core/Image.h"
 #include "render/GlObject.h"
 
+#include <array>
+#include <cstdint>
+
 namespace lightlab::render {
 
 class Framebuffer {
@@ -14,6 +17,8 @@ public:
     // Copies the colour, pixel for pixel, into the bound window's back buffer (same size): the
     // window shows exactly the offscreen pixels, whatever its own format's rounding would be.
     void blitToWindow() const;
+    // The colour of pixel (x, y), counted from the top-left corner, as 8-bit RGBA.
+    std::array<std::uint8_t, 4> pixel(int x, int y) const;
     int width() const { return mWidth; }
     int height() const { return mHeight; }
 

@@ -1,5 +1,6 @@
 #include "render/Renderer.h"
 
+#include "core/Gizmos.h"
 #include "core/Shapes.h"
 #include "render/OrnamentShader.h"
 
@@ -54,6 +55,7 @@ std::span<const std::string_view> litUniforms() {
 }
 
 constexpr std::string_view UNLIT_UNIFORMS[] = {"projectionMatrix", "modelViewMatrix"};
+constexpr float NORMAL_LINE_LENGTH = 0.15f;
 
 // normalize(x), or 0 for a zero vector (as the reference). A vector already of unit length to
 // float precision is passed on as it is: the sheet's light direction then reaches the shader
@@ -129,6 +131,7 @@ void Renderer::prepareObject(const core::SceneState& state) {
     const core::MeshParams params = core::meshParams(state);
     if (mObject && params == mObjectParams) return;
     mObject.emplace(core::makeObjectMesh(params));
+    mNormals.reset();
     mObjectParams = params;
 }
 
@@ -241,6 +244,14 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
     setLighting(lit, state);
     mObject->draw();
 
+    if (state.showNormals) {
+        // Normals of the object's own mesh, turning with it, hidden behind it where it hides them.
+        if (!mNormals) mNormals.emplace(core::normalLines(core::makeObjectMesh(mObjectParams), NORMAL_LINE_LENGTH));
+        mUnlit.use();
+        mUnlit.set("projectionMatrix", projection);
+        mUnlit.set("modelViewMatrix", view * model);
+        mNormals->draw();
+    }
     if (state.axes) {
         // The axes stand still in the world (the viewer's frame) while the object turns.
         mUnlit.use();
@@ -249,6 +260,17 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
         mAxes.draw();
     }
     glUseProgram(0);
+}
+
+void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, int width, int height) {
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    mUnlit.use();
+    mUnlit.set("projectionMatrix", core::projectionMatrix(width, height, state.zoom));
+    mUnlit.set("modelViewMatrix", core::viewMatrix(state.eye));
+    lines.draw();
+    glUseProgram(0);
+    glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace lightlab::render

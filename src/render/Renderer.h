@@ -22,6 +22,9 @@ public:
     Renderer();
     // framebuffer size in pixels (the window's framebuffer, not its size in screen units).
     void render(const core::SceneState& state, int framebufferWidth, int framebufferHeight);
+    // Lines (a core::Mesh of Primitive::Lines, uploaded by the caller) over what is drawn, in
+    // world space, seen as `state` sees, with no depth test: the window's probe and gizmos.
+    void drawOverlay(const GpuMesh& lines, const core::SceneState& state, int framebufferWidth, int framebufferHeight);
 
     // "GL_RENDERER / GL_VERSION" of the current context.
     static std::string contextDescription();
@@ -54,6 +57,7 @@ private:
     ShaderProgram mUnlit;
     GpuMesh mAxes;
     std::optional<GpuMesh> mObject;
+    std::optional<GpuMesh> mNormals;  // --show-normals: the object's normals as lines, made when first shown
     core::MeshParams mObjectParams;
 };
 

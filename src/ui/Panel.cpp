@@ -27,7 +27,7 @@ const std::vector<Group>& groups() {
         {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y"}},
         {"Egg and pattern", {"egg-a", "egg-b", "egg-length", "egg-preset", "egg-breadth", "egg-shift", "egg-d4", "pattern"}},
         {"Material and model", {"specular", "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
-        {"Camera and picture", {"eye", "zoom", "width", "height", "background", "no-axes"}},
+        {"Camera and picture", {"eye", "zoom", "width", "height", "background", "no-axes", "show-normals"}},
     };
     return all;
 }
@@ -280,7 +280,18 @@ bool Panel::draw(core::SceneState& state) {
             if (open) parameter(state, name, changed);
         }
     }
-    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lights(state, changed);
+    if (!mProbe.empty() && ImGui::CollapsingHeader("Probe (Ctrl+click; on the background: none)", ImGuiTreeNodeFlags_DefaultOpen))
+        ImGui::TextUnformatted(mProbe.c_str());
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextUnformatted("drawn over the picture (L):");
+        const char* names[] = {"directional", "point", "spot"};
+        for (unsigned kind = 0; kind < 3; ++kind) {
+            bool on = lightGizmos >> kind & 1u;
+            ImGui::SameLine();
+            if (ImGui::Checkbox(names[kind], &on)) lightGizmos = on ? lightGizmos | 1u << kind : lightGizmos & ~(1u << kind);
+        }
+        lights(state, changed);
+    }
     bool more = false;
     for (std::size_t i = 0; i < grouped.size(); ++i) more = more || (!grouped[i] && !core::parameters()[i].lightZero);
     if (more && ImGui::CollapsingHeader("More", ImGuiTreeNodeFlags_DefaultOpen))

@@ -26,6 +26,11 @@ public:
     const std::vector<std::string>& shown() const { return mShown; }
     // The last refused edit's reason, or empty.
     const std::string& problem() const { return mProblem; }
+    // The probe's text (what `lightlab probe` prints for the pinned point), or empty for none.
+    void setProbe(std::string text) { mProbe = std::move(text); }
+    // The lights the window draws over the picture (core::lightGizmos's bits), the panel's
+    // check boxes.
+    unsigned lightGizmos = 7;
 
 private:
     void parameter(core::SceneState& state, std::string_view name, bool& changed);
@@ -33,6 +38,7 @@ private:
 
     std::vector<std::string> mShown;
     std::string mProblem;
+    std::string mProbe;
 };
 
 // The equation the current state sums, with its numbers: the sheet's eq. 3 (or eq. 1 in the

@@ -293,6 +293,8 @@ TEST(Input, PresentersKeys) {
     EXPECT_TRUE(s.twoSided);
     ASSERT_TRUE(applyAction(s, *actionForKey(Key::A)));
     EXPECT_FALSE(s.axes);
+    ASSERT_TRUE(applyAction(s, *actionForKey(Key::K)));
+    EXPECT_TRUE(s.showNormals);
     applyDrag(s, Drag::Orbit, 30, 20, 600);
     applyDrag(s, Drag::Turn, 30, 20, 600);
     applyAction(s, Action::ZoomIn);
@@ -303,7 +305,7 @@ TEST(Input, PresentersKeys) {
     EXPECT_EQ(s.zoom, 1.0f);
     EXPECT_TRUE(s.twoSided);  // the view only
     EXPECT_FALSE(applyAction(s, Action::ResetView));
-    for (Key k : {Key::F11, Key::CtrlS}) {
+    for (Key k : {Key::F11, Key::CtrlS, Key::Tab, Key::L, Key::ShiftF12}) {
         const SceneState before = s;
         EXPECT_FALSE(applyAction(s, *actionForKey(k)));
         EXPECT_EQ(s, before);

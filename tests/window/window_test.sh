@@ -305,7 +305,56 @@ save_both "- Home"
 quit_window
 
 
-# The panel: Tab shows it, and Shift+F12 saves the window as it looks (the panel's pixels), where
+# The probe: Ctrl+click on the cube prints what `lightlab probe --at X,Y` prints for the same
+# state and pixel (the state saved by Ctrl+S), and pins arrows there (n yellow, v cyan, r
+# magenta, l in the light's colour) that Shift+F12 shows and F12 leaves out; Ctrl+click on the
+# background removes them.
+mkdir "$work/probe"
+start_window --stage specular --screenshot-dir "$work/probe"
+xdotool mousemove --window "$wid" 420 260 keydown ctrl click 1 keyup ctrl
+for _ in $(seq 100); do grep -q "rendered  " "$work/app.log" && break; sleep 0.1; done
+sed -n '/^lightlab probe: pixel (420, 260)/,/^  rendered  /p' "$work/app.log" >"$work/probe/window.txt"
+[ -s "$work/probe/window.txt" ] || fail "Ctrl+click on the cube printed no probe"
+xdotool key ctrl+s
+scene=$work/probe/lightlab-scene-001.toml
+for _ in $(seq 100); do grep -q "saved scene $scene" "$work/app.log" && break; sleep 0.1; done
+"$bin" probe --scene "$scene" --at 420,260 >"$work/probe/cli.txt" || fail "lightlab probe --scene failed"
+diff "$work/probe/window.txt" "$work/probe/cli.txt" >"$work/probe/diff.txt" ||
+    fail "the window's probe differs from lightlab probe --at 420,260: $(head -c 600 "$work/probe/diff.txt")"
+echo "ok: Ctrl+click printed exactly what lightlab probe --at 420,260 prints for the saved state ($(wc -l <"$work/probe/window.txt") lines)"
+# count COLOUR FILE: pixels of exactly that colour within 120 pixels of the probed point.
+count() { convert "$2" -crop 240x240+300+140 +repage -fill black +opaque "$1" -fill white -opaque "$1" -format '%[fx:int(mean*w*h+0.5)]' info:; }
+probe_shots=0
+probe_shot() {
+    probe_shots=$((probe_shots + 1))
+    shot=$(printf '%s/probe/lightlab-screenshot-%03d.png' "$work" "$probe_shots")
+    xdotool key "$1"
+    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
+    grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
+}
+probe_shot shift+F12
+for colour in '#FFFF00' '#FF00FF'; do
+    n=$(count "$colour" "$shot")
+    [ "$n" -ge 5 ] || fail "Shift+F12 shows only $n pixels of the arrow colour $colour near the probe"
+done
+probe_shot F12
+for colour in '#FFFF00' '#FF00FF'; do
+    n=$(count "$colour" "$shot")
+    [ "$n" = 0 ] || fail "F12 shows $n pixels of the arrow colour $colour: the arrows are the window's, not the picture's"
+done
+echo "ok: the probe's arrows are in Shift+F12's screenshot and not in F12's"
+xdotool mousemove --window "$wid" 40 40 keydown ctrl click 1 keyup ctrl
+for _ in $(seq 100); do grep -q "misses the object" "$work/app.log" && break; sleep 0.1; done
+grep -q "lightlab probe: pixel (40, 40)" "$work/app.log" || fail "Ctrl+click on the background printed no probe"
+sleep 0.5
+probe_shot shift+F12
+n=$(count '#FFFF00' "$shot")
+[ "$n" = 0 ] || fail "after Ctrl+click on the background the probe's arrows are still there ($n yellow pixels)"
+echo "ok: Ctrl+click on the background removed the probe"
+quit_window
+
+# The panel: Tab shows it, and Shift+F12 saves the window as it looks (the panel's pixels; L has
+# hidden the light gizmos first), where
 # F12 still saves what `lightlab render` draws; typing into one of its fields goes to the field
 # (the digits typed there are not the stage keys); Tab hides it again.
 mkdir "$work/panel"
@@ -320,6 +369,7 @@ panel_shot() {
     grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
 }
 differing() { compare -metric AE "$1" "$2" null: 2>&1 || true; }
+press l  # the light gizmos off: Shift+F12 is then the picture and the panel alone
 press Tab
 sleep 0.5
 panel_shot shift+F12

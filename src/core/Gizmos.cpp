@@ -1,0 +1,138 @@
+#include "core/Gizmos.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace lightlab::core {
+namespace {
+
+constexpr glm::vec3 NO_NORMAL{0.0f};  // lines are unlit
+
+// Lines added to a mesh, as pairs of indices.
+struct LineMesh {
+    Mesh mesh;
+    LineMesh() { mesh.primitive = Primitive::Lines; }
+    void line(glm::vec3 a, glm::vec3 b, glm::vec3 color) {
+        const auto first = std::uint32_t(mesh.vertices.size());
+        mesh.vertices.push_back({a, color, NO_NORMAL, {}});
+        mesh.vertices.push_back({b, color, NO_NORMAL, {}});
+        mesh.indices.push_back(first);
+        mesh.indices.push_back(first + 1);
+    }
+    // From `from` along the unit `direction`, `length` long, with a two-stroke head in the plane
+    // of `direction` and `side` (a unit vector across it).
+    void arrow(glm::vec3 from, glm::vec3 direction, float length, glm::vec3 side, glm::vec3 color) {
+        const glm::vec3 tip = from + direction * length;
+        line(from, tip, color);
+        const float head = length * 0.2f;
+        line(tip, tip - direction * head + side * head * 0.5f, color);
+        line(tip, tip - direction * head - side * head * 0.5f, color);
+    }
+    // A circle of `radius` about `centre` in the plane of the unit vectors a and b.
+    void circle(glm::vec3 centre, glm::vec3 a, glm::vec3 b, float radius, glm::vec3 color, int segments = 24) {
+        for (int i = 0; i < segments; ++i) {
+            const double t0 = 2.0 * std::numbers::pi * i / segments, t1 = 2.0 * std::numbers::pi * (i + 1) / segments;
+            line(centre + radius * (float(std::cos(t0)) * a + float(std::sin(t0)) * b),
+                 centre + radius * (float(std::cos(t1)) * a + float(std::sin(t1)) * b), color);
+        }
+    }
+};
+
+glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
+    const float length = glm::length(v);
+    return length > 1e-12f ? v / length : fallback;
+}
+
+// A unit vector across `d` (not parallel to it).
+glm::vec3 across(glm::vec3 d, glm::vec3 preferred) {
+    const glm::vec3 c = glm::cross(d, preferred);
+    return glm::length(c) > 1e-4f ? glm::normalize(c) : glm::normalize(glm::cross(d, glm::vec3(1, 0, 0)));
+}
+
+// A light's colour where it can be seen on black, grey where it is too dark.
+glm::vec3 visible(glm::vec3 color) { return std::max({color.r, color.g, color.b}) < 0.25f ? glm::vec3(0.5f) : color; }
+
+}  // namespace
+
+SurfacePoint surfacePoint(const SceneState& s, const RayHit& hit) {
+    const glm::mat4 model = modelMatrix(s);
+    return {glm::vec3(model * glm::vec4(hit.objectPosition, 1.0f)),
+            unitOr(normalMatrix(model) * hit.objectNormal, glm::vec3(0, 1, 0))};
+}
+
+Mesh probeArrows(const SceneState& s, const RayHit& hit) {
+    const SurfacePoint point = surfacePoint(s, hit);
+    const glm::vec3 p = point.position, n = point.normal;
+    const glm::vec3 v = unitOr(s.eye - p, n);
+    LineMesh out;
+    const auto arrow = [&](glm::vec3 d, glm::vec3 color) { out.arrow(p, d, ARROW_LENGTH, across(d, v), color); };
+    arrow(n, NORMAL_ARROW);
+    for (const LightSource& light : s.lights) {
+        const glm::vec3 l = light.kind == LightKind::Directional ? unitOr(-light.direction, n)
+                                                                  : unitOr(light.position - p, n);
+        arrow(l, visible(light.color));
+    }
+    arrow(v, VIEW_ARROW);
+    const LightSource& first = s.lights.front();
+    const glm::vec3 l = first.kind == LightKind::Directional ? unitOr(-first.direction, n) : unitOr(first.position - p, n);
+    const glm::vec3 mirror = s.specularModel == SpecularModel::Phong ? unitOr(2.0f * glm::dot(n, l) * n - l, n)
+                                                                     : unitOr(l + v, n);
+    arrow(mirror, MIRROR_ARROW);
+    return std::move(out.mesh);
+}
+
+Mesh lightGizmos(const SceneState& s, unsigned kinds) {
+    LineMesh out;
+    for (const LightSource& light : s.lights) {
+        if (!(kinds >> unsigned(light.kind) & 1u)) continue;
+        const glm::vec3 color = visible(light.color);
+        switch (light.kind) {
+            case LightKind::Directional: {
+                // From outside the object, along L, towards the origin.
+                const glm::vec3 d = unitOr(light.direction, glm::vec3(0, -1, 0));
+                const glm::vec3 start = -d * 2.6f;
+                out.arrow(start, d, 0.9f, across(d, glm::normalize(s.eye)), color);
+                break;
+            }
+            case LightKind::Point: {
+                const float r = 0.08f;
+                out.circle(light.position, {1, 0, 0}, {0, 1, 0}, r, color, 16);
+                out.circle(light.position, {0, 1, 0}, {0, 0, 1}, r, color, 16);
+                out.circle(light.position, {0, 0, 1}, {1, 0, 0}, r, color, 16);
+                break;
+            }
+            case LightKind::Spot: {
+                const glm::vec3 axis = unitOr(light.direction, glm::vec3(0, -1, 0));
+                const glm::vec3 a = across(axis, glm::vec3(0, 1, 0)), b = glm::cross(axis, a);
+                const float height = 0.8f;
+                for (float degrees : {light.innerDegrees, light.outerDegrees}) {
+                    const float radius = height * std::tan(degrees * float(std::numbers::pi) / 180.0f);
+                    const glm::vec3 base = light.position + axis * height;
+                    out.circle(base, a, b, radius, color);
+                    for (glm::vec3 side : {a, -a, b, -b}) out.line(light.position, base + side * radius, color);
+                }
+                break;
+            }
+        }
+    }
+    return std::move(out.mesh);
+}
+
+Mesh normalLines(const Mesh& mesh, float length) {
+    LineMesh out;
+    if (mesh.primitive != Primitive::Triangles) return std::move(out.mesh);
+    out.mesh.vertices.reserve(mesh.vertices.size() * 2);
+    out.mesh.indices.reserve(mesh.vertices.size() * 2);
+    for (const Vertex& v : mesh.vertices) out.line(v.position, v.position + v.normal * length, NORMAL_LINE);
+    return std::move(out.mesh);
+}
+
+void append(Mesh& to, const Mesh& from) {
+    const auto offset = std::uint32_t(to.vertices.size());
+    to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
+    for (std::uint32_t i : from.indices) to.indices.push_back(offset + i);
+}
+
+}  // namespace lightlab::core
