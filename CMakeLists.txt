@@ -58,6 +58,7 @@ add_library(lightlab_core STATIC
   src/core/Input.cpp
   src/core/RayCast.cpp
   src/core/Gizmos.cpp
+  src/core/Comparison.cpp
   src/core/Text.cpp
 )
 target_include_directories(lightlab_core PUBLIC src)
@@ -121,6 +122,7 @@ target_link_libraries(lightlab_platform PUBLIC lightlab_core PkgConfig::EPOXY gl
 add_library(lightlab_ui STATIC
   src/ui/Panel.cpp
   src/ui/ImGuiLayer.cpp
+  src/ui/Label.cpp
 )
 target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 

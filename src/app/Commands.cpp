@@ -15,6 +15,7 @@
 #include "render/Renderer.h"
 #include "core/Gizmos.h"
 #include "ui/ImGuiLayer.h"
+#include "ui/Label.h"
 #include "ui/Panel.h"
 
 #include <algorithm>
@@ -76,13 +77,65 @@ std::string pictureAdvice(const core::SceneState& s) {
 
 // Renders the state headless into an image (what `lightlab render` writes); `driver` gets
 // GL_RENDERER / GL_VERSION while the context is still there.
-core::Image renderHeadless(const core::SceneState& state, std::string* driver = nullptr) {
+// The labels of a comparison: a dark band as wide as the picture with NAME=A centred over the
+// left half and NAME=B over the right, larger on a taller picture.
+core::Image labelBand(const core::Comparison& comparison, int width, int height) {
+    const int scale = std::max(1, height / 400), margin = 3 * scale;
+    core::Image band(width, ui::labelHeight(scale) + 2 * margin);
+    for (std::size_t i = 0; i < band.pixels.size(); i += 4) {
+        band.pixels[i] = band.pixels[i + 1] = band.pixels[i + 2] = 48;
+        band.pixels[i + 3] = 255;
+    }
+    for (bool right : {false, true}) {
+        const int half = right ? core::rightWidth(width) : core::leftWidth(width), x0 = right ? core::leftWidth(width) : 0;
+        std::string text = core::escaped(comparison.label(right));
+        if (ui::labelWidth(text, scale) > half - 2 * margin)  // too long for its half: the value alone
+            text = core::escaped(right ? comparison.rightText : comparison.leftText);
+        ui::drawLabel(band, x0 + std::max(0, (half - ui::labelWidth(text, scale)) / 2), margin, text, scale, x0, x0 + half);
+    }
+    return band;
+}
+
+// The halves of a comparison, each drawn in a framebuffer of its own (a viewport moved across
+// would round the interpolated values differently on llvmpipe), then copied side by side.
+struct Halves {
+    std::optional<render::Framebuffer> side[2];
+};
+
+// The picture of a state into the bound framebuffer: the scene, or with --compare its two
+// halves, each exactly the picture of its own width, and their labels over the top.
+void drawPicture(render::Renderer& renderer, const core::SceneState& state,
+                 const std::optional<core::Comparison>& comparison, int width, int height, Halves& halves) {
+    if (!comparison) {
+        renderer.render(state, width, height);
+        return;
+    }
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    for (bool right : {false, true}) {
+        const core::SceneState side = core::comparedSide(state, *comparison, right);
+        const int w = right ? core::rightWidth(width) : core::leftWidth(width);
+        std::optional<render::Framebuffer>& half = halves.side[right];
+        if (!half || half->width() != w || half->height() != height) half.emplace(w, height);
+        half->bind();
+        renderer.render(side, w, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+        half->copyInto(right ? core::leftWidth(width) : 0);
+    }
+    renderer.drawImageAtTop(labelBand(*comparison, width, height), height);
+}
+
+core::Image renderHeadless(const core::SceneState& state, std::string* driver = nullptr,
+                           const std::optional<core::Comparison>& comparison = std::nullopt) {
     platform::EglContext context;  // before any GL object
     render::Renderer renderer;
     render::Framebuffer framebuffer(state.width, state.height);
     framebuffer.bind();
     withMemory("building and drawing the " + std::string(core::objectName(state.effectiveObject())), meshBytes(state),
-               meshAdvice(state), [&] { renderer.render(state, state.width, state.height); });
+               meshAdvice(state), [&] {
+                   Halves halves;
+                   drawPicture(renderer, state, comparison, state.width, state.height, halves);
+               });
     if (driver) *driver = render::Renderer::contextDescription();
     return withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
                       pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
@@ -437,6 +490,7 @@ int runView(const CommandLine& c) {
     // state or the size changed), then copied into the back buffer: the window's own pixel format
     // must not round differently from the PNG's. The panel is drawn over the copy.
     std::optional<core::SceneState> drawn;
+    Halves halves;
     auto drawScene = [&](int width, int height) {
         if (!offscreen || offscreen->width() != width || offscreen->height() != height) {
             offscreen.emplace(width, height);
@@ -444,7 +498,12 @@ int runView(const CommandLine& c) {
         }
         if (!drawn || !(*drawn == state)) {
             offscreen->bind();
-            renderer.render(state, width, height);
+            try {
+                drawPicture(renderer, state, c.compare, width, height, halves);
+            } catch (const core::ParameterError& e) {  // the panel made one side invalid: the scene alone
+                std::cerr << "lightlab: --compare " << e.what() << std::endl;
+                renderer.render(state, width, height);
+            }
             drawn = state;
         }
         offscreen->blitToWindow();
@@ -649,10 +708,13 @@ int runRender(const CommandLine& c) {
             std::cerr << "lightlab: building and drawing " << triangles << " triangles ..." << std::endl;
     }
     std::string driver;
-    io::writePng(c.output, renderHeadless(state, &driver));
+    io::writePng(c.output, renderHeadless(state, &driver, c.compare));
     std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
               << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
     if (!c.saveScene.empty()) {
+        if (c.compare)
+            std::cerr << "lightlab: note: --save-scene writes the scene both halves share; --compare is not in it "
+                         "(give it again with --scene)" << std::endl;
         writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene)));
         std::cout << "lightlab: wrote " << absolute(c.saveScene) << " (the scene: lightlab render --scene "
                   << core::escaped(c.saveScene) << " draws this picture again)" << std::endl;

@@ -79,6 +79,9 @@ const OptionSpec COMMAND_OPTIONS[] = {
     {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
+    {"--compare", "NAME=A,B", "the picture split in two halves, the left with parameter NAME at A, the right at B, "
+                              "each labelled (shading=vertex,fragment; NAME=A|B where the values have commas)",
+     VIEW | RENDER},
     {"--panel", "show|hide", "the parameter panel at the start (default hide; Tab shows and hides it)", VIEW},
     {"--ui-scale", "S", "the panel's size, 0.5..4 (default: the monitor's content scale; 2 for a projector)", VIEW},
     {"--scene-out", "FILE.toml", "Ctrl+S's first scene file (the next ones are numbered after it; default: "
@@ -353,6 +356,15 @@ CommandLine interpret(Command command, const Given& o) {
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
     if (auto v = o["--scene-out"]) c.sceneOut = sceneFileToWrite("--scene-out", *v);
+    if (auto v = o["--compare"]) {
+        try {
+            core::Comparison comparison = core::parseComparison(*v);
+            for (bool right : {false, true}) core::comparedSide(c.state, comparison, right);  // both sides valid
+            c.compare = std::move(comparison);
+        } catch (const core::ParameterError& e) {
+            throw UsageError("--compare " + std::string(e.what()) + got(*v));
+        }
+    }
     if (auto v = o["--panel"]) {
         if (*v != "show" && *v != "hide") throw UsageError("--panel must be one of show, hide" + got(*v));
         c.panel = *v == "show";

@@ -1,5 +1,6 @@
 #pragma once
 // The command line shared by `lightlab [view]`, `lightlab render` and `lightlab export`.
+#include "core/Comparison.h"
 #include "core/SceneState.h"
 #include "core/Text.h"
 
@@ -21,6 +22,7 @@ struct CommandLine {
     std::string saveScene;      // render: also write the scene here (--save-scene), if not empty
     std::string sceneOut;       // view: Ctrl+S's first scene file (--scene-out), if not empty
     bool panel = false;         // view: the panel shown at the start (--panel show)
+    std::optional<core::Comparison> compare;  // view, render: the halves' parameter and values (--compare)
     float uiScale = 0.0f;       // view: the panel's scale (--ui-scale); 0: the monitor's
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
     // Remarks that are no error, for stderr: options that change nothing in what this command

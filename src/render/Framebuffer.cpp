@@ -30,6 +30,14 @@ Framebuffer::Framebuffer(int width, int height) : mWidth(width), mHeight(height)
 
 void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id()); }
 
+void Framebuffer::copyInto(int x) const {
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, mFramebuffer.id());
+    glBlitFramebuffer(0, 0, mWidth, mHeight, x, 0, x + mWidth, mHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+}
+
 std::array<std::uint8_t, 4> Framebuffer::pixel(int x, int y) const {
     std::array<std::uint8_t, 4> rgba{};
     glBindFramebuffer(GL_READ_FRAMEBUFFER, mFramebuffer.id());

@@ -17,6 +17,9 @@ public:
     // Copies the colour, pixel for pixel, into the bound window's back buffer (same size): the
     // window shows exactly the offscreen pixels, whatever its own format's rounding would be.
     void blitToWindow() const;
+    // Copies the colour, pixel for pixel, into the draw framebuffer that was bound, with its
+    // left edge at column x (a half of a comparison), and binds that one again.
+    void copyInto(int x) const;
     // The colour of pixel (x, y), counted from the top-left corner, as 8-bit RGBA.
     std::array<std::uint8_t, 4> pixel(int x, int y) const;
     int width() const { return mWidth; }

@@ -47,6 +47,10 @@ struct RenderbufferTraits {
     static GLuint create() { GLuint id = 0; glGenRenderbuffers(1, &id); return id; }
     static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
 };
+struct TextureTraits {
+    static GLuint create() { GLuint id = 0; glGenTextures(1, &id); return id; }
+    static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
 struct ProgramTraits {
     static GLuint create() { return glCreateProgram(); }
     static void destroy(GLuint id) { glDeleteProgram(id); }
@@ -60,6 +64,7 @@ using Buffer = GlObject<BufferTraits>;
 using VertexArray = GlObject<VertexArrayTraits>;
 using FramebufferObject = GlObject<FramebufferTraits>;
 using Renderbuffer = GlObject<RenderbufferTraits>;
+using Texture = GlObject<TextureTraits>;
 using Program = GlObject<ProgramTraits>;
 using Shader = GlObject<ShaderTraits>;
 

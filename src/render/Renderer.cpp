@@ -262,6 +262,30 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
     glUseProgram(0);
 }
 
+void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight) {
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    glBindTexture(GL_TEXTURE_2D, mImage.id());
+    if (image.width != mImageWidth || image.height != mImageHeight) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, mImageFramebuffer.id());
+        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, mImage.id(), 0);
+        mImageWidth = image.width;
+        mImageHeight = image.height;
+    }
+    // Rows top to bottom, as the image stores them: uploaded as they are, the texture is upside
+    // down for GL, so the blit turns it back.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, mImageFramebuffer.id());
+    glBlitFramebuffer(0, 0, image.width, image.height, 0, framebufferHeight, image.width, framebufferHeight - image.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
+}
+
 void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, int width, int height) {
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);

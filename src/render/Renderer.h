@@ -6,6 +6,7 @@
 // looks no uniform up, uploads a mesh only when the mesh's parameters changed and builds a
 // program only the first time a program key (see programKey()) is drawn, or when the pisanka's
 // pattern changed.
+#include "core/Image.h"
 #include "core/SceneState.h"
 #include "render/GpuMesh.h"
 #include "render/ShaderProgram.h"
@@ -22,6 +23,9 @@ public:
     Renderer();
     // framebuffer size in pixels (the window's framebuffer, not its size in screen units).
     void render(const core::SceneState& state, int framebufferWidth, int framebufferHeight);
+    // An image copied pixel for pixel over the top rows of the bound framebuffer (`height` rows
+    // high): the labels of a comparison.
+    void drawImageAtTop(const core::Image& image, int framebufferHeight);
     // Lines (a core::Mesh of Primitive::Lines, uploaded by the caller) over what is drawn, in
     // world space, seen as `state` sees, with no depth test: the window's probe and gizmos.
     void drawOverlay(const GpuMesh& lines, const core::SceneState& state, int framebufferWidth, int framebufferHeight);
@@ -59,6 +63,9 @@ private:
     std::optional<GpuMesh> mObject;
     std::optional<GpuMesh> mNormals;  // --show-normals: the object's normals as lines, made when first shown
     core::MeshParams mObjectParams;
+    Texture mImage;  // drawImageAtTop's, through mImageFramebuffer
+    FramebufferObject mImageFramebuffer;
+    int mImageWidth = 0, mImageHeight = 0;
 };
 
 }  // namespace lightlab::render

@@ -353,6 +353,28 @@ n=$(count '#FFFF00' "$shot")
 echo "ok: Ctrl+click on the background removed the probe"
 quit_window
 
+# Side by side: --compare splits the window as it splits `lightlab render`'s picture, and what the
+# keys and the mouse change, they change in both halves.
+mkdir "$work/compare"
+start_window --stage ellipsoid --compare normals=flat,smooth --screenshot-dir "$work/compare"
+shot=$work/compare/lightlab-screenshot-001.png
+xdotool key F12
+for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
+"$bin" render --stage ellipsoid --compare normals=flat,smooth -o "$work/compare/ref-1.png" >/dev/null || fail "render --compare failed"
+[ "$(compare -metric AE "$shot" "$work/compare/ref-1.png" null: 2>&1 || true)" = "0" ] ||
+    fail "the window's --compare differs from lightlab render --compare"
+press Right Right
+expect_title "rotate 0, 10"
+shot=$work/compare/lightlab-screenshot-002.png
+xdotool key F12
+for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
+"$bin" render --stage ellipsoid --rotate-y 10 --compare normals=flat,smooth -o "$work/compare/ref-2.png" >/dev/null ||
+    fail "render --compare failed"
+[ "$(compare -metric AE "$shot" "$work/compare/ref-2.png" null: 2>&1 || true)" = "0" ] ||
+    fail "after Right Right the window's halves differ from lightlab render --rotate-y 10 --compare"
+echo "ok: --compare in the window equals lightlab render --compare, before and after the keys turned both halves"
+quit_window
+
 # The panel: Tab shows it, and Shift+F12 saves the window as it looks (the panel's pixels; L has
 # hidden the light gizmos first), where
 # F12 still saves what `lightlab render` draws; typing into one of its fields goes to the field

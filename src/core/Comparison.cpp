@@ -1,0 +1,67 @@
+#include "core/Comparison.h"
+
+#include "core/Shapes.h"
+
+#include <vector>
+
+namespace lightlab::core {
+
+std::string Comparison::label(bool right) const {
+    return std::string(parameter->name) + "=" + (right ? rightText : leftText);
+}
+
+Comparison parseComparison(const std::string& text) {
+    const std::size_t equals = text.find('=');
+    if (equals == std::string::npos || equals == 0)
+        throw ParameterError("must be NAME=A,B: a parameter and two of its values (shading=vertex,fragment)");
+    const std::string name = text.substr(0, equals), values = text.substr(equals + 1);
+    Comparison c;
+    c.parameter = findParameter(name);
+    if (!c.parameter) throw ParameterError("knows no parameter '" + name + "' (NAME is an option without its dashes)");
+    if (c.parameter->type == ParameterType::Path)
+        throw ParameterError("cannot compare " + name + ": compare two pictures of two patterns instead");
+    // Every split that leaves two valid values; '|' where the writer chose it.
+    std::vector<std::size_t> splits;
+    if (const std::size_t bar = values.find('|'); bar != std::string::npos) {
+        splits.push_back(bar);
+    } else {
+        for (std::size_t i = values.find(','); i != std::string::npos; i = values.find(',', i + 1)) splits.push_back(i);
+    }
+    std::string reason;
+    int valid = 0;
+    for (std::size_t at : splits) {
+        try {
+            const std::string a = values.substr(0, at), b = values.substr(at + 1);
+            ParameterValue left = parseParameter(*c.parameter, a), right = parseParameter(*c.parameter, b);
+            if (valid++ == 0) {
+                c.left = std::move(left);
+                c.right = std::move(right);
+                c.leftText = a;
+                c.rightText = b;
+            }
+        } catch (const ParameterError& e) {
+            if (reason.empty()) reason = e.what();
+        }
+    }
+    if (valid == 0)
+        throw ParameterError("must be " + name + "=A,B with A and B values of --" + name + " (" + allowedText(*c.parameter) +
+                             ")");
+    if (valid > 1)
+        throw ParameterError("is ambiguous: " + name + "'s values have commas of their own; write " + name + "=A|B");
+    return c;
+}
+
+SceneState comparedSide(const SceneState& base, const Comparison& c, bool right) {
+    SceneState s = base;
+    try {
+        c.parameter->set(s, right ? c.right : c.left);
+    } catch (const ParameterError& e) {
+        throw ParameterError(c.label(right) + ": " + e.what());
+    }
+    if (auto egg = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4))
+        throw ParameterError(c.label(right) + ": no valid egg: " + egg->message);
+    if (auto problem = validateLights(s.lights)) throw ParameterError(c.label(right) + ": " + *problem);
+    return s;
+}
+
+}  // namespace lightlab::core
