@@ -124,12 +124,13 @@ add_library(lightlab_ui STATIC
   src/ui/ImGuiLayer.cpp
   src/ui/Label.cpp
 )
-target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_render PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # ---- app --------------------------------------------------------------------------------------
 add_library(lightlab_app STATIC
   src/app/Options.cpp
   src/app/Commands.cpp
+  src/app/WindowFrame.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_render lightlab_platform lightlab_io lightlab_ui CLI11::CLI11)
 

@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(lightlab_bench MeshBench.cpp RenderBench.cpp ExportBench.cpp)
-target_link_libraries(lightlab_bench PRIVATE lightlab_render lightlab_platform lightlab_io benchmark::benchmark benchmark::benchmark_main)
+add_executable(lightlab_bench MeshBench.cpp RenderBench.cpp ExportBench.cpp WindowBench.cpp)
+target_link_libraries(lightlab_bench PRIVATE lightlab_app benchmark::benchmark benchmark::benchmark_main)

@@ -31,9 +31,10 @@ add_executable(lightlab_gl_tests
   gl/ProbeTest.cpp
   gl/LightModelProbeTest.cpp
   ui/PanelTest.cpp
+  ui/WindowFrameTest.cpp
 )
 target_include_directories(lightlab_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lightlab_gl_tests PRIVATE lightlab_render lightlab_platform lightlab_io lightlab_ui GTest::gtest_main PkgConfig::STB)
+target_link_libraries(lightlab_gl_tests PRIVATE lightlab_app GTest::gtest_main PkgConfig::STB)
 # Under the sanitizers, processes that load Mesa run without LeakSanitizer: Mesa's driver is
 # dlopen'ed and unloaded again at eglTerminate, so its never-freed caches are reported with no
 # module to suppress them by. AddressSanitizer's other checks and UBSan stay on; the CPU tests

@@ -14,6 +14,7 @@
 #include "render/Framebuffer.h"
 #include "render/Renderer.h"
 #include "core/Gizmos.h"
+#include "app/WindowFrame.h"
 #include "ui/ImGuiLayer.h"
 #include "ui/Label.h"
 #include "ui/Panel.h"
@@ -77,54 +78,6 @@ std::string pictureAdvice(const core::SceneState& s) {
 
 // Renders the state headless into an image (what `lightlab render` writes); `driver` gets
 // GL_RENDERER / GL_VERSION while the context is still there.
-// The labels of a comparison: a dark band as wide as the picture with NAME=A centred over the
-// left half and NAME=B over the right, larger on a taller picture.
-core::Image labelBand(const core::Comparison& comparison, int width, int height) {
-    const int scale = std::max(1, height / 400), margin = 3 * scale;
-    core::Image band(width, ui::labelHeight(scale) + 2 * margin);
-    for (std::size_t i = 0; i < band.pixels.size(); i += 4) {
-        band.pixels[i] = band.pixels[i + 1] = band.pixels[i + 2] = 48;
-        band.pixels[i + 3] = 255;
-    }
-    for (bool right : {false, true}) {
-        const int half = right ? core::rightWidth(width) : core::leftWidth(width), x0 = right ? core::leftWidth(width) : 0;
-        std::string text = core::escaped(comparison.label(right));
-        if (ui::labelWidth(text, scale) > half - 2 * margin)  // too long for its half: the value alone
-            text = core::escaped(right ? comparison.rightText : comparison.leftText);
-        ui::drawLabel(band, x0 + std::max(0, (half - ui::labelWidth(text, scale)) / 2), margin, text, scale, x0, x0 + half);
-    }
-    return band;
-}
-
-// The halves of a comparison, each drawn in a framebuffer of its own (a viewport moved across
-// would round the interpolated values differently on llvmpipe), then copied side by side.
-struct Halves {
-    std::optional<render::Framebuffer> side[2];
-};
-
-// The picture of a state into the bound framebuffer: the scene, or with --compare its two
-// halves, each exactly the picture of its own width, and their labels over the top.
-void drawPicture(render::Renderer& renderer, const core::SceneState& state,
-                 const std::optional<core::Comparison>& comparison, int width, int height, Halves& halves) {
-    if (!comparison) {
-        renderer.render(state, width, height);
-        return;
-    }
-    GLint target = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    for (bool right : {false, true}) {
-        const core::SceneState side = core::comparedSide(state, *comparison, right);
-        const int w = right ? core::rightWidth(width) : core::leftWidth(width);
-        std::optional<render::Framebuffer>& half = halves.side[right];
-        if (!half || half->width() != w || half->height() != height) half.emplace(w, height);
-        half->bind();
-        renderer.render(side, w, height);
-        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
-        half->copyInto(right ? core::leftWidth(width) : 0);
-    }
-    renderer.drawImageAtTop(labelBand(*comparison, width, height), height);
-}
-
 core::Image renderHeadless(const core::SceneState& state, std::string* driver = nullptr,
                            const std::optional<core::Comparison>& comparison = std::nullopt) {
     platform::EglContext context;  // before any GL object
@@ -471,104 +424,27 @@ void writeProbe(std::ostream& out, const core::SceneState& s, const core::Mesh& 
 int runView(const CommandLine& c) {
     core::SceneState state = c.state;
     platform::GlfwWindow window(state.width, state.height, windowTitle(state));  // before any GL object
-    render::Renderer renderer;
-    ui::ImGuiLayer imgui(c.uiScale > 0.0f ? c.uiScale : window.contentScale());
+    WindowFrame frame(c.compare, c.uiScale > 0.0f ? c.uiScale : window.contentScale());
     platform::GlfwImGui imguiInput(window);
-    ui::Panel panel;
-    bool panelShown = c.panel;
-    std::optional<render::Framebuffer> offscreen;
-    std::cout << "lightlab: " << render::Renderer::contextDescription() << "\n"
-              << "keys: arrows rotate, F1/F2 ambient -/+0.1, 1-8 stages (ambient, diffuse, ellipsoid, pisanka, "
-                 "specular, point, spot, lights), N flat/smooth normals, O object, E egg preset, P pattern, "
-                 "M phong/blinn-phong, V fragment/vertex shading, G gamma 1/2.2, F3/F4 specular -/+0.1, "
-                 "F5/F6 shininess /2 *2, T two-sided, A axes, +/- zoom, Home reset view, Tab panel, F11 full screen, "
-                 "F12 screenshot, Shift+F12 screenshot with the panel, Ctrl+S save scene, Esc quit\n"
-                 "mouse: left drag orbits the eye, wheel nearer/further, right drag turns the object, "
-                 "Shift+drag moves light 0"
-              << std::endl;
-    // Every frame is drawn offscreen exactly as `lightlab render` draws it (again only when the
-    // state or the size changed), then copied into the back buffer: the window's own pixel format
-    // must not round differently from the PNG's. The panel is drawn over the copy.
-    std::optional<core::SceneState> drawn;
-    Halves halves;
-    auto drawScene = [&](int width, int height) {
-        if (!offscreen || offscreen->width() != width || offscreen->height() != height) {
-            offscreen.emplace(width, height);
-            drawn.reset();
-        }
-        if (!drawn || !(*drawn == state)) {
-            offscreen->bind();
-            try {
-                drawPicture(renderer, state, c.compare, width, height, halves);
-            } catch (const core::ParameterError& e) {  // the panel made one side invalid: the scene alone
-                std::cerr << "lightlab: --compare " << e.what() << std::endl;
-                renderer.render(state, width, height);
-            }
-            drawn = state;
-        }
-        offscreen->blitToWindow();
-    };
-    // The probe: a surface point pinned by Ctrl+click (it keeps its object-space point, so it turns
-    // with the object), the text `lightlab probe` prints for it, and the mesh its ray was cast on.
-    std::optional<core::RayHit> probe;
-    std::optional<core::SceneState> probedFor;  // the state the probe's text is for
-    std::optional<core::Mesh> objectMesh;
-    core::MeshParams objectMeshParams;
-    auto meshOfState = [&]() -> const core::Mesh& {
-        const core::MeshParams params = core::meshParams(state);
-        if (!objectMesh || !(objectMeshParams == params)) {
-            objectMesh = core::makeObjectMesh(params);
-            objectMeshParams = params;
-        }
-        return *objectMesh;
-    };
-    // The state as the window shows it: its size is the framebuffer's.
-    auto shownState = [&](int width, int height) {
-        core::SceneState shown = state;
-        if (width >= core::MIN_SIZE && height >= core::MIN_SIZE) {
-            shown.width = width;
-            shown.height = height;
-        }
-        return shown;
-    };
-    // The probe's text at the pixel where its point is now, from the offscreen picture.
-    auto probeText = [&](int width, int height, int x, int y) {
-        const core::SceneState shown = shownState(width, height);
-        const core::Mesh& mesh = meshOfState();
-        probedFor = state;
-        std::ostringstream text;
-        const auto px = offscreen->pixel(x, y);
-        writeProbe(text, shown, mesh, x, y, glm::vec3(px[0], px[1], px[2]));
-        return text.str();
-    };
-    // The lines over the picture: the probe's arrows and the lights (each kind as the panel says).
-    std::optional<render::GpuMesh> overlay;
-    std::optional<core::SceneState> overlayFor;
-    unsigned overlayKinds = 0;
-    bool overlayProbe = false;
-    auto drawOverlay = [&](int width, int height) {
-        if (!probe && panel.lightGizmos == 0) return;
-        if (!overlay || !(*overlayFor == state) || overlayKinds != panel.lightGizmos || overlayProbe != bool(probe)) {
-            core::Mesh lines = core::lightGizmos(state, panel.lightGizmos);
-            if (probe) core::append(lines, core::probeArrows(state, *probe));
-            overlay.emplace(lines);
-            overlayFor = state;
-            overlayKinds = panel.lightGizmos;
-            overlayProbe = bool(probe);
-        }
-        renderer.drawOverlay(*overlay, state, width, height);
-    };
-    // The panel over the picture; its edits apply to the state (drawn at the next frame).
+    bool panelShown = c.panel, keysShown = false;
+    std::cout << "lightlab: " << render::Renderer::contextDescription() << "\nkeys and mouse:";
+    for (const core::KeyHelp& k : core::keyHelp()) std::cout << (&k == core::keyHelp().data() ? " " : ", ") << k.keys << " " << k.does;
+    std::cout << std::endl;
+    // Each frame: the picture exactly as `lightlab render` draws it, copied into the back buffer
+    // (the window's own pixel format must not round differently from the PNG's), then the lines
+    // and the panel over it.
     int panelFrames = 0;  // frames still to draw for the panel to settle after an event
     auto drawPanel = [&](int width, int height) {
-        if (!panelShown) return;
+        if (!panelShown && !keysShown) return;
+        if (!keysShown) {
+            const auto [x, y] = window.cursor();
+            if (frame.reusePanel(x, y)) return;  // the user is elsewhere: the panel as it was drawn
+        }
         imguiInput.newFrame();
-        imgui.beginFrame(width, height);
-        if (panel.draw(state)) {
+        if (frame.panel(state, width, height, panelShown, keysShown)) {
             window.setTitle(windowTitle(state));
             panelFrames = 2;
         }
-        imgui.endFrame();
     };
     auto saveScreenshot = [&](const core::Image& image) {
         const std::string path = nextNumberedPath(c.screenshotDir, c.output, "screenshot", ".png");
@@ -586,23 +462,18 @@ int runView(const CommandLine& c) {
         if (window.takeDamage()) dirty = true;
         if ((dirty || panelFrames > 0) && width > 0 && height > 0) {  // a minimised window has a 0 x 0 framebuffer
             if (panelFrames > 0) --panelFrames;
-            drawScene(width, height);
-            if (probe && !(*probedFor == state)) {
-                // The probe follows its point: the terms where it is now, for the panel.
-                const glm::vec4 clip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye) *
-                                       glm::vec4(core::surfacePoint(state, *probe).position, 1.0f);
-                const int x = int((clip.x / clip.w + 1.0f) * 0.5f * float(width));
-                const int y = int((1.0f - clip.y / clip.w) * 0.5f * float(height));
-                if (clip.w > 0.0f && x >= 0 && x < width && y >= 0 && y < height) panel.setProbe(probeText(width, height, x, y));
-                else probedFor = state;
-            }
-            drawOverlay(width, height);
+            frame.picture(state, width, height, 0);
+            frame.followProbe(state, width, height);
+            frame.overlay(state, width, height);
             drawPanel(width, height);
             window.swapBuffers();
             dirty = false;
         }
-        if (panelFrames > 0 || !(drawn && *drawn == state)) {
+        if (panelFrames > 0 || !frame.pictureIsFor(state)) {
             window.pollEvents();  // the panel changed the state or is settling: draw again at once
+            dirty = true;
+        } else if (panelShown && frame.panelStale()) {
+            window.waitEvents(0.1);  // the panel's numbers are behind: draw it again soon
             dirty = true;
         } else {
             window.waitEvents();
@@ -615,13 +486,8 @@ int runView(const CommandLine& c) {
             if (p.kind == platform::Pointer::Kind::Click) {
                 // Ctrl+click: a probe pinned where the ray meets the object, or none on the background.
                 if (width <= 0 || height <= 0 || p.x < 0 || p.x >= width || p.y < 0 || p.y >= height) continue;
-                drawScene(width, height);
-                probedFor = state;
-                const auto hit = core::castPixel(meshOfState(), shownState(width, height), p.x, p.y);
-                probe = hit;
-                const std::string text = probeText(width, height, p.x, p.y);
-                std::cout << text << std::flush;
-                panel.setProbe(hit ? text : std::string());
+                frame.picture(state, width, height, 0);
+                std::cout << frame.click(state, width, height, p.x, p.y) << std::flush;
                 dirty = true;
                 continue;
             }
@@ -640,8 +506,13 @@ int runView(const CommandLine& c) {
             if (*action == core::Action::Quit) {
                 window.close();
             } else if (*action == core::Action::ToggleLightGizmos) {
-                panel.lightGizmos = panel.lightGizmos ? 0 : core::ALL_LIGHT_GIZMOS;
+                unsigned& kinds = frame.panelWidgets().lightGizmos;
+                kinds = kinds ? 0 : core::ALL_LIGHT_GIZMOS;
                 dirty = true;
+            } else if (*action == core::Action::ToggleKeyHelp) {
+                keysShown = !keysShown;
+                dirty = true;
+                panelFrames = 2;
             } else if (*action == core::Action::TogglePanel) {
                 panelShown = !panelShown;
                 dirty = true;
@@ -682,9 +553,9 @@ int runView(const CommandLine& c) {
                 // panel too (Shift+F12: the window as it looks), before the swap.
                 window.framebufferSize(width, height);
                 if (width <= 0 || height <= 0) continue;
-                drawScene(width, height);
+                frame.picture(state, width, height, 0);
                 if (*action == core::Action::ScreenshotWindow) {
-                    drawOverlay(width, height);
+                    frame.overlay(state, width, height);
                     drawPanel(width, height);
                 }
                 glReadBuffer(GL_BACK);

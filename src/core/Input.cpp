@@ -73,6 +73,7 @@ std::optional<Action> actionForKey(Key key) {
         case Key::Tab: return Action::TogglePanel;
         case Key::K: return Action::ToggleNormalLines;
         case Key::L: return Action::ToggleLightGizmos;
+        case Key::H: return Action::ToggleKeyHelp;
         case Key::ShiftF12: return Action::ScreenshotWindow;
         case Key::F12: return Action::Screenshot;
         case Key::Escape: return Action::Quit;
@@ -146,6 +147,7 @@ bool applyAction(SceneState& s, Action action) {
         case Action::SaveScene:
         case Action::TogglePanel:
         case Action::ToggleLightGizmos:
+        case Action::ToggleKeyHelp:
         case Action::ScreenshotWindow:
         case Action::Screenshot:
         case Action::Quit: return false;
@@ -183,6 +185,41 @@ float turned(float degrees, double by) {
 }
 
 }  // namespace
+
+std::span<const KeyHelp> keyHelp() {
+    static constexpr KeyHelp HELP[] = {
+        {"arrows", "rotate the object (rot_x, rot_y) by 5 degrees"},
+        {"F1 / F2", "ambient - / + 0.1"},
+        {"1 2 3 4", "stages ambient, diffuse, ellipsoid, pisanka"},
+        {"5 6 7 8", "stages specular, point, spot, lights"},
+        {"N", "normals flat / smooth"},
+        {"O / E / P", "next object / egg preset / pattern"},
+        {"M", "specular model Phong / Blinn-Phong"},
+        {"V", "shading per fragment / per vertex"},
+        {"G", "gamma 1 / 2.2"},
+        {"F3 / F4", "k_s - / + 0.1"},
+        {"F5 / F6", "shininess / 2, * 2"},
+        {"T", "one-sided / two-sided light"},
+        {"A", "axes"},
+        {"K", "normals drawn as lines"},
+        {"L", "lights drawn over the picture"},
+        {"+ / -", "zoom in / out"},
+        {"Home", "reset the view"},
+        {"Tab", "the parameter panel"},
+        {"H", "this list"},
+        {"F11", "full screen"},
+        {"F12", "screenshot (what render draws)"},
+        {"Shift+F12", "screenshot of the window, panel included"},
+        {"Ctrl+S", "save the scene"},
+        {"Esc", "quit"},
+        {"left drag", "orbit the eye"},
+        {"wheel", "eye nearer / further"},
+        {"right drag", "turn the object"},
+        {"Shift+drag", "move light 0"},
+        {"Ctrl+click", "probe a point (on the background: none)"},
+    };
+    return HELP;
+}
 
 bool applyDrag(SceneState& s, Drag drag, double dx, double dy, int viewportHeight) {
     if (dx == 0.0 && dy == 0.0) return false;

@@ -4,6 +4,7 @@
 #include "core/SceneState.h"
 
 #include <optional>
+#include <span>
 
 namespace lightlab::core {
 
@@ -16,7 +17,7 @@ enum class Key {
     Up, Down, Left, Right, F1, F2, F3, F4, F5, F6,
     Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
     N, O, E, P, M, V, G, F12, Escape,
-    Home, Plus, Minus, T, A, F11, Tab, L, K,
+    Home, Plus, Minus, T, A, F11, Tab, L, K, H,
     CtrlS,    // S with Control held
     ShiftF12  // F12 with Shift held
 };
@@ -54,6 +55,7 @@ enum class Action {
     ToggleAxes,           // A: the axes shown or not
     ToggleNormalLines,    // K: the normals drawn as short lines or not (--show-normals)
     ToggleLightGizmos,    // L (the app's: the lights drawn over the picture, or not)
+    ToggleKeyHelp,        // H (the app's: the overlay of every key and mouse action)
     ToggleFullScreen,     // F11 (the app's: the window fills its monitor or comes back)
     SaveScene,            // Ctrl+S (the app writes the state as a scene file)
     TogglePanel,          // Tab (the app's: the parameter panel shown or hidden)
@@ -64,8 +66,16 @@ enum class Action {
 
 std::optional<Action> actionForKey(Key key);
 
+// Every key and mouse action of the window in words, for its start-up line and H's overlay.
+struct KeyHelp {
+    const char* keys;
+    const char* does;
+};
+std::span<const KeyHelp> keyHelp();
+
 // Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, TogglePanel,
-// ToggleLightGizmos, the screenshots and Quit are the app's and leave the state as it is.
+// ToggleLightGizmos, ToggleKeyHelp, the screenshots and Quit are the app's and leave the state as
+// it is.
 // Returns true when the state changed (the picture must be redrawn).
 bool applyAction(SceneState& state, Action action);
 

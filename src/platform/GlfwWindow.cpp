@@ -53,6 +53,7 @@ std::optional<core::Key> translate(int key, int mods) {
         case GLFW_KEY_TAB: return core::Key::Tab;
         case GLFW_KEY_L: return core::Key::L;
         case GLFW_KEY_K: return core::Key::K;
+        case GLFW_KEY_H: return core::Key::H;
         case GLFW_KEY_F12: return mods & GLFW_MOD_SHIFT ? core::Key::ShiftF12 : core::Key::F12;
         case GLFW_KEY_ESCAPE: return core::Key::Escape;
         default: return std::nullopt;
@@ -139,6 +140,13 @@ void GlfwWindow::framebufferSize(int& width, int& height) const { glfwGetFramebu
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(mWindow); }
 void GlfwWindow::waitEvents() { glfwWaitEvents(); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
+void GlfwWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
+std::pair<double, double> GlfwWindow::cursor() const {
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(mWindow, &x, &y);
+    const auto [sx, sy] = framebufferScale();
+    return {x * sx, y * sy};
+}
 
 std::vector<core::Key> GlfwWindow::takeKeys() {
     std::vector<core::Key> keys;

@@ -40,6 +40,10 @@ public:
     void waitEvents();
     // Takes what has happened without waiting.
     void pollEvents();
+    // Waits at most `seconds` for something to happen.
+    void waitEvents(double seconds);
+    // The cursor in framebuffer pixels from the top-left corner.
+    std::pair<double, double> cursor() const;
     // Keys pressed (and auto-repeated while held) since the last call, in order.
     std::vector<core::Key> takeKeys();
     // What the mouse did since the last call, in order.

@@ -14,6 +14,7 @@ public:
     // Throws std::runtime_error when the driver cannot make it complete.
     Framebuffer(int width, int height);
     void bind() const;
+    GLuint id() const { return mFramebuffer.id(); }
     // Copies the colour, pixel for pixel, into the bound window's back buffer (same size): the
     // window shows exactly the offscreen pixels, whatever its own format's rounding would be.
     void blitToWindow() const;

@@ -1,10 +1,17 @@
 #include "ui/ImGuiLayer.h"
 
+#include <algorithm>
 #include <backends/imgui_impl_opengl3.h>
+#include <cmath>
 #include <imgui.h>
 #include <stdexcept>
 
 namespace lightlab::ui {
+namespace {
+std::size_t gDraws = 0;
+}  // namespace
+
+std::size_t ImGuiLayer::draws() { return gDraws; }
 
 ImGuiLayer::ImGuiLayer(float scale) {
     IMGUI_CHECKVERSION();
@@ -16,7 +23,10 @@ ImGuiLayer::ImGuiLayer(float scale) {
     font.SizePixels = 13.0f * scale;
     io.Fonts->AddFontDefault(&font);
     ImGui::StyleColorsDark();
-    ImGui::GetStyle().ScaleAllSizes(scale);
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.ScaleAllSizes(scale);
+    style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque: the layer's panel is copied, not blended
+    style.WindowRounding = 0.0f;
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
         ImGui::DestroyContext();
         throw std::runtime_error("cannot start the panel's OpenGL renderer (Dear ImGui)");
@@ -24,6 +34,7 @@ ImGuiLayer::ImGuiLayer(float scale) {
 }
 
 ImGuiLayer::~ImGuiLayer() {
+    mLayer.reset();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext();
 }
@@ -38,9 +49,76 @@ void ImGuiLayer::beginFrame(int width, int height) {
     ImGui::NewFrame();
 }
 
-void ImGuiLayer::endFrame() {
+void ImGuiLayer::endFrame(bool fresh) {
     ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ImDrawData* data = ImGui::GetDrawData();
+    mStale = false;
+    if (data->CmdListsCount != 1) {  // nothing, or more than the panel (a popup): drawn as it is
+        if (data->CmdListsCount > 0) ImGui_ImplOpenGL3_RenderDrawData(data);
+        ++gDraws;
+        mLayerValid = false;
+        return;
+    }
+    // The panel's rectangle in framebuffer pixels, y from the bottom as GL counts.
+    const int width = int(data->DisplaySize.x * data->FramebufferScale.x);
+    const int height = int(data->DisplaySize.y * data->FramebufferScale.y);
+    if (width <= 0 || height <= 0) return;
+    ImVec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+    for (const ImDrawCmd& cmd : data->CmdLists[0]->CmdBuffer) {
+        lo = ImVec2(std::min(lo.x, cmd.ClipRect.x), std::min(lo.y, cmd.ClipRect.y));
+        hi = ImVec2(std::max(hi.x, cmd.ClipRect.z), std::max(hi.y, cmd.ClipRect.w));
+    }
+    const ImVec2 scale = data->FramebufferScale, origin = data->DisplayPos;
+    const int x0 = std::clamp(int(std::floor((lo.x - origin.x) * scale.x)), 0, width);
+    const int x1 = std::clamp(int(std::ceil((hi.x - origin.x) * scale.x)), 0, width);
+    const int top = std::clamp(int(std::floor((lo.y - origin.y) * scale.y)), 0, height);
+    const int bottom = std::clamp(int(std::ceil((hi.y - origin.y) * scale.y)), 0, height);
+    const int rect[4] = {x0, height - bottom, x1 - x0, bottom - top};
+    if (rect[2] <= 0 || rect[3] <= 0) return;
+
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool working = io.WantCaptureMouse || io.WantCaptureKeyboard || ImGui::IsAnyItemActive();
+    mWorking = working;
+    const auto now = std::chrono::steady_clock::now();
+    const bool sameSize = mLayer && mLayer->width() == width && mLayer->height() == height &&
+                          std::equal(rect, rect + 4, mRect);
+    if (fresh || working || !mLayerValid || !sameSize || now - mDrawn >= LAYER_AGE) {
+        if (!mLayer || mLayer->width() != width || mLayer->height() != height) mLayer.emplace(width, height);
+        mLayer->bind();
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(data);
+        ++gDraws;
+        std::copy(rect, rect + 4, mRect);
+        mLayerValid = true;
+        mDrawn = now;
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+    } else {
+        mStale = true;  // the panel's numbers may have changed: the layer is drawn again soon
+    }
+    copyLayer();
+}
+
+void ImGuiLayer::copyLayer() const {
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, mLayer->id());
+    glBlitFramebuffer(mRect[0], mRect[1], mRect[0] + mRect[2], mRect[1] + mRect[3], mRect[0], mRect[1],
+                      mRect[0] + mRect[2], mRect[1] + mRect[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+}
+
+bool ImGuiLayer::reuseLayer(double cursorX, double cursorY) {
+    if (!mLayerValid || mWorking || std::chrono::steady_clock::now() - mDrawn >= LAYER_AGE) return false;
+    const double y = mLayer->height() - cursorY;  // GL's rows count from the bottom
+    if (cursorX >= mRect[0] && cursorX < mRect[0] + mRect[2] && y >= mRect[1] && y < mRect[1] + mRect[3]) return false;
+    copyLayer();
+    mStale = true;
+    return true;
 }
 
 bool ImGuiLayer::wantsKeyboard() { return ImGui::GetIO().WantCaptureKeyboard; }

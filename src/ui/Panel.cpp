@@ -1,5 +1,6 @@
 #include "ui/Panel.h"
 
+#include "core/Input.h"
 #include "core/Parameters.h"
 #include "core/Shapes.h"
 #include "io/PatternFile.h"
@@ -300,6 +301,23 @@ bool Panel::draw(core::SceneState& state) {
     ImGui::PopItemWidth();
     ImGui::End();
     return changed;
+}
+
+void drawKeyHelp() {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::Begin("keys (H hides this)", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    if (ImGui::BeginTable("keys", 2)) {
+        for (const core::KeyHelp& k : core::keyHelp()) {
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(k.keys);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(k.does);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
 }
 
 std::string equationText(const core::SceneState& s) {

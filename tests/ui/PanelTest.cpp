@@ -5,6 +5,7 @@
 #include "core/Parameters.h"
 #include "platform/EglContext.h"
 #include "render/Framebuffer.h"
+#include "support/GlObjects.h"
 #include "ui/ImGuiLayer.h"
 #include "ui/Panel.h"
 
@@ -106,15 +107,8 @@ TEST(Panel, DrawsThroughTheOpenGlRendererAndKeepsItsObjects) {
         }
     EXPECT_GT(lit, total / 2) << "the panel did not draw";
     // No GL object more after 100 frames: the live names of every kind, counted.
-    const auto liveObjects = [] {
-        int live = 0;
-        for (GLuint n = 1; n < 2000; ++n)
-            live += glIsBuffer(n) + glIsTexture(n) + glIsVertexArray(n) + glIsProgram(n) + glIsShader(n) +
-                    glIsFramebuffer(n) + glIsRenderbuffer(n);
-        return live;
-    };
-    const int before = liveObjects();
+    const int before = test::liveGlObjects();
     EXPECT_GT(before, 0);
     for (int i = 0; i < 100; ++i) frame();
-    EXPECT_EQ(liveObjects(), before);
+    EXPECT_EQ(test::liveGlObjects(), before);
 }

@@ -1,0 +1,53 @@
+// The window's frame without the window (app::WindowFrame on the headless context, the panel's
+// ImGui draw lists rendered offscreen): the picture of a turning object copied into the target,
+// the lights drawn over it, and with the panel open the panel too. Required: the frame with the
+// panel within 20% of the frame without it. Two scenes: the window's start (the diffuse cube) and
+// BM_RenderFrameSpecular's 14,280-triangle ellipsoid.
+#include "app/WindowFrame.h"
+#include "platform/EglContext.h"
+
+#include <benchmark/benchmark.h>
+#include <glm/geometric.hpp>
+
+using namespace lightlab;
+
+namespace {
+
+void windowFrames(benchmark::State& state, core::SceneState s, bool panel) {
+    platform::EglContext context;  // before any GL object
+    app::WindowFrame frame(std::nullopt, 1.0f);
+    render::Framebuffer target(800, 600);
+    const auto once = [&] {
+        s.rotateY += 1.0f;  // a turning object: the picture is drawn again every frame
+        frame.picture(s, 800, 600, target.id());
+        frame.overlay(s, 800, 600);
+        if (panel && !frame.reusePanel(-1, -1)) frame.panel(s, 800, 600);  // the cursor elsewhere
+        glFinish();
+    };
+    for (int i = 0; i < 3; ++i) once();  // programs built, the panel laid out
+    const std::size_t draws = ui::ImGuiLayer::draws();
+    for (auto _ : state) once();
+    state.counters["panel_draws_per_frame"] = double(ui::ImGuiLayer::draws() - draws) / double(state.iterations());
+    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+core::SceneState ellipsoid() {
+    core::SceneState s;
+    s.object = core::ObjectKind::Ellipsoid;
+    s.stacks = 120;
+    s.slices = 60;
+    s.lights[0].direction = glm::normalize(glm::vec3(0.45f, -0.6f, 0.45f));
+    s.specular = 0.5f;
+    return s;
+}
+
+void BM_WindowFrame(benchmark::State& state) { windowFrames(state, core::SceneState{}, false); }
+void BM_WindowFrameWithPanel(benchmark::State& state) { windowFrames(state, core::SceneState{}, true); }
+void BM_WindowFrameEllipsoid(benchmark::State& state) { windowFrames(state, ellipsoid(), false); }
+void BM_WindowFrameEllipsoidWithPanel(benchmark::State& state) { windowFrames(state, ellipsoid(), true); }
+BENCHMARK(BM_WindowFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFrameWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFrameEllipsoid)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFrameEllipsoidWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
