@@ -434,14 +434,14 @@ int runView(const CommandLine& c) {
     // (the window's own pixel format must not round differently from the PNG's), then the lines
     // and the panel over it.
     int panelFrames = 0;  // frames still to draw for the panel to settle after an event
-    auto drawPanel = [&](int width, int height) {
+    auto drawPanel = [&](int width, int height, bool fresh = false) {
         if (!panelShown && !keysShown) return;
-        if (!keysShown) {
+        if (!keysShown && !fresh) {
             const auto [x, y] = window.cursor();
             if (frame.reusePanel(x, y)) return;  // the user is elsewhere: the panel as it was drawn
         }
         imguiInput.newFrame();
-        if (frame.panel(state, width, height, panelShown, keysShown)) {
+        if (frame.panel(state, width, height, panelShown, keysShown, fresh)) {
             window.setTitle(windowTitle(state));
             panelFrames = 2;
         }
@@ -556,7 +556,7 @@ int runView(const CommandLine& c) {
                 frame.picture(state, width, height, 0);
                 if (*action == core::Action::ScreenshotWindow) {
                     frame.overlay(state, width, height);
-                    drawPanel(width, height);
+                    drawPanel(width, height, true);  // the panel as it is now
                 }
                 glReadBuffer(GL_BACK);
                 saveScreenshot(render::readPixels(width, height));

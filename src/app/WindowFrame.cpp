@@ -86,11 +86,11 @@ void WindowFrame::overlay(const core::SceneState& state, int width, int height) 
     mRenderer.drawOverlay(*mOverlay, state, width, height);
 }
 
-bool WindowFrame::panel(core::SceneState& state, int width, int height, bool panelShown, bool keys) {
+bool WindowFrame::panel(core::SceneState& state, int width, int height, bool panelShown, bool keys, bool fresh) {
     mImGui.beginFrame(width, height);
     const bool changed = panelShown && mPanel.draw(state);
     if (keys) ui::drawKeyHelp();
-    mImGui.endFrame();
+    mImGui.endFrame(fresh);
     return changed;
 }
 

@@ -45,8 +45,10 @@ public:
     // The lines over the picture: the probe's arrows and the lights of the kinds the panel keeps.
     void overlay(const core::SceneState& state, int width, int height);
     // The panel and, with `keys`, the list of keys over it all (the window's ImGui input frame
-    // begun first); true when an edit changed the state.
-    bool panel(core::SceneState& state, int width, int height, bool panelShown = true, bool keys = false);
+    // begun first), `fresh`: not from an older layer (a screenshot); true when an edit changed the
+    // state.
+    bool panel(core::SceneState& state, int width, int height, bool panelShown = true, bool keys = false,
+               bool fresh = false);
     // Instead of panel(): the panel's last layer again, where ui::ImGuiLayer::reuseLayer allows.
     bool reusePanel(double cursorX, double cursorY) { return mImGui.reuseLayer(cursorX, cursorY); }
     // Whether the panel on the screen may be older than the state: draw again within 100 ms.

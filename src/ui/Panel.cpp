@@ -192,8 +192,7 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
         if (ImGui::IsItemHovered() && !p->help.empty()) ImGui::SetTooltip("%s", std::string(p->help).c_str());
         return;
     }
-    try {
-        core::SceneState next = state;
+    changed |= tryEdit(state, label, [&](core::SceneState& next) {
         if (p->type == ParameterType::Path) {
             io::Pattern pattern = io::loadPattern(toText(value));  // a preset: embedded, parsed at build
             next.pattern = std::move(pattern.ornament);
@@ -203,15 +202,24 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
             core::checkParameter(*p, value);
             p->set(next, value);
         }
+    });
+}
+
+bool Panel::tryEdit(core::SceneState& state, const std::string& what,
+                    const std::function<void(core::SceneState&)>& edit) {
+    try {
+        core::SceneState next = state;
+        edit(next);
         if (std::string problem = wholeStateProblem(next); !problem.empty()) {
             mProblem = problem;
-            return;
+            return false;
         }
         state = std::move(next);
         mProblem.clear();
-        changed = true;
+        return true;
     } catch (const std::exception& e) {
-        mProblem = label + " " + e.what();
+        mProblem = what + " " + e.what();
+        return false;
     }
 }
 
@@ -230,20 +238,10 @@ void Panel::lights(core::SceneState& state, bool& changed) {
                 ParameterValue value = f.get(light);
                 const std::string label(f.name);
                 if (!valueWidget(label.c_str(), f.type, f.choices, f.lo, f.hi, f.name == "color", "", value)) continue;
-                try {
+                changed |= tryEdit(state, "light " + std::to_string(i) + " " + label, [&](core::SceneState& next) {
                     core::checkLightField(f, value);
-                    core::SceneState next = state;
                     f.set(next.lights[i], value);
-                    if (std::string problem = wholeStateProblem(next); !problem.empty()) {
-                        mProblem = problem;
-                        continue;
-                    }
-                    state = std::move(next);
-                    mProblem.clear();
-                    changed = true;
-                } catch (const std::exception& e) {
-                    mProblem = "light " + std::to_string(i) + " " + label + " " + e.what();
-                }
+                });
             }
             if (state.lights.size() > 1 && ImGui::SmallButton("remove this light")) remove = int(i);
             ImGui::TreePop();

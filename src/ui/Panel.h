@@ -10,6 +10,7 @@
 // context in the tests) and runs between ImGui::NewFrame and ImGui::Render.
 #include "core/SceneState.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ public:
 private:
     void parameter(core::SceneState& state, std::string_view name, bool& changed);
     void lights(core::SceneState& state, bool& changed);
+    // Applies `edit` to a copy of the state and keeps the copy where the whole state is still valid
+    // (the egg, the lights); otherwise keeps the reason, with `what` before the check's words.
+    bool tryEdit(core::SceneState& state, const std::string& what, const std::function<void(core::SceneState&)>& edit);
 
     std::vector<std::string> mShown;
     std::string mProblem;

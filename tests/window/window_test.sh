@@ -66,6 +66,16 @@ expect_title() {
     for _ in $(seq 50); do [[ "$(title)" == *"$1"* ]] && return 0; sleep 0.1; done
     fail "window title is '$(title)', expected it to contain '$1'"
 }
+# key_shot KEY DIR: a screenshot with KEY (F12 or shift+F12) into DIR, the window's
+# --screenshot-dir (numbered after those there); $shot is its file.
+key_shot() {
+    local n
+    n=$(find "$2" -maxdepth 1 -name 'lightlab-screenshot-*.png' | wc -l)
+    shot=$(printf '%s/lightlab-screenshot-%03d.png' "$2" $((n + 1)))
+    xdotool key "$1"
+    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
+    grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
+}
 # screenshot_matches RENDER-OPTIONS...: F12, then compare with lightlab render.
 screenshot_matches() {
     shots=$((shots + 1))
@@ -324,20 +334,12 @@ diff "$work/probe/window.txt" "$work/probe/cli.txt" >"$work/probe/diff.txt" ||
 echo "ok: Ctrl+click printed exactly what lightlab probe --at 420,260 prints for the saved state ($(wc -l <"$work/probe/window.txt") lines)"
 # count COLOUR FILE: pixels of exactly that colour within 120 pixels of the probed point.
 count() { convert "$2" -crop 240x240+300+140 +repage -fill black +opaque "$1" -fill white -opaque "$1" -format '%[fx:int(mean*w*h+0.5)]' info:; }
-probe_shots=0
-probe_shot() {
-    probe_shots=$((probe_shots + 1))
-    shot=$(printf '%s/probe/lightlab-screenshot-%03d.png' "$work" "$probe_shots")
-    xdotool key "$1"
-    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
-    grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
-}
-probe_shot shift+F12
+key_shot shift+F12 "$work/probe"
 for colour in '#FFFF00' '#FF00FF'; do
     n=$(count "$colour" "$shot")
     [ "$n" -ge 5 ] || fail "Shift+F12 shows only $n pixels of the arrow colour $colour near the probe"
 done
-probe_shot F12
+key_shot F12 "$work/probe"
 for colour in '#FFFF00' '#FF00FF'; do
     n=$(count "$colour" "$shot")
     [ "$n" = 0 ] || fail "F12 shows $n pixels of the arrow colour $colour: the arrows are the window's, not the picture's"
@@ -347,7 +349,7 @@ xdotool mousemove --window "$wid" 40 40 keydown ctrl click 1 keyup ctrl
 for _ in $(seq 100); do grep -q "misses the object" "$work/app.log" && break; sleep 0.1; done
 grep -q "lightlab probe: pixel (40, 40)" "$work/app.log" || fail "Ctrl+click on the background printed no probe"
 sleep 0.5
-probe_shot shift+F12
+key_shot shift+F12 "$work/probe"
 n=$(count '#FFFF00' "$shot")
 [ "$n" = 0 ] || fail "after Ctrl+click on the background the probe's arrows are still there ($n yellow pixels)"
 echo "ok: Ctrl+click on the background removed the probe"
@@ -381,22 +383,13 @@ quit_window
 # (the digits typed there are not the stage keys); Tab hides it again.
 mkdir "$work/panel"
 start_window --screenshot-dir "$work/panel"
-panel_shots=0
-# panel_shot KEY: saves a screenshot with KEY (F12 or shift+F12); $shot is its file.
-panel_shot() {
-    panel_shots=$((panel_shots + 1))
-    shot=$(printf '%s/panel/lightlab-screenshot-%03d.png' "$work" "$panel_shots")
-    xdotool key "$1"
-    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
-    grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
-}
 differing() { compare -metric AE "$1" "$2" null: 2>&1 || true; }
 press l  # the light gizmos off: Shift+F12 is then the picture and the panel alone
 press Tab
 sleep 0.5
-panel_shot shift+F12
+key_shot shift+F12 "$work/panel"
 with_panel=$shot
-panel_shot F12
+key_shot F12 "$work/panel"
 "$bin" render -o "$work/panel/ref.png" >/dev/null || fail "lightlab render failed"
 [ "$(differing "$shot" "$work/panel/ref.png")" = "0" ] || fail "with the panel shown, F12 is not what lightlab render draws"
 n=$(differing "$with_panel" "$shot")
@@ -413,13 +406,35 @@ sleep 1  # until the field has taken the Return and given the keyboard back (a l
 echo "ok: 123 typed into the panel's rotate-x field set rot_x, and changed no stage"
 press Tab
 sleep 0.5
-panel_shot shift+F12
+key_shot shift+F12 "$work/panel"
 hidden=$shot
-panel_shot F12
+key_shot F12 "$work/panel"
 "$bin" render --rotate-x 123 -o "$work/panel/ref-123.png" >/dev/null || fail "lightlab render failed"
 [ "$(differing "$shot" "$work/panel/ref-123.png")" = "0" ] || fail "after the panel's edit, F12 is not lightlab render --rotate-x 123"
 [ "$(differing "$hidden" "$shot")" = "0" ] || fail "Tab again did not hide the panel: Shift+F12 differs from F12"
 echo "ok: Tab hides the panel again (Shift+F12 equals F12, which equals lightlab render --rotate-x 123)"
+# H shows the list of keys over the picture (Shift+F12 only), and hides it again.
+press h
+sleep 0.5
+key_shot shift+F12 "$work/panel"
+keys=$shot
+key_shot F12 "$work/panel"
+n=$(differing "$keys" "$shot")
+[ "$n" -gt 20000 ] || fail "H showed no list of keys: Shift+F12 differs from F12 in only $n pixels"
+press h
+sleep 0.5
+key_shot shift+F12 "$work/panel"
+[ "$(differing "$shot" "$work/panel/ref-123.png")" = "0" ] || fail "H again did not hide the list of keys"
+echo "ok: H shows the list of keys ($n pixels) and hides it again"
+# F11: the window fills the screen (1280 x 1024 here), and comes back to 800 x 600.
+size() { xdotool getwindowgeometry "$wid" | awk '/Geometry/ { print $2 }'; }
+press F11
+for _ in $(seq 50); do [ "$(size)" = "1280x1024" ] && break; sleep 0.1; done
+[ "$(size)" = "1280x1024" ] || fail "F11 left the window at $(size), not the screen's 1280x1024"
+press F11
+for _ in $(seq 50); do [ "$(size)" = "800x600" ] && break; sleep 0.1; done
+[ "$(size)" = "800x600" ] || fail "F11 again left the window at $(size), not 800x600"
+echo "ok: F11 fills the screen and comes back"
 quit_window
 
 echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, $saves Ctrl+S scenes equal to F12's screenshots, and the panel"
