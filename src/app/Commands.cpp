@@ -542,7 +542,7 @@ int runView(const CommandLine& c) {
                 const std::string dir = c.output.empty() ? c.screenshotDir : io::folderOf(c.output).string();
                 const std::string path = nextNumberedPath(dir, c.sceneOut, "scene", ".toml");
                 try {
-                    writeTextFile(path, io::writeScene(saved, io::folderOf(path)));
+                    writeTextFile(path, io::writeScene(saved, io::folderOf(path), c.compare ? &*c.compare : nullptr));
                     std::cout << "lightlab: saved scene " << absolute(path) << " (lightlab render --scene "
                               << core::escaped(path) << " draws this picture)" << std::endl;
                 } catch (const std::exception& e) {
@@ -583,10 +583,7 @@ int runRender(const CommandLine& c) {
     std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
               << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
     if (!c.saveScene.empty()) {
-        if (c.compare)
-            std::cerr << "lightlab: note: --save-scene writes the scene both halves share; --compare is not in it "
-                         "(give it again with --scene)" << std::endl;
-        writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene)));
+        writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene), c.compare ? &*c.compare : nullptr));
         std::cout << "lightlab: wrote " << absolute(c.saveScene) << " (the scene: lightlab render --scene "
                   << core::escaped(c.saveScene) << " draws this picture again)" << std::endl;
     }

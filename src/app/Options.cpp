@@ -295,8 +295,7 @@ void checkOutput(Command command, const std::string& text) {
 
 // The scene: the scene file's settings (--scene), then those given on the command line, applied
 // in the parameter table's order.
-core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes) {
-    core::SceneInput input;
+core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes, core::SceneInput& input) {
     if (auto file = o["--scene"]) {
         try {
             input = io::loadScene(*file);
@@ -351,18 +350,25 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes)
 CommandLine interpret(Command command, const Given& o) {
     CommandLine c;
     c.command = command;
-    c.state = interpretScene(o, c.notes);
+    core::SceneInput input;
+    c.state = interpretScene(o, c.notes, input);
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
     if (auto v = o["--scene-out"]) c.sceneOut = sceneFileToWrite("--scene-out", *v);
-    if (auto v = o["--compare"]) {
+    // --compare, or the scene file's `compare` (for the window and render; the others note it).
+    const std::optional<std::string> compare = o["--compare"] ? o["--compare"] : input.compare;
+    const std::string compareOrigin = o["--compare"] ? "--compare" : input.compareOrigin;
+    if (compare && command != Command::View && command != Command::Render) {
+        c.notes.push_back(compareOrigin + " changes nothing here: " + COMMAND_NAMES[int(command)] +
+                          " makes one scene, the one both halves share");
+    } else if (compare) {
         try {
-            core::Comparison comparison = core::parseComparison(*v);
+            core::Comparison comparison = core::parseComparison(*compare);
             for (bool right : {false, true}) core::comparedSide(c.state, comparison, right);  // both sides valid
             c.compare = std::move(comparison);
         } catch (const core::ParameterError& e) {
-            throw UsageError("--compare " + std::string(e.what()) + got(*v));
+            throw UsageError(compareOrigin + " " + std::string(e.what()) + got(*compare));
         }
     }
     if (auto v = o["--panel"]) {

@@ -128,6 +128,9 @@ struct SceneInput {
     std::vector<Setting> settings;
     std::optional<std::vector<LightSource>> lights;  // replaces the stage's lights
     std::string lightsOrigin;                        // "scene.toml" for messages
+    // A scene file's `compare = "NAME=A,B"` (--compare's value, parsed by the caller), and where.
+    std::optional<std::string> compare;
+    std::string compareOrigin;
     void add(Setting setting);                       // replaces a setting of the same parameter
     const Setting* find(std::string_view name) const;
 };

@@ -24,11 +24,19 @@ public:
         std::vector<std::string_view> known;
         for (const core::Parameter& p : core::parameters()) known.push_back(p.name);
         known.emplace_back("light");
+        known.emplace_back("compare");
         for (const auto& [key, node] : root) {
             const std::string name(key.str());
             if (name == "light") {
                 input.lights = lights(node);
                 input.lightsOrigin = core::escaped(source(), 200);
+                continue;
+            }
+            if (name == "compare") {  // --compare's value, checked by the command line
+                const auto* text = node.as_string();
+                if (!text) fail(key.source(), "'compare' must be a string \"NAME=A,B\" (shading=vertex,fragment), got " + describe(node));
+                input.compare = text->get();
+                input.compareOrigin = place(key.source()) + ": compare";
                 continue;
             }
             const core::Parameter* p = core::findParameter(name);
@@ -241,7 +249,7 @@ core::SceneInput loadScene(const std::string& path) {
     return parseScene(text, path, folderOf(path));
 }
 
-std::string writeScene(const core::SceneState& s, const std::filesystem::path& folder) {
+std::string writeScene(const core::SceneState& s, const std::filesystem::path& folder, const core::Comparison* comparison) {
     std::string out = "# A lightlab scene: lightlab render --scene THIS.toml draws it (docs: README, \"Scene files\").\n";
     // An egg that is its preset at its length is written as the two (so that another
     // --egg-length scales the preset); one changed after the preset, with all its sizes.
@@ -260,6 +268,10 @@ std::string writeScene(const core::SceneState& s, const std::filesystem::path& f
         }
         out.append(p.name).append(" = ").append(tomlValue(*value, p.name.starts_with("egg-"))).append("\n");
     }
+    if (comparison)
+        out.append("compare = ")
+            .append(tomlValue(std::string(comparison->parameter->name) + "=" + comparison->leftText + "|" + comparison->rightText, false))
+            .append("\n");
     for (const core::LightSource& light : s.lights) {
         out += "\n[[light]]\n";
         const unsigned bit = 1u << unsigned(light.kind);

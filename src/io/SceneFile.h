@@ -12,7 +12,10 @@
 //   direction = [0, -1, 0]     # directional: where the light travels; spot: its axis
 //   angles = [15, 25]          # spot: inner and outer half-angles in degrees
 //
+// and `compare = "shading=vertex,fragment"` (--compare: the picture in two halves).
+//
 // `lightlab render --scene FILE.toml` with no other option draws the picture the file describes.
+#include "core/Comparison.h"
 #include "core/Parameters.h"
 
 #include <filesystem>
@@ -38,7 +41,8 @@ core::SceneInput parseScene(std::string_view text, const std::string& source, co
 core::SceneInput loadScene(const std::string& path);
 
 // The state as a scene file that reads back to the same state; a pattern file is named relative
-// to `folder`, where the scene file goes.
-std::string writeScene(const core::SceneState& state, const std::filesystem::path& folder);
+// to `folder`, where the scene file goes. With a comparison, its `compare = "NAME=A|B"` too.
+std::string writeScene(const core::SceneState& state, const std::filesystem::path& folder,
+                       const core::Comparison* comparison = nullptr);
 
 }  // namespace lightlab::io

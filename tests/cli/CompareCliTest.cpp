@@ -3,6 +3,7 @@
 // bad comparisons are one line and exit 2, with no picture.
 #include "support/BinaryTest.h"
 
+#include <fstream>
 #include <gtest/gtest.h>
 #include <stb_image.h>
 #include <string>
@@ -72,6 +73,23 @@ TEST_F(CompareCli, EachHalfIsThePictureOfItsValueBelowTheLabels) {
                     << c.name << ": no label band";
             }
         }
+}
+
+// A scene file keeps the comparison (`compare = "NAME=A|B"`): --save-scene then --scene draws the
+// same split picture; a bad one in a file is named with its place.
+TEST_F(CompareCli, ASceneFileKeepsTheComparison) {
+    const Picture both = render({"--stage", "point", "--compare", "attenuation=1,0,0,1,0,1.5", "--save-scene", "s.toml"}, 200);
+    ASSERT_EQ(both.width, 200);
+    EXPECT_NE(lightlab::test::slurp(mDir / "s.toml").find("compare = \"attenuation=1,0,0|1,0,1.5\""), std::string::npos);
+    const Picture again = render({"--scene", "s.toml"}, 200);
+    EXPECT_EQ(again.rgb, both.rgb);
+    std::ofstream(mDir / "bad.toml") << "stage = \"specular\"\ncompare = \"shading=pixel,vertex\"\n";
+    const auto r = lightlab({"render", "--scene", "bad.toml", "-o", "bad.png"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("bad.toml:2:1: compare must be shading=A,B"), std::string::npos) << r.err;
+    const auto e = lightlab({"export", "--scene", "s.toml", "-o", "s.obj"});
+    EXPECT_EQ(e.status, 0) << e.err;
+    EXPECT_NE(e.err.find("compare changes nothing here"), std::string::npos) << e.err;
 }
 
 TEST_F(CompareCli, BadComparisonsAreOneLine) {

@@ -447,6 +447,7 @@ TEST_F(Hostile, EveryOptionActsOrIsNoted) {
         {"--egg-breadth", "1.5"},     {"--egg-shift", "0.3"},      {"--egg-d4", "1.3"},        {"--pattern", "hutsul"},
         {"--stacks", "20"},           {"--slices", "20"},          {"--normals", "NORMALS"},   {"--width", "72"},
         {"--height", "40"},           {"--zoom", "2"},             {"--two-sided", ""},        {"--no-axes", ""},
+        {"--show-normals", ""},
         {"--specular", "1", {"--shininess", "1"}},
         {"--shininess", "4", {"--specular", "1"}},
         {"--specular-model", "blinn-phong", highlight},

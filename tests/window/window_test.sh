@@ -374,7 +374,13 @@ for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && brea
     fail "render --compare failed"
 [ "$(compare -metric AE "$shot" "$work/compare/ref-2.png" null: 2>&1 || true)" = "0" ] ||
     fail "after Right Right the window's halves differ from lightlab render --rotate-y 10 --compare"
-echo "ok: --compare in the window equals lightlab render --compare, before and after the keys turned both halves"
+xdotool key ctrl+s
+scene=$work/compare/lightlab-scene-001.toml
+for _ in $(seq 100); do grep -q "saved scene $scene" "$work/app.log" && break; sleep 0.1; done
+"$bin" render --scene "$scene" -o "$work/compare/ref-3.png" >/dev/null || fail "render --scene of the compared scene failed"
+[ "$(compare -metric AE "$shot" "$work/compare/ref-3.png" null: 2>&1 || true)" = "0" ] ||
+    fail "render --scene of Ctrl+S's scene is not the window's split picture"
+echo "ok: --compare in the window equals lightlab render --compare, before and after the keys turned both halves, and Ctrl+S keeps it"
 quit_window
 
 # The panel: Tab shows it, and Shift+F12 saves the window as it looks (the panel's pixels; L has
