@@ -58,6 +58,12 @@ TEST(WindowFrame, TenThousandFramesKeepMemoryAndGlObjectsAfterTheFirstHundred) {
     glFinish();
     EXPECT_EQ(fewest, objects) << "live GL objects after 100 frames, and the fewest after";
     EXPECT_EQ(most, objects) << "live GL objects after 100 frames, and the most after";
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed memory in quarantine (256 MiB by default), so resident memory
+    // grows without a leak there: the release build checks it; LeakSanitizer is off for GL tests.
+    (void)memory;
+#else
     EXPECT_LT(residentKilobytes() - memory, 2048) << "resident memory grew from " << memory << " KiB";
+#endif
     EXPECT_TRUE(frame.probed());
 }
