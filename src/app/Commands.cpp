@@ -534,11 +534,7 @@ int runView(const CommandLine& c) {
             } else if (*action == core::Action::SaveScene) {
                 // The scene of the picture the window shows: its size is the framebuffer's.
                 window.framebufferSize(width, height);
-                core::SceneState saved = state;
-                if (width >= core::MIN_SIZE && height >= core::MIN_SIZE) {
-                    saved.width = width;
-                    saved.height = height;
-                }
+                const core::SceneState saved = shownAt(state, width, height);
                 const std::string dir = c.output.empty() ? c.screenshotDir : io::folderOf(c.output).string();
                 const std::string path = nextNumberedPath(dir, c.sceneOut, "scene", ".toml");
                 try {

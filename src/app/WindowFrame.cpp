@@ -103,8 +103,6 @@ const core::Mesh& WindowFrame::meshOf(const core::SceneState& state) {
     return *mMesh;
 }
 
-namespace {
-// The state as the window shows it: its size is the framebuffer's.
 core::SceneState shownAt(const core::SceneState& state, int width, int height) {
     core::SceneState shown = state;
     if (width >= core::MIN_SIZE && height >= core::MIN_SIZE) {
@@ -113,7 +111,6 @@ core::SceneState shownAt(const core::SceneState& state, int width, int height) {
     }
     return shown;
 }
-}  // namespace
 
 std::string WindowFrame::probeText(const core::SceneState& state, int width, int height, int x, int y) {
     mProbedFor = state;

@@ -87,6 +87,9 @@ private:
     bool mOverlayProbe = false;
 };
 
+// The state as the window shows it: its size is the framebuffer's (where that is a picture's size).
+core::SceneState shownAt(const core::SceneState& state, int width, int height);
+
 // What `lightlab probe --at X,Y` prints for the pixel (x, y) of the state's picture, which holds
 // `rendered` there, with the mesh the state draws (src/app/Commands.cpp).
 void writeProbe(std::ostream& out, const core::SceneState& s, const core::Mesh& mesh, int x, int y, glm::vec3 rendered);

@@ -1,7 +1,5 @@
 #include "core/Comparison.h"
 
-#include "core/Shapes.h"
-
 #include <vector>
 
 namespace lightlab::core {
@@ -27,7 +25,6 @@ Comparison parseComparison(const std::string& text) {
     } else {
         for (std::size_t i = values.find(','); i != std::string::npos; i = values.find(',', i + 1)) splits.push_back(i);
     }
-    std::string reason;
     int valid = 0;
     for (std::size_t at : splits) {
         try {
@@ -39,8 +36,7 @@ Comparison parseComparison(const std::string& text) {
                 c.leftText = a;
                 c.rightText = b;
             }
-        } catch (const ParameterError& e) {
-            if (reason.empty()) reason = e.what();
+        } catch (const ParameterError&) {  // not this split
         }
     }
     if (valid == 0)
@@ -58,9 +54,7 @@ SceneState comparedSide(const SceneState& base, const Comparison& c, bool right)
     } catch (const ParameterError& e) {
         throw ParameterError(c.label(right) + ": " + e.what());
     }
-    if (auto egg = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4))
-        throw ParameterError(c.label(right) + ": no valid egg: " + egg->message);
-    if (auto problem = validateLights(s.lights)) throw ParameterError(c.label(right) + ": " + *problem);
+    if (auto problem = sceneProblem(s)) throw ParameterError(c.label(right) + ": " + problem->message);
     return s;
 }
 

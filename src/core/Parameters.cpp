@@ -587,17 +587,24 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
     for (const Parameter& p : PARAMETERS)
         if (const Setting* setting = input.find(p.name); setting && p.name != "stage") apply(*setting);
 
-    if (auto problem = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4)) {
+    if (auto problem = sceneProblem(s)) {
+        if (problem->parameter.empty())  // the lights
+            throw ParameterError((input.lights ? input.lightsOrigin + ": " : std::string()) + problem->message);
         // Named by the parameter at fault where it was given, else by the one given that made it so.
-        const Setting* setting = input.find("egg-" + problem->parameter);
+        const Setting* setting = input.find(problem->parameter);
         for (const char* given : {"egg-length", "egg-preset", "egg-breadth", "egg-shift", "egg-d4"})
             if (!setting) setting = input.find(given);
-        const std::string origin = setting ? setting->origin : "--egg-" + problem->parameter;
-        throw ParameterError(origin + ": no valid egg: " + problem->message);
+        const std::string origin = setting ? setting->origin : "--" + problem->parameter;
+        throw ParameterError(origin + ": " + problem->message);
     }
-    if (auto problem = validateLights(s.lights))
-        throw ParameterError((input.lights ? input.lightsOrigin + ": " : std::string()) + *problem);
     return s;
+}
+
+std::optional<SceneProblem> sceneProblem(const SceneState& s) {
+    if (auto egg = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4))
+        return SceneProblem{"egg-" + egg->parameter, "no valid egg: " + egg->message};
+    if (auto lights = validateLights(s.lights)) return SceneProblem{"", *lights};
+    return std::nullopt;
 }
 
 }  // namespace lightlab::core

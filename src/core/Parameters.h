@@ -140,4 +140,13 @@ struct SceneInput {
 // egg, the lights). Throws ParameterError with the origin in front of each message.
 SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern);
 
+// What only the whole state can say is wrong with it, after every value passed its own check:
+// no valid egg (`parameter` the egg size at fault, "egg-shift"; the message "no valid egg: ..."),
+// or lights the model cannot use (`parameter` empty). buildScene, the panel and --compare ask it.
+struct SceneProblem {
+    std::string parameter;
+    std::string message;
+};
+std::optional<SceneProblem> sceneProblem(const SceneState& state);
+
 }  // namespace lightlab::core

@@ -2,7 +2,6 @@
 
 #include "core/Input.h"
 #include "core/Parameters.h"
-#include "core/Shapes.h"
 #include "io/PatternFile.h"
 
 #include <algorithm>
@@ -143,13 +142,6 @@ bool valueWidget(const char* label, ParameterType type, std::span<const std::str
     return false;
 }
 
-// What only the whole state can say is wrong (the table's checks said nothing), or empty.
-std::string wholeStateProblem(const core::SceneState& s) {
-    if (auto egg = core::eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4))
-        return "egg-" + egg->parameter + ": no valid egg: " + egg->message;
-    if (auto lights = core::validateLights(s.lights)) return *lights;
-    return {};
-}
 
 // What the state draws where it leaves a parameter to the stage (get gives nothing).
 std::optional<ParameterValue> effective(const core::SceneState& s, std::string_view name) {
@@ -210,8 +202,8 @@ bool Panel::tryEdit(core::SceneState& state, const std::string& what,
     try {
         core::SceneState next = state;
         edit(next);
-        if (std::string problem = wholeStateProblem(next); !problem.empty()) {
-            mProblem = problem;
+        if (auto problem = core::sceneProblem(next)) {
+            mProblem = problem->parameter.empty() ? problem->message : problem->parameter + ": " + problem->message;
             return false;
         }
         state = std::move(next);
