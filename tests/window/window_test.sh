@@ -293,6 +293,7 @@ drag 3 40 -20
 save_both "a right drag right and up"
 holds 'v[1] > 0 && v[2] > 0' "$(scalar rotate-x)" "$(scalar rotate-y)" ||
     fail "a right drag right and up left rotate-x $(scalar rotate-x), rotate-y $(scalar rotate-y)"
+turned="$(scalar rotate-x) $(scalar rotate-y)"
 xdotool keydown shift
 drag 1 60 0
 xdotool keyup shift
@@ -301,8 +302,8 @@ d=$(vec direction)
 e=$(vec eye)
 # The light now comes from the screen's right: -direction . right > 0, right = (e.z, 0, -e.x) / |...|.
 holds '-(v[1] * v[6] - v[3] * v[4]) > 0.1' $d $e || fail "a Shift drag to the right left light 0's direction at $d (eye $e)"
-holds 'v[1] == 0 && v[2] == 0' "$(scalar rotate-x | awk '{print $1 - 10}')" "$(scalar rotate-y | awk '{print $1 - 20}')" ||
-    fail "the Shift drag turned the object too"
+[ "$(scalar rotate-x) $(scalar rotate-y)" = "$turned" ] ||
+    fail "the Shift drag turned the object too: rotate $(scalar rotate-x) $(scalar rotate-y), before it $turned"
 press plus plus t a
 save_both "+ + T A"
 [ "$(scalar zoom)" = "1.5625" ] || fail "+ + left zoom $(scalar zoom), not 1.5625"
