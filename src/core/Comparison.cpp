@@ -1,5 +1,7 @@
 #include "core/Comparison.h"
 
+#include "core/Text.h"
+
 #include <vector>
 
 namespace lightlab::core {
@@ -15,7 +17,13 @@ Comparison parseComparison(const std::string& text) {
     const std::string name = text.substr(0, equals), values = text.substr(equals + 1);
     Comparison c;
     c.parameter = findParameter(name);
-    if (!c.parameter) throw ParameterError("knows no parameter '" + name + "' (NAME is an option without its dashes)");
+    if (!c.parameter) {
+        std::vector<std::string_view> names;
+        for (const Parameter& p : parameters()) names.push_back(p.name);
+        const std::string best = closest(name, names);
+        throw ParameterError("knows no parameter " + quoted(name) + (best.empty() ? "" : " (did you mean " + best + "?)") +
+                             ": NAME is an option without its dashes");
+    }
     if (c.parameter->type == ParameterType::Path)
         throw ParameterError("cannot compare " + name + ": compare two pictures of two patterns instead");
     // Every split that leaves two valid values; '|' where the writer chose it.

@@ -96,6 +96,7 @@ TEST_F(CompareCli, BadComparisonsAreOneLine) {
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"shading", "--compare must be NAME=A,B"},
         {"glow=1,2", "--compare knows no parameter 'glow'"},
+        {"shadng=vertex,fragment", "--compare knows no parameter 'shadng' (did you mean shading?)"},
         {"shading=vertex", "--compare must be shading=A,B with A and B values of --shading"},
         {"gamma=1,9", "--compare must be gamma=A,B"},
         {"terms=ambient,diffuse,specular", "--compare is ambiguous"},
