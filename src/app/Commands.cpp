@@ -436,7 +436,7 @@ int runView(const CommandLine& c) {
     int panelFrames = 0;  // frames still to draw for the panel to settle after an event
     auto drawPanel = [&](int width, int height, bool fresh = false) {
         if (!panelShown && !keysShown) return;
-        if (!keysShown && !fresh) {
+        if (!keysShown && !fresh && !imguiInput.pending()) {
             const auto [x, y] = window.cursor();
             if (frame.reusePanel(x, y)) return;  // the user is elsewhere: the panel as it was drawn
         }
@@ -515,6 +515,7 @@ int runView(const CommandLine& c) {
                 panelFrames = 2;
             } else if (*action == core::Action::TogglePanel) {
                 panelShown = !panelShown;
+                imguiInput.discardKeys();  // this Tab is not the panel's (nor a key held before it)
                 dirty = true;
                 panelFrames = 2;
             } else if (*action == core::Action::NextPattern) {
@@ -562,6 +563,8 @@ int runView(const CommandLine& c) {
                 dirty = true;
             }
         }
+        if (!panelShown) imguiInput.discardKeys();  // no field to type into
+        if (imguiInput.pending()) panelFrames = std::max(panelFrames, 1);  // a key the panel has yet to see
     }
     return 0;
 }

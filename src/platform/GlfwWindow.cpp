@@ -5,8 +5,10 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
 #include <epoxy/gl.h>
 #include <algorithm>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -86,11 +88,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     glfwSwapInterval(1);
     mKeys.reserve(64);
     mPointer.reserve(256);
-    glfwSetKeyCallback(mWindow, [](GLFWwindow* w, int key, int, int action, int mods) {
-        owner(w)->mActive = true;
-        if (action == GLFW_RELEASE) return;  // a press, or a repeat while the key is held
-        if (auto k = translate(key, mods)) owner(w)->mKeys.push_back(*k);
-    });
+    glfwSetKeyCallback(mWindow, keyEvent);
     glfwSetMouseButtonCallback(mWindow, [](GLFWwindow* w, int button, int action, int mods) {
         GlfwWindow& self = *owner(w);
         self.mActive = true;
@@ -183,12 +181,59 @@ float GlfwWindow::contentScale() const {
 
 void GlfwWindow::resize(int width, int height) { glfwSetWindowSize(mWindow, width, height); }
 
-GlfwImGui::GlfwImGui(GlfwWindow& window) {
+void GlfwWindow::keyEvent(GLFWwindow* w, int key, int, int action, int mods) {
+    GlfwWindow& self = *owner(w);
+    self.mActive = true;
+    if (self.mImGui && key >= 0 && key < int(std::size(ImGui::GetIO().KeysDown)))
+        self.mImGui->mKeys.push_back({key, action != GLFW_RELEASE});
+    if (action == GLFW_RELEASE) return;  // a press, or a repeat while the key is held
+    if (auto k = translate(key, mods)) self.mKeys.push_back(*k);
+}
+
+GlfwImGui::GlfwImGui(GlfwWindow& window) : mWindow(window) {
     if (!ImGui_ImplGlfw_InitForOpenGL(window.mWindow, true))
         throw std::runtime_error("cannot connect the panel (Dear ImGui) to the window");
+    // The backend's own key handler sets io.KeysDown as the events come: a key pressed and
+    // released between two frames (a quick tap, xdotool's 12 ms) would never be seen down. The
+    // window's handler queues them instead, and each frame takes them up to the release of a key
+    // it has just seen pressed (chars, the mouse and the rest stay the backend's).
+    glfwSetKeyCallback(window.mWindow, GlfwWindow::keyEvent);
+    mKeys.reserve(64);
+    window.mImGui = this;
 }
-GlfwImGui::~GlfwImGui() { ImGui_ImplGlfw_Shutdown(); }
-void GlfwImGui::newFrame() { ImGui_ImplGlfw_NewFrame(); }
+
+GlfwImGui::~GlfwImGui() {
+    mWindow.mImGui = nullptr;
+    ImGui_ImplGlfw_Shutdown();  // gives the key handler back to the window (the one it found)
+}
+
+void GlfwImGui::newFrame() {
+    ImGuiIO& io = ImGui::GetIO();
+    std::size_t taken = 0;
+    for (; taken < mKeys.size(); ++taken) {
+        const auto [key, down] = mKeys[taken];
+        const bool pressedThisFrame = std::any_of(mKeys.begin(), mKeys.begin() + std::ptrdiff_t(taken),
+                                                  [&](const KeyEvent& e) { return e.key == key && e.down; });
+        if (!down && pressedThisFrame) break;  // released in the next frame, after this one has seen it down
+        io.KeysDown[key] = down;
+    }
+    mKeys.erase(mKeys.begin(), mKeys.begin() + std::ptrdiff_t(taken));
+    const auto held = [&](int a, int b) { return io.KeysDown[a] || io.KeysDown[b]; };
+    io.KeyCtrl = held(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL);
+    io.KeyShift = held(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+    io.KeyAlt = held(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT);
+    io.KeySuper = held(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+    ImGui_ImplGlfw_NewFrame();
+}
+
+bool GlfwImGui::pending() const { return !mKeys.empty(); }
+
+void GlfwImGui::discardKeys() {
+    mKeys.clear();
+    ImGuiIO& io = ImGui::GetIO();
+    std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+    io.KeyCtrl = io.KeyShift = io.KeyAlt = io.KeySuper = false;
+}
 
 std::pair<double, double> GlfwWindow::framebufferScale() const {
     int windowWidth = 1, windowHeight = 1, width = 1, height = 1;

@@ -13,6 +13,8 @@ struct GLFWwindow;
 
 namespace lightlab::platform {
 
+class GlfwImGui;
+
 // What the mouse did: a movement with a button held (in framebuffer pixels, y down), a turn of
 // the wheel (steps, positive away from the user), or a click with Ctrl held (where).
 struct Pointer {
@@ -60,6 +62,7 @@ public:
 
 private:
     friend class GlfwImGui;
+    static void keyEvent(GLFWwindow* w, int key, int scancode, int action, int mods);
     // Framebuffer pixels per screen unit, across and down (2 on a high-density screen).
     std::pair<double, double> framebufferScale() const;
     GLFWwindow* mWindow = nullptr;
@@ -70,6 +73,7 @@ private:
     int mWindowedX = 0, mWindowedY = 0, mWindowedWidth = 0, mWindowedHeight = 0;  // before full screen
     bool mDamaged = true;
     bool mActive = true;
+    GlfwImGui* mImGui = nullptr;  // the panel's input, while it is connected
 };
 
 // Dear ImGui's input from the window (its GLFW backend, which calls the window's own handlers
@@ -80,7 +84,18 @@ public:
     ~GlfwImGui();
     GlfwImGui(const GlfwImGui&) = delete;
     GlfwImGui& operator=(const GlfwImGui&) = delete;
-    void newFrame();  // before ui::ImGuiLayer::beginFrame
+    void newFrame();  // before ui::ImGuiLayer::beginFrame: the keys queued for it, up to a release
+    bool pending() const;  // keys still queued: another frame must take them
+    void discardKeys();  // the keys queued and held forgotten (the panel hidden, or shown again)
+
+private:
+    friend class GlfwWindow;
+    struct KeyEvent {
+        int key;
+        bool down;
+    };
+    GlfwWindow& mWindow;
+    std::vector<KeyEvent> mKeys;  // pressed and released since the last frame took them
 };
 
 }  // namespace lightlab::platform

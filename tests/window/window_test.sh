@@ -407,9 +407,16 @@ echo "ok: Tab shows the panel (Shift+F12 differs from F12 in $n pixels; F12 equa
 xdotool mousemove --window "$wid" 110 253 keydown ctrl click 1 keyup ctrl
 sleep 0.5
 xdotool type --delay 80 123
-xdotool key Return
+# Return pressed and released between two frames of the window (it is stopped meanwhile, as a
+# busy machine may hold it): the field must still take it (Dear ImGui 1.86 sees a key only if it
+# is down at a frame), and give the keyboard back.
+sleep 0.5
+kill -STOP "$app_pid"
+xdotool key --delay 0 Return
+sleep 0.2
+kill -CONT "$app_pid"
 expect_title "lightlab | diffuse | ambient 0.5 | rotate 123, 0 | cube"
-sleep 1  # until the field has taken the Return and given the keyboard back (a loaded machine lags)
+sleep 1  # until the field has taken the Return (a loaded machine lags)
 echo "ok: 123 typed into the panel's rotate-x field set rot_x, and changed no stage"
 press Tab
 sleep 0.5
