@@ -44,23 +44,11 @@ if(LIGHTLAB_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The sources the native program and the web page (web/CMakeLists.txt) share.
+include(cmake/Sources.cmake)
+
 # ---- core: no GL, no window ----------------------------------------------------------------
-add_library(lightlab_core STATIC
-  src/core/Normals.cpp
-  src/core/Revolution.cpp
-  src/core/Shapes.cpp
-  src/core/EggPresets.cpp
-  src/core/Lighting.cpp
-  src/core/LightModel.cpp
-  src/core/Parameters.cpp
-  src/core/Ornament.cpp
-  src/core/SceneState.cpp
-  src/core/Input.cpp
-  src/core/RayCast.cpp
-  src/core/Gizmos.cpp
-  src/core/Comparison.cpp
-  src/core/Text.cpp
-)
+add_library(lightlab_core STATIC ${LIGHTLAB_CORE_SOURCES})
 target_include_directories(lightlab_core PUBLIC src)
 target_link_libraries(lightlab_core PUBLIC glm::glm)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
@@ -88,26 +76,15 @@ file(GLOB LIGHTLAB_PATTERNS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/patter
 lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatterns.h ${LIGHTLAB_PATTERNS})
 
 # ---- io: PNG and mesh files (no GL) -------------------------------------------------------
-add_library(lightlab_io STATIC
-  src/io/AtomicFile.cpp
+add_library(lightlab_io STATIC ${LIGHTLAB_IO_SOURCES}
   src/io/Png.cpp
   src/io/MeshFile.cpp
-  src/io/PatternFile.cpp
-  src/io/Toml.cpp
-  src/io/SceneFile.cpp
   ${LIGHTLAB_PATTERN_CPP}
 )
 target_link_libraries(lightlab_io PUBLIC lightlab_core PRIVATE PNG::PNG PkgConfig::TOMLPP)
 
 # ---- render: GL only ------------------------------------------------------------------------
-add_library(lightlab_render STATIC
-  src/render/ShaderProgram.cpp
-  src/render/GpuMesh.cpp
-  src/render/Framebuffer.cpp
-  src/render/Renderer.cpp
-  src/render/OrnamentShader.cpp
-  ${LIGHTLAB_SHADER_CPP}
-)
+add_library(lightlab_render STATIC ${LIGHTLAB_RENDER_SOURCES} ${LIGHTLAB_SHADER_CPP})
 target_link_libraries(lightlab_render PUBLIC lightlab_core PkgConfig::EPOXY)
 
 # ---- platform: a GLFW window, an EGL headless context ---------------------------------------
@@ -127,8 +104,7 @@ add_library(lightlab_ui STATIC
 target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_render PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # ---- app --------------------------------------------------------------------------------------
-add_library(lightlab_app STATIC
-  src/app/Options.cpp
+add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES}
   src/app/Commands.cpp
   src/app/WindowFrame.cpp
 )

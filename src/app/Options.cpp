@@ -5,7 +5,7 @@
 #include "core/Text.h"
 #include "core/Shapes.h"
 #include "io/AtomicFile.h"
-#include "io/MeshFile.h"
+#include "io/MeshFormat.h"
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
 

@@ -1,12 +1,10 @@
 #include "app/WindowFrame.h"
 
-#include "core/Gizmos.h"
 #include "core/Text.h"
 #include "ui/Label.h"
 
 #include <algorithm>
 #include <iostream>
-#include <sstream>
 
 namespace lightlab::app {
 
@@ -52,38 +50,13 @@ void drawPicture(render::Renderer& renderer, const core::SceneState& state,
 WindowFrame::WindowFrame(std::optional<core::Comparison> comparison, float uiScale)
     : mComparison(std::move(comparison)), mImGui(uiScale) {}
 
-void WindowFrame::picture(const core::SceneState& state, int width, int height, GLuint target) {
-    if (!mOffscreen || mOffscreen->width() != width || mOffscreen->height() != height) {
-        mOffscreen.emplace(width, height);
-        mDrawn.reset();
+void WindowFrame::drawScene(const core::SceneState& state, int width, int height) {
+    try {
+        drawPicture(renderer(), state, mComparison, width, height, mHalves);
+    } catch (const core::ParameterError& e) {  // the panel made one side invalid: the scene alone
+        std::cerr << "lightlab: --compare " << e.what() << std::endl;
+        SceneView::drawScene(state, width, height);
     }
-    if (!pictureIsFor(state)) {
-        mOffscreen->bind();
-        try {
-            drawPicture(mRenderer, state, mComparison, width, height, mHalves);
-        } catch (const core::ParameterError& e) {  // the panel made one side invalid: the scene alone
-            std::cerr << "lightlab: --compare " << e.what() << std::endl;
-            mRenderer.render(state, width, height);
-        }
-        mDrawn = state;
-    }
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    if (target == 0) glDrawBuffer(GL_BACK);
-    mOffscreen->copyInto(0);
-}
-
-void WindowFrame::overlay(const core::SceneState& state, int width, int height) {
-    const unsigned kinds = mPanel.lightGizmos;
-    if (!mProbe && kinds == 0) return;
-    if (!mOverlay || !(*mOverlayFor == state) || mOverlayKinds != kinds || mOverlayProbe != bool(mProbe)) {
-        core::Mesh lines = core::lightGizmos(state, kinds);
-        if (mProbe) core::append(lines, core::probeArrows(state, *mProbe));
-        mOverlay.emplace(lines);
-        mOverlayFor = state;
-        mOverlayKinds = kinds;
-        mOverlayProbe = bool(mProbe);
-    }
-    mRenderer.drawOverlay(*mOverlay, state, width, height);
 }
 
 bool WindowFrame::panel(core::SceneState& state, int width, int height, bool panelShown, bool keys, bool fresh) {
@@ -94,47 +67,14 @@ bool WindowFrame::panel(core::SceneState& state, int width, int height, bool pan
     return changed;
 }
 
-const core::Mesh& WindowFrame::meshOf(const core::SceneState& state) {
-    const core::MeshParams params = core::meshParams(state);
-    if (!mMesh || !(mMeshParams == params)) {
-        mMesh = core::makeObjectMesh(params);
-        mMeshParams = params;
-    }
-    return *mMesh;
-}
-
-core::SceneState shownAt(const core::SceneState& state, int width, int height) {
-    core::SceneState shown = state;
-    if (width >= core::MIN_SIZE && height >= core::MIN_SIZE) {
-        shown.width = width;
-        shown.height = height;
-    }
-    return shown;
-}
-
-std::string WindowFrame::probeText(const core::SceneState& state, int width, int height, int x, int y) {
-    mProbedFor = state;
-    std::ostringstream text;
-    const auto px = mOffscreen->pixel(x, y);
-    writeProbe(text, shownAt(state, width, height), meshOf(state), x, y, glm::vec3(px[0], px[1], px[2]));
-    return text.str();
-}
-
 std::string WindowFrame::click(const core::SceneState& state, int width, int height, int x, int y) {
-    mProbe = core::castPixel(meshOf(state), shownAt(state, width, height), x, y);
-    std::string text = probeText(state, width, height, x, y);
-    mPanel.setProbe(mProbe ? text : std::string());
+    std::string text = SceneView::click(state, width, height, x, y);
+    mPanel.setProbe(probed() ? text : std::string());
     return text;
 }
 
 void WindowFrame::followProbe(const core::SceneState& state, int width, int height) {
-    if (!mProbe || (mProbedFor && *mProbedFor == state)) return;
-    const glm::vec4 clip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye) *
-                           glm::vec4(core::surfacePoint(state, *mProbe).position, 1.0f);
-    const int x = int((clip.x / clip.w + 1.0f) * 0.5f * float(width));
-    const int y = int((1.0f - clip.y / clip.w) * 0.5f * float(height));
-    if (clip.w > 0.0f && x >= 0 && x < width && y >= 0 && y < height) mPanel.setProbe(probeText(state, width, height, x, y));
-    else mProbedFor = state;  // out of the picture: the last text stays
+    if (auto text = SceneView::followProbe(state, width, height)) mPanel.setProbe(std::move(*text));
 }
 
 }  // namespace lightlab::app

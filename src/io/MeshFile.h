@@ -23,18 +23,13 @@
 #include "core/Image.h"
 #include "core/Mesh.h"
 
+#include "io/MeshFormat.h"
+
 #include <filesystem>
 #include <optional>
 #include <string_view>
 
 namespace lightlab::io {
-
-enum class MeshFormat { Obj, Ply, Stl, Glb };
-
-// The format named by the file name's ending from its last dot (case-insensitive: "egg.GLB", and
-// a bare ".obj" too), or nothing ("egg.fbx", "egg").
-std::optional<MeshFormat> meshFormatFromPath(const std::filesystem::path& path);
-std::string_view meshFormatExtension(MeshFormat format);  // ".obj", ".ply", ".stl", ".glb"
 
 struct MeshFileOptions {
     double scale = 1.0;  // positions are multiplied by it (all formats); finite and > 0

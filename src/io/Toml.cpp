@@ -1,5 +1,6 @@
 #include "io/Toml.h"
 
+#include "core/Parameters.h"
 #include "core/Text.h"
 
 #include <cerrno>
@@ -138,9 +139,7 @@ AsciiToml::AsciiToml(std::string_view text) {
 // A value as the message echoes it: a number as written back, anything else by its type.
 std::string describe(const toml::node& node) {
     if (const auto v = node.value<double>(); v && node.is_number()) {
-        char text[64];  // the shortest text that reads back as the same double: 1.0000000001 stays so
-        const auto end = std::to_chars(text, text + sizeof text, *v).ptr;
-        return std::string(text, end);
+        return core::shortestNumber(*v, true);  // reads back as the same double: 1.0000000001 stays so
     }
     if (const auto* text = node.as_string()) return "the string " + core::quoted(text->get());
     if (node.is_boolean()) return node.value_or(false) ? "true" : "false";

@@ -1,7 +1,7 @@
 #pragma once
 // Vertex attribute locations. Kept consistent with shaders/locations.glsl (tested in
 // tests/render/ShaderSourceTest.cpp).
-#include <epoxy/gl.h>
+#include "render/Gl.h"
 
 namespace lightlab::render {
 

@@ -2,7 +2,7 @@
 // Move-only owners of GL object names (as Magnum's GL::Buffer): copying is deleted, a move takes
 // the name and zeroes the source, the destructor deletes a non-zero name. They need a current
 // context for their whole life: declare the context owner before any of them.
-#include <epoxy/gl.h>
+#include "render/Gl.h"
 #include <utility>
 
 namespace lightlab::render {

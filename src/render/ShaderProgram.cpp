@@ -9,6 +9,14 @@
 namespace lightlab::render {
 namespace {
 
+// One set of sources for both targets: GLSL 3.30 natively, GLSL ES 3.00 in the browser (WebGL 2),
+// where every float and int is asked for at full precision (what the native pictures have).
+#ifdef __EMSCRIPTEN__
+constexpr const char* GLSL_VERSION = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+#else
+constexpr const char* GLSL_VERSION = "#version 330 core\n";
+#endif
+
 std::atomic<std::size_t> gUniformLookups{0};
 
 std::string infoLog(GLuint object, bool isProgram) {
@@ -25,7 +33,7 @@ Shader compile(GLenum type, std::initializer_list<std::string_view> files, std::
                std::string_view generated) {
     // Source string 0 is the version line and the defines; file k (from 1) follows "#line 1 k",
     // so a message "k:LINE(COL)" from the driver means line LINE of file k.
-    std::vector<std::string> pieces{"#version 330 core\n"};
+    std::vector<std::string> pieces{GLSL_VERSION};
     for (std::string_view define : defines) {
         pieces[0] += "#define ";
         pieces[0] += define;

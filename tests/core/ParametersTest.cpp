@@ -4,8 +4,14 @@
 #include "core/EggPresets.h"
 #include "core/Parameters.h"
 
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <random>
 #include <set>
+#include <type_traits>
 
 namespace {
 
@@ -110,6 +116,34 @@ TEST(Parameters, FormattingReadsBackToTheSameValue) {
     EXPECT_EQ(shortestNumber(0.1f), "0.1");
     EXPECT_EQ(shortestNumber(double(0.1f), true), "0.10000000149011612");
     EXPECT_EQ(float(*decimalNumber(shortestNumber(1.0f / 3.0f))), 1.0f / 3.0f);
+}
+
+// shortestNumber is written without std::to_chars (the browser's C++ library has no floating-point
+// one): here, where the library has it, it must write exactly what to_chars writes.
+TEST(Parameters, ShortestNumberIsWhatToCharsWrites) {
+    std::mt19937_64 random(20261215);
+    const auto same = [](auto v) {
+        char text[64];
+        const std::string expected(text, std::to_chars(text, text + sizeof text, v).ptr);
+        EXPECT_EQ(shortestNumber(double(v), std::is_same_v<decltype(v), double>), expected);
+        return shortestNumber(double(v), std::is_same_v<decltype(v), double>) == expected;
+    };
+    int wrong = 0;
+    for (int i = 0; i < 10000 && wrong < 10; ++i) {
+        const std::uint64_t bits = random();
+        const float f = std::bit_cast<float>(std::uint32_t(bits));
+        const double d = std::bit_cast<double>(bits);
+        if (std::isfinite(f)) wrong += !same(f);
+        if (std::isfinite(d)) wrong += !same(d);
+        // The numbers a user types: a few decimals, over a range of sizes.
+        const double typed = double(std::int64_t(bits % 2000001) - 1000000) * std::pow(10.0, int(bits >> 60) - 8);
+        wrong += !same(float(typed)) + !same(typed);
+    }
+    for (int e = -149; e <= 127; ++e) wrong += !same(std::ldexp(1.0f, e));  // the powers of two, near them
+    for (int e = -1074; e <= 1023; ++e) wrong += !same(std::ldexp(1.0, e));
+    for (float f : {0.0f, -0.0f, 1e5f, 1e-5f, 123456.0f, 1e15f, 0.001f, 100.0f, 1e16f, 3.4028235e38f, 1e-45f})
+        wrong += !same(f);
+    EXPECT_EQ(wrong, 0);
 }
 
 TEST(Parameters, TheStageComesFirstAndBringsItsLights) {

@@ -1,0 +1,333 @@
+#include "app/Explain.h"
+
+#include "core/Lighting.h"
+#include "core/LightModel.h"
+#include "core/Parameters.h"
+#include "core/RayCast.h"
+#include "core/Text.h"
+#include "io/PatternFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <ostream>
+#include <string_view>
+
+namespace lightlab::app {
+namespace {
+
+std::string describe(float v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", double(v));
+    return text;
+}
+
+std::string triple(glm::vec3 v, int decimals = 3) {
+    char text[96];
+    std::snprintf(text, sizeof text, "(%.*f, %.*f, %.*f)", decimals, double(v.x), decimals, double(v.y), decimals,
+                  double(v.z));
+    return text;
+}
+
+// A colour as pattern files write it: "#rrggbb".
+std::string hexColor(glm::vec3 c) {
+    char text[16];
+    std::snprintf(text, sizeof text, "#%02x%02x%02x", unsigned(core::toUnorm8(c.r)), unsigned(core::toUnorm8(c.g)),
+                  unsigned(core::toUnorm8(c.b)));
+    return text;
+}
+
+
+
+// A parameter's value in the state as the command line writes it ("0.9", "blinn-phong").
+std::string setting(const core::SceneState& s, std::string_view name) {
+    const core::Parameter& p = *core::findParameter(name);
+    return core::formatParameter(p, *p.get(s));
+}
+
+// "LABEL VALUE" for the window's title, the label the parameter table gives it ("gamma 2.2").
+std::string titled(const core::SceneState& s, std::string_view name) {
+    return std::string(core::findParameter(name)->title) + " " + setting(s, name);
+}
+
+// Whether the light differs from the sheet's in a way that per-vertex and per-fragment shading
+// can tell apart: a highlight, a point or spot light, more than one light.
+bool pastTheSheetsLight(const core::SceneState& s) {
+    if (s.specular > 0.0f || s.lights.size() > 1) return true;
+    return std::any_of(s.lights.begin(), s.lights.end(),
+                       [](const core::LightSource& l) { return l.kind != core::LightKind::Directional; });
+}
+
+// Whether probe must explain LIGHTING.md's whole model rather than the sheet's eq. 1 / eq. 3.
+bool pastTheSheet(const core::SceneState& s) {
+    return pastTheSheetsLight(s) || s.gamma != 1.0f || s.shading != core::Shading::Fragment ||
+           s.terms != core::Terms{};
+}
+
+// The parts of the sum that --terms keeps: "ambient, specular" ("none" for none).
+std::string termList(const core::Terms& t) {
+    std::string list;
+    for (const std::string& name : core::termNames(t)) list.append(list.empty() ? "" : ", ").append(name);
+    return list.empty() ? "none" : list;
+}
+
+// A number for probe's lines: six significant digits, as the stream writes the sheet's.
+std::string number(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
+std::string triple(glm::dvec3 v, int decimals = 3) { return triple(glm::vec3(v), decimals); }
+
+// A colour in [0, 1] as the 8 bits a pixel holds.
+glm::vec3 unorm8(glm::dvec3 c) {
+    return {core::toUnorm8(float(c.r)), core::toUnorm8(float(c.g)), core::toUnorm8(float(c.b))};
+}
+
+// The terms one light's share keeps, as LIGHTING.md writes them: "C_m * (A_i + d_i) + k_s * s_i".
+std::string shareFormula(const core::Terms& t, bool specular, const std::string& i) {
+    std::vector<std::string> parts;
+    if (t.ambient && t.diffuse) parts.push_back("C_m * (A_" + i + " + d_" + i + ")");
+    else if (t.ambient) parts.push_back("C_m * A_" + i);
+    else if (t.diffuse) parts.push_back("C_m * d_" + i);
+    if (specular) parts.push_back("k_s * s_" + i);
+    std::string sum;
+    for (const std::string& part : parts) sum += (sum.empty() ? "" : " + ") + part;
+    return sum.empty() ? "0" : sum;
+}
+
+// One light's data and terms at the point, line by line.
+void explainLight(std::ostream& out, const core::SceneState& s, std::size_t index, const core::LightSource& light,
+                  const core::LightTerm& t, const core::LightingResult& r, glm::dvec3 n, bool specular) {
+    const std::string i = std::to_string(index);
+    const core::Terms terms = s.effectiveTerms();
+    out << "  light " << i << "           " << core::lightKindName(light.kind) << ", C_" << i << " " << triple(light.color)
+        << ", A_" << i << " " << number(light.ambient) << "\n";
+    const bool positional = light.kind != core::LightKind::Directional;
+    if (!positional) {
+        const glm::dvec3 direction = glm::normalize(glm::dvec3(light.direction));
+        out << "    L_" << i << " (direction) " << triple(direction) << ", where the light travels\n"
+            << "    l               -L_" << i << " = " << triple(t.l) << "\n";
+    } else {
+        const glm::dvec3 a(light.attenuation);
+        out << "    P_" << i << " (position)  " << triple(light.position) << "\n"
+            << "    attenuation     (k_c, k_l, k_q) = (" << number(a.x) << ", " << number(a.y) << ", " << number(a.z)
+            << ")\n";
+        if (light.kind == core::LightKind::Spot)
+            out << "    S_" << i << " (axis)      " << triple(glm::normalize(glm::dvec3(light.direction))) << ", inner "
+                << number(light.innerDegrees) << ", outer " << number(light.outerDegrees) << " degrees\n";
+        out << "    d               length(P_" << i << " - p) = " << number(t.distance) << "\n"
+            << "    l               normalize(P_" << i << " - p) = " << triple(t.l) << "\n";
+    }
+    out << "    dot(n, l)       " << number(t.dotNL);
+    if (t.flipped) out << ": two-sided, n becomes -n for this light (dot(-n, l) = " << number(-t.dotNL) << ")";
+    out << "\n";
+    const glm::dvec3 nf = t.flipped ? -n : n;
+    const std::string nName = t.flipped ? "-n" : "n";
+    out << "    d_" << i << "             max(0, dot(" << nName << ", l)) = " << number(t.diffuse) << "\n";
+    if (specular) {
+        if (glm::dot(nf, t.l) <= 0.0) {
+            out << "    s_" << i << "             0 (dot(" << nName << ", l) <= 0: no highlight on a face turned away)\n";
+        } else if (s.specularModel == core::SpecularModel::Phong) {
+            out << "    r               2 dot(" << nName << ", l) " << nName << " - l = " << triple(t.reflected) << "\n"
+                << "    s_" << i << "             max(0, dot(r, v))^alpha = max(0, " << number(glm::dot(t.reflected, r.v))
+                << ")^" << number(s.shininess) << " = " << number(t.specular) << "\n";
+        } else {
+            out << "    h               normalize(l + v) = " << triple(t.reflected) << "\n"
+                << "    s_" << i << "             max(0, dot(" << nName << ", h))^alpha = max(0, "
+                << number(glm::dot(nf, t.reflected)) << ")^" << number(s.shininess) << " = " << number(t.specular) << "\n";
+        }
+    }
+    out << "    att_" << i << "           ";
+    if (!positional) {
+        out << "1 (directional)\n";
+    } else {
+        const glm::dvec3 a(light.attenuation);
+        out << "1 / (k_c + k_l d + k_q d^2) = 1 / (" << number(a.x) << " + " << number(a.y) << " * " << number(t.distance)
+            << " + " << number(a.z) << " * " << number(t.distance * t.distance) << ") = " << number(t.attenuation)
+            << "\n";
+    }
+    out << "    spot_" << i << "          ";
+    if (light.kind != core::LightKind::Spot) {
+        out << "1 (not a spot)\n";
+    } else {
+        const double cosine = glm::dot(-t.l, glm::normalize(glm::dvec3(light.direction)));
+        const double cosOuter = std::cos(glm::radians(double(light.outerDegrees)));
+        const double cosInner = std::cos(glm::radians(double(light.innerDegrees)));
+        if (light.innerDegrees == light.outerDegrees)
+            out << "inner == outer: dot(-l, S_" << i << ") = " << number(cosine) << (cosine >= cosOuter ? " >= " : " < ")
+                << "cos(outer) = " << number(cosOuter) << ": " << number(t.spot) << "\n";
+        else
+            out << "clamp((dot(-l, S_" << i << ") - cos(outer)) / (cos(inner) - cos(outer)), 0, 1)\n"
+                << "                    = clamp((" << number(cosine) << " - " << number(cosOuter) << ") / ("
+                << number(cosInner) << " - " << number(cosOuter) << "), 0, 1) = " << number(t.spot) << "\n";
+    }
+    out << "    share           att_" << i << " * spot_" << i << " * C_" << i << " * (" << shareFormula(terms, specular, i)
+        << ") = " << triple(t.share) << "\n";
+}
+
+// LIGHTING.md's whole model at the hit, every light term by term, the sum, the clamp and gamma;
+// for vertex shading the corners' colours and their interpolation. Returns C_out, what the pixel
+// should hold.
+glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core::Mesh& mesh, const core::RayHit& hit,
+                        const core::PixelExplanation& e) {
+    const core::LightingResult& r = e.lighting;
+    const core::Terms terms = s.effectiveTerms();
+    const bool specular = terms.specular && s.specular > 0.0f;
+    const glm::dvec3 n = glm::normalize(glm::dvec3(core::normalMatrix(core::modelMatrix(s)) * hit.objectNormal));
+    out << "  eye e             " << triple(s.eye) << "\n"
+        << "  v                 normalize(e - p) = " << triple(r.v) << "\n";
+    if (terms != core::Terms{}) out << "  terms             " << termList(terms) << " (the sum keeps only these)\n";
+    if (specular)
+        out << "  k_s (specular)    " << number(s.specular) << ", alpha (shininess) " << number(s.shininess) << ", "
+            << (s.specularModel == core::SpecularModel::Phong ? "Phong" : "Blinn-Phong") << "\n";
+    else
+        out << "  k_s (specular)    " << number(s.specular) << (terms.specular ? "" : ", not among the terms")
+            << ": no specular term\n";
+    if (s.twoSided) out << "  two-sided         n flips to -n for a light behind the surface\n";
+    for (std::size_t i = 0; i < s.lights.size() && i < r.lights.size(); ++i)
+        explainLight(out, s, i, s.lights[i], r.lights[i], r, n, specular);
+    std::string sum;
+    for (std::size_t i = 0; i < r.lights.size(); ++i) sum += (i ? " + share_" : "share_") + std::to_string(i);
+    out << "  sum               " << sum << " = " << triple(r.sum) << "\n"
+        << "  C_f               clamp(sum, 0, 1) = " << triple(r.color) << "\n";
+    glm::dvec3 colour = r.color;
+    if (s.shading == core::Shading::Vertex) {
+        // Gouraud: each corner's C_f (clamped) with the corner's own normal and position, then
+        // interpolated across the triangle, perspective-correct (the ray's barycentrics).
+        out << "  vertex shading    the pixel is interpolated from its triangle's corners (Gouraud); the terms above\n"
+            << "                    are the point's own, what fragment shading would show\n";
+        const glm::mat4 model = core::modelMatrix(s);
+        const glm::mat3 normals = core::normalMatrix(model);
+        // On a pisanka C_m varies inside the triangle (the ornament is per fragment), so the
+        // corners give the parts that do not depend on it, as the vertex shader does: the light
+        // factor sum att_i * spot_i * C_i * (A_i + d_i) and the highlight sum att_i * spot_i *
+        // C_i * k_s * s_i; the pixel is clamp(C_m * factor + highlight), C_m the point's own.
+        const bool ornament = s.ornament() != nullptr;
+        glm::dvec3 factor(0.0), highlight(0.0);
+        colour = glm::dvec3(0.0);
+        for (int k = 0; k < 3; ++k) {
+            const core::Vertex& v = mesh.vertices[mesh.indices[3 * hit.triangle + std::size_t(k)]];
+            const glm::dvec3 p(model * glm::vec4(v.position, 1.0f));
+            const glm::dvec3 normal = glm::normalize(glm::dvec3(normals * v.normal));
+            const double weight = hit.barycentric[k];
+            out << "  corner " << k << "          world " << triple(p) << ", n " << triple(normal);
+            if (ornament) {
+                core::SurfaceInput in = s.surfaceInput(p, normal, glm::dvec3(1.0));
+                const glm::dvec3 both = core::evaluateLighting(in, s.lights).sum;
+                in.specular = 0.0;
+                const glm::dvec3 lit = core::evaluateLighting(in, s.lights).sum;
+                out << ", factor " << triple(lit) << ", highlight " << triple(both - lit);
+                factor += weight * lit;
+                highlight += weight * (both - lit);
+            } else {
+                const glm::dvec3 corner =
+                    core::evaluateLighting(s.surfaceInput(p, normal, glm::dvec3(v.color)), s.lights).color;
+                out << ", C_f " << triple(corner);
+                colour += weight * corner;
+            }
+            out << ", weight " << number(weight) << "\n";
+        }
+        if (ornament) {
+            colour = glm::clamp(glm::dvec3(e.materialColor) * factor + highlight, 0.0, 1.0);
+            out << "  C_f (Gouraud)     clamp(C_m * factor + highlight, 0, 1), each by the corners' weights = "
+                << triple(colour) << "\n";
+        } else {
+            out << "  C_f (Gouraud)     the corners' C_f by their weights = " << triple(colour) << "\n";
+        }
+    }
+    const glm::dvec3 result = core::applyGamma(colour, s.gamma);
+    if (s.gamma != 1.0f)
+        out << "  C_out             C_f^(1/gamma), gamma " << number(s.gamma) << " = " << triple(result) << "\n";
+    else
+        out << "  C_out             C_f (gamma 1: no correction)\n";
+    return result;
+}
+
+}  // namespace
+
+std::string windowTitle(const core::SceneState& s) {
+    std::string title = "lightlab | " + std::string(core::stageName(s.stage)) + " | ambient " + describe(s.lights[0].ambient) +
+                        " | rotate " + describe(float(s.rotateX)) + ", " + describe(float(s.rotateY)) + " | " +
+                        std::string(core::objectName(s.effectiveObject())) + ", " +
+                        std::string(core::normalsName(s.effectiveNormals())) + " normals";
+    if (s.isEgg()) {
+        const core::EggParams& e = s.egg;
+        title += " | L " + describe(float(e.length)) + " B " + describe(float(e.breadth)) + " w " + describe(float(e.shift));
+        if (s.effectiveObject() != core::ObjectKind::Hugelschaffer) title += " D " + describe(float(e.effectiveD4()));
+        if (!s.eggPreset.empty()) title += " (" + s.eggPreset + ")";
+    }
+    if (s.ornament()) title += " | pattern " + core::escaped(s.patternName);
+    // LIGHTING.md's model past the sheet, each part only where it differs from the sheet's, so
+    // the sheet's stages keep their titles. Labels and values come from the parameter table, the
+    // values written as the command line takes them.
+    if (s.specular > 0.0f)
+        title += " | " + titled(s, "specular") + " " + setting(s, "specular-model") + ", " + titled(s, "shininess");
+    if (s.shading == core::Shading::Vertex || pastTheSheetsLight(s))
+        title += " | " + setting(s, "shading") + " " + std::string(core::findParameter("shading")->title);
+    if (s.gamma != 1.0f) title += " | " + titled(s, "gamma");
+    if (s.terms != core::Terms{}) title += " | " + titled(s, "terms");
+    return title;
+}
+
+// What `lightlab probe --at X,Y` prints for the pixel (x, y) of the state's picture, which holds
+// `rendered` there, with the mesh the state draws; the window's probe prints the same.
+void writeProbe(std::ostream& out, const core::SceneState& s, const core::Mesh& mesh, int x, int y, glm::vec3 rendered) {
+    out << "lightlab probe: pixel (" << x << ", " << y << ") of " << s.width << " x " << s.height << ", stage "
+        << core::stageName(s.stage) << ", " << core::objectName(s.effectiveObject()) << "\n";
+    const auto hit = core::castPixel(mesh, s, x, y);
+    if (!hit) {
+        const glm::vec3 background = unorm8(glm::dvec3(s.background));
+        out << "  the ray through this pixel misses the object: the background, "
+            << (background == glm::vec3(0.0f) ? "black " : "") << triple(background, 0)
+            << (s.axes ? ", or an axis where one crosses it" : "") << "\n"
+            << "  rendered          " << triple(rendered, 0) << "\n";
+        return;
+    }
+    const core::PixelExplanation e = core::explainHit(s, *hit);
+    out << "  surface point     object " << triple(hit->objectPosition) << ", world " << triple(hit->worldPosition)
+        << ", triangle " << hit->triangle << "\n"
+        << "  normal n          object " << triple(hit->objectNormal) << " -> world (normal matrix) "
+        << triple(e.worldNormal) << "\n"
+        << "  C_m (material)    " << triple(e.materialColor);
+    if (e.ornamentLayer >= 0) {
+        const core::Motif& motif = s.pattern.layers[std::size_t(e.ornamentLayer)];
+        out << "  (" << io::motifKindName(motif.kind) << ", motif " << e.ornamentLayer + 1 << " of "
+            << s.pattern.layers.size() << " in the pattern " << core::escaped(s.patternName) << ", dye "
+            << hexColor(motif.color) << ")";
+    }
+    else if (s.ornament()) out << "  (no ornament here: the background dye)";
+    out << "\n";
+    // The 8-bit reference is the model's output after gamma (the sheet's stages: eq. 1 or eq. 3).
+    glm::dvec3 output = e.output;
+    if (pastTheSheet(s)) {
+        output = explainModel(out, s, mesh, *hit, e);
+    } else {
+        const core::Light light = s.light();
+        out << "  C_l (light)       " << triple(light.color) << "\n"
+            << "  A_l (ambient)     " << light.ambient << "\n";
+        if (s.lightingModel() == core::LightingModel::Ambient) {
+            out << "  C_f = C_m * C_l * A_l (eq. 1)" << "\n";
+        } else {
+            out << "  L (direction)     " << triple(light.direction) << "\n"
+                      << "  dot(n, -L)        " << e.dotNL << "\n"
+                      << "  A_d               " << (s.twoSided ? "|dot(n, -L)|" : "max(0, dot(n, -L))") << " = "
+                      << e.diffuse << "\n"
+                      << "  C_f = C_m * C_l * (A_l + A_d) (eq. 3)\n";
+        }
+        out << "      = " << triple(e.unclamped) << ", clamped to [0, 1] " << triple(e.color) << "\n";
+    }
+    const glm::vec3 reference = unorm8(output);
+    out << "  reference, 8-bit  " << triple(reference, 0) << "\n"
+        << "  rendered          " << triple(rendered, 0);
+    const glm::vec3 difference = glm::abs(rendered - reference);
+    const float worst = std::max({difference.r, difference.g, difference.b});
+    out << "  (" << (worst <= 3.0f ? "within" : "NOT within") << " 3/255 of the reference";
+    if (worst > 3.0f && s.axes) out << "; an axis may cross this pixel: try --no-axes";
+    out << ")\n";
+}
+
+}  // namespace lightlab::app
