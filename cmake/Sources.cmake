@@ -36,6 +36,7 @@ set(LIGHTLAB_APP_SOURCES
   src/app/Options.cpp
   src/app/Explain.cpp
   src/app/SceneView.cpp
+  src/app/Address.cpp
 )
 foreach(list LIGHTLAB_CORE_SOURCES LIGHTLAB_IO_SOURCES LIGHTLAB_RENDER_SOURCES LIGHTLAB_APP_SOURCES)
   list(TRANSFORM ${list} PREPEND ${LIGHTLAB_ROOT}/)

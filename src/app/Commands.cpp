@@ -212,14 +212,7 @@ int runView(const CommandLine& c) {
                 dirty = true;
                 panelFrames = 2;
             } else if (*action == core::Action::NextPattern) {
-                const std::vector<std::string> names = io::patternPresetNames();
-                const auto at = std::find(names.begin(), names.end(), state.patternName);
-                const std::string& next = at == names.end() || at + 1 == names.end() ? names.front() : *(at + 1);
-                io::Pattern pattern = io::loadPattern(next);  // embedded presets: parsed and tested at build
-                state.pattern = std::move(pattern.ornament);
-                state.patternName = pattern.name;
-                if (!state.ornament()) state.object = core::ObjectKind::Pisanka;
-                state.objectColor.reset();
+                io::nextPatternPreset(state);
                 window.setTitle(windowTitle(state));
                 dirty = true;
             } else if (*action == core::Action::ToggleFullScreen) {

@@ -71,6 +71,9 @@ struct OptionSpec {
 };
 const OptionSpec COMMAND_OPTIONS[] = {
     {"--scene", "FILE.toml", "a scene file: everything that decides a picture (options given here override it)"},
+    {"--light", "SPEC", "a light as the keys of a scene file's [[light]] table, KEY:VALUE joined by ';' "
+                        "(type:point;position:0,3,2;color:1,0.8,0.6); repeated for up to 8 lights, which replace "
+                        "the stage's and the scene file's"},
     {"--scale", "S", "positions times S, 0.000001..1000000 (default 1; 10 makes a 2.6-unit egg 26 mm long in STL)",
      EXPORT},
     {"-o,--output", "FILE", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default "
@@ -162,6 +165,13 @@ public:
     RawOptions(CLI::App& app, unsigned command) {
         for (const OptionSpec& spec : options()) {
             if (!(spec.commands & command)) continue;
+            if (spec.name == "--light") {  // the one option given more than once on purpose
+                mLightOption = app.add_option(spec.name, mLights, spec.help)
+                                   ->type_name(spec.value)
+                                   ->allow_extra_args(false)
+                                   ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+                continue;
+            }
             // Given twice, the last one counts (a script may append an override).
             mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], spec.help)
                                       ->type_name(spec.value)
@@ -182,9 +192,12 @@ public:
         if (mFlags.at(name)->count() == 0) return std::nullopt;
         return mFlagValues.at(name);
     }
+    // Every --light given, in order.
+    const std::vector<std::string>& lights() const { return mLights; }
     // The options given here, by their table name.
     std::vector<std::string> given() const {
         std::vector<std::string> names;
+        if (mLightOption && mLightOption->count() > 0) names.push_back("--light");
         for (const auto& [name, option] : mOptions)
             if (option->count() > 0) names.push_back(name);
         for (const auto& [name, option] : mFlags)
@@ -196,6 +209,8 @@ private:
     std::map<std::string, std::string> mValues;
     std::map<std::string, bool> mFlagValues;
     std::map<std::string, CLI::Option*> mOptions, mFlags;
+    std::vector<std::string> mLights;
+    CLI::Option* mLightOption = nullptr;
 };
 
 // The command's options, then those given on the top level before the command.
@@ -211,7 +226,12 @@ public:
         if (auto v = mCommand.flag(name)) return v;
         return mTop ? mTop->flag(name) : std::nullopt;
     }
+    // The --light options: the command's, or those given before it.
+    const std::vector<std::string>& lights() const {
+        return !mCommand.lights().empty() || !mTop ? mCommand.lights() : mTop->lights();
+    }
     bool has(const std::string& name) const {
+        if (name == "--light") return !lights().empty();
         const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
         return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
     }
@@ -247,7 +267,7 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     if (command == Command::Export && o.has("--object"))
         unused({"--stage"}, "--object chooses the object, and export writes no lighting");
     if (command == Command::Export) {
-        unused({"--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
+        unused({"--light", "--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
                 "--two-sided", "--no-axes", "--show-normals", "--light-pos", "--attenuation", "--spot-dir", "--spot-angles", "--specular",
                 "--shininess", "--specular-model", "--shading", "--eye", "--gamma", "--terms", "--background"},
                "export writes the object's shape and colours, not a picture");
@@ -316,6 +336,22 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
         drop({"object", "normals", "object-color", "specular", "shininess"});
     }
     if (o["--egg-preset"]) drop({"egg-breadth", "egg-shift", "egg-d4"});
+    if (!o.lights().empty()) {
+        if (o.lights().size() > std::size_t(core::MAX_LIGHTS))
+            throw UsageError("--light is given " + std::to_string(o.lights().size()) + " times: a scene has at most " +
+                             std::to_string(core::MAX_LIGHTS) + " lights");
+        input.lights.emplace();
+        for (const std::string& spec : o.lights()) {
+            try {
+                input.lights->push_back(core::parseLightSpec(spec, int(input.lights->size())));
+            } catch (const core::ParameterError& e) {
+                const std::string what = e.what();  // where it names the value, not the whole SPEC again
+                throw UsageError("--light " + std::to_string(input.lights->size()) + ": " + what +
+                                 (what.find(", got ") == std::string::npos ? got(spec) : ""));
+            }
+        }
+        input.lightsOrigin = "--light";
+    }
     for (const core::Parameter& p : core::parameters()) {
         const std::string name = optionName(p);
         if (p.type == core::ParameterType::Flag) {

@@ -3,6 +3,7 @@
 #include "core/EggPresets.h"
 #include "core/Revolution.h"
 #include "core/Shapes.h"
+#include "core/Text.h"
 
 #include <algorithm>
 #include <array>
@@ -525,9 +526,13 @@ void checkLightField(const LightField& f, ParameterValue& value) {
 
 bool isDoubleParameter(const Parameter& p) { return p.name.starts_with("egg-"); }
 
-ParameterValue parseParameter(const Parameter& p, const std::string& text) {
+namespace {
+
+// A command-line value read as a value of this type, unchecked (an empty text where the
+// shape is wrong: the check that follows says what is allowed).
+Value parseText(ParameterType type, const std::string& text) {
     Value value;
-    switch (p.type) {
+    switch (type) {
         case T::Flag:
             if (text == "true") value = true;
             else if (text == "false") value = false;
@@ -535,7 +540,6 @@ ParameterValue parseParameter(const Parameter& p, const std::string& text) {
         case T::Number:
         case T::Integer:
             if (auto v = decimalNumber(text)) value = *v;
-            if (p.type == T::Integer && text.find_first_of(".eE") != std::string::npos) value = std::string();
             break;
         case T::Choice:
         case T::Path: value = text; break;
@@ -561,8 +565,102 @@ ParameterValue parseParameter(const Parameter& p, const std::string& text) {
             break;
         }
     }
+    return value;
+}
+
+}  // namespace
+
+ParameterValue parseParameter(const Parameter& p, const std::string& text) {
+    Value value = parseText(p.type, text);
+    if (p.type == T::Integer && text.find_first_of(".eE") != std::string::npos) value = std::string();
     checkParameter(p, value);
     return value;
+}
+
+LightSource parseLightSpec(const std::string& spec, int index) {
+    std::vector<std::pair<const LightField*, std::string>> given;
+    std::string names;
+    std::vector<std::string_view> known;
+    for (const LightField& f : lightFields()) {
+        names.append(names.empty() ? "" : ", ").append(f.name);
+        known.push_back(f.name);
+    }
+    std::size_t start = 0;
+    while (start <= spec.size()) {
+        const std::size_t end = std::min(spec.find(';', start), spec.size());
+        const std::string part = spec.substr(start, end - start);
+        start = end + 1;
+        if (part.empty()) continue;
+        const std::size_t colon = part.find(':');
+        const std::string key = part.substr(0, colon);
+        const LightField* f = findLightField(key);
+        if (!f) {
+            const std::string guess = closest(key, known);
+            throw ParameterError("unknown key " + quoted(key) + (guess.empty() ? "" : " (did you mean " + guess + "?)") +
+                                 ", expected KEY:VALUE pairs joined by ';' with the keys " + names);
+        }
+        if (colon == std::string::npos) throw ParameterError(quoted(key) + " has no value: write " + key + ":VALUE");
+        for (const auto& g : given)
+            if (g.first == f) throw ParameterError(quoted(key) + " is given twice");
+        given.emplace_back(f, part.substr(colon + 1));
+    }
+    const auto find = [&](std::string_view name) -> const std::string* {
+        for (const auto& g : given)
+            if (g.first->name == name) return &g.second;
+        return nullptr;
+    };
+    if (!find("type")) throw ParameterError("'type' is missing: it must be one of directional, point, spot");
+    LightSource light;
+    light.ambient = index == 0 ? 0.5f : 0.0f;  // light 0's ambient is the sheet's A_l, as in scene files
+    for (const LightField& f : lightFields()) {  // the type first: it decides which keys mean something
+        const std::string* text = find(f.name);
+        const std::string kindName(lightKindName(light.kind));
+        if (!text) {
+            const bool required = (f.name == "position" && light.kind != LightKind::Directional) ||
+                                  (f.name == "direction" && light.kind != LightKind::Point);
+            if (required)
+                throw ParameterError("'" + std::string(f.name) + "' is missing: a " + kindName + " light needs it (" +
+                                     std::string(f.help) + ")");
+            continue;
+        }
+        if (!(f.kinds & (1u << unsigned(light.kind))))
+            throw ParameterError("'" + std::string(f.name) + "' means nothing to a " + kindName + " light (" +
+                                 std::string(f.help) + ")");
+        Value value = parseText(f.type, *text);
+        try {
+            checkLightField(f, value);
+        } catch (const ParameterError&) {
+            throw ParameterError("'" + std::string(f.name) + "' " + allowedText(f) + ", got " + quoted(*text));
+        }
+        f.set(light, value);
+    }
+    if (auto problem = validateLight(light)) throw ParameterError(*problem);
+    return light;
+}
+
+std::string formatLightSpec(const LightSource& light) {
+    std::string out;
+    const unsigned bit = 1u << unsigned(light.kind);
+    for (const LightField& f : lightFields()) {
+        if (!(f.kinds & bit)) continue;
+        const ParameterValue value = f.get(light);
+        std::string text = std::visit(
+            [](const auto& v) -> std::string {
+                using V = std::decay_t<decltype(v)>;
+                if constexpr (std::is_same_v<V, double>) return shortestNumber(v);
+                else if constexpr (std::is_same_v<V, std::string>) return v;
+                else if constexpr (std::is_same_v<V, std::vector<double>>) {
+                    std::string t;
+                    for (double x : v) t.append(t.empty() ? "" : ",").append(shortestNumber(x));
+                    return t;
+                } else {
+                    return "";
+                }
+            },
+            value);
+        out.append(out.empty() ? "" : ";").append(f.name).append(":").append(text);
+    }
+    return out;
 }
 
 std::string formatParameter(const Parameter& p, const ParameterValue& value) {

@@ -103,6 +103,13 @@ const LightField* findLightField(std::string_view name);
 void checkLightField(const LightField& f, ParameterValue& value);
 std::string allowedText(const LightField& f);
 std::string_view lightKindName(LightKind kind);
+// A light written as KEY:VALUE pairs joined by ';', with the keys of the [[light]] tables
+// ("type:spot;position:0,4,0;direction:0,-1,0;angles:15,25"): --light and the web page's
+// address. The same defaults and checks as a scene file's table (light `index`'s ambient is 0.5
+// for light 0, else 0); throws ParameterError.
+LightSource parseLightSpec(const std::string& spec, int index);
+// Every key the light's kind uses, as parseLightSpec reads it back to the same light.
+std::string formatLightSpec(const LightSource& light);
 std::optional<LightKind> parseLightKind(std::string_view name);
 
 // One value of a parameter and where it came from, for messages: "--stacks" or

@@ -302,4 +302,16 @@ Pattern loadPattern(const std::string& presetOrFile) {
     return p;
 }
 
+void nextPatternPreset(core::SceneState& state) {
+    const std::vector<std::string> names = patternPresetNames();
+    const auto at = std::find(names.begin(), names.end(), state.patternName);
+    const std::string& next = at == names.end() || at + 1 == names.end() ? names.front() : *(at + 1);
+    Pattern pattern = loadPattern(next);  // embedded presets: parsed and tested at build
+    state.pattern = std::move(pattern.ornament);
+    state.patternName = pattern.name;
+    state.patternFile.clear();
+    if (!state.ornament()) state.object = core::ObjectKind::Pisanka;
+    state.objectColor.reset();
+}
+
 }  // namespace lightlab::io

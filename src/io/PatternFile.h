@@ -9,6 +9,7 @@
 //   color = "#f4efe2"                 # or [r, g, b], each 0..1
 //   motifs = [ { kind = "band", s = 0.5, width = 0.02 } ]
 #include "core/Ornament.h"
+#include "core/SceneState.h"
 
 #include <filesystem>
 #include <stdexcept>
@@ -49,5 +50,9 @@ std::vector<std::string> patternPresetNames();
 // path that is not a regular file of at most MAX_PATTERN_BYTES, an unreadable file, or an error in
 // it). A FIFO or a device is refused without being opened for reading.
 Pattern loadPattern(const std::string& presetOrFile);
+
+// The key P: the preset after the state's pattern (the first after the last, or after a file),
+// shown on the pisanka (the object becomes one where it has no ornament), in its own dyes.
+void nextPatternPreset(core::SceneState& state);
 
 }  // namespace lightlab::io
