@@ -211,7 +211,8 @@ void GlfwImGui::newFrame() {
     ImGuiIO& io = ImGui::GetIO();
     std::size_t taken = 0;
     for (; taken < mKeys.size(); ++taken) {
-        const auto [key, down] = mKeys[taken];
+        const int key = mKeys[taken].key;
+        const bool down = mKeys[taken].down;
         const bool pressedThisFrame = std::any_of(mKeys.begin(), mKeys.begin() + std::ptrdiff_t(taken),
                                                   [&](const KeyEvent& e) { return e.key == key && e.down; });
         if (!down && pressedThisFrame) break;  // released in the next frame, after this one has seen it down
