@@ -54,26 +54,7 @@ target_link_libraries(lightlab_core PUBLIC glm::glm)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
 
 # ---- files embedded as raw strings at build time: shaders, pattern presets ------------------
-# lightlab_embed(OUTPUT_VAR NAMESPACE FUNCTION HEADER FILES...)
-function(lightlab_embed output namespace function header)
-  string(REPLACE ";" "|" inputs "${ARGN}")
-  get_filename_component(stem "${header}" NAME_WE)
-  set(cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/${stem}.cpp)
-  add_custom_command(
-    OUTPUT ${cpp}
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${cpp} "-DINPUTS=${inputs}" -DNAMESPACE=${namespace} -DFUNCTION=${function}
-            -DHEADER=${header} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-    DEPENDS ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-    COMMENT "Embedding ${header}"
-    VERBATIM)
-  set(${output} ${cpp} PARENT_SCOPE)
-endfunction()
-
-file(GLOB LIGHTLAB_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
-lightlab_embed(LIGHTLAB_SHADER_CPP lightlab::render embeddedShader render/EmbeddedShaders.h ${LIGHTLAB_SHADERS})
-file(GLOB LIGHTLAB_PATTERNS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/patterns/*.toml)
-lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatterns.h ${LIGHTLAB_PATTERNS})
+include(cmake/Embed.cmake)  # LIGHTLAB_SHADER_CPP, LIGHTLAB_PATTERN_CPP
 
 # ---- io: PNG and mesh files (no GL) -------------------------------------------------------
 add_library(lightlab_io STATIC ${LIGHTLAB_IO_SOURCES}

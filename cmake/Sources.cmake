@@ -17,6 +17,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Gizmos.cpp
   src/core/Comparison.cpp
   src/core/Text.cpp
+  src/core/Presentation.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp

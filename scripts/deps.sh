@@ -11,6 +11,11 @@ PACKAGES=(
   xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
   clang libclang-rt-14-dev
 )
+# `deps.sh web`: also what the web page needs (Emscripten) and its tests (Chromium, its driver,
+# selenium).
+if [ "${1:-}" = web ]; then
+  PACKAGES+=(emscripten nodejs chromium chromium-driver python3-selenium)
+fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

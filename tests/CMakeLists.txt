@@ -51,8 +51,11 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp cli/ProbeCliTest.cpp cli/SceneCliTest.cpp
                cli/CompareCliTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lightlab_cli_tests PRIVATE lightlab_core GTest::gtest_main PkgConfig::STB PkgConfig::TINYOBJ)
-target_compile_definitions(lightlab_cli_tests PRIVATE LIGHTLAB_BINARY="$<TARGET_FILE:lightlab>")
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(lightlab_cli_tests PRIVATE lightlab_core GTest::gtest_main PkgConfig::STB PkgConfig::TINYOBJ
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(lightlab_cli_tests PRIVATE LIGHTLAB_BINARY="$<TARGET_FILE:lightlab>"
+                           LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(lightlab_cli_tests lightlab)
 gtest_discover_tests(lightlab_cli_tests PROPERTIES LABELS cli ENVIRONMENT "${LIGHTLAB_GL_ENV}")
 

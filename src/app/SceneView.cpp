@@ -21,9 +21,7 @@ void SceneView::picture(const core::SceneState& state, int width, int height, GL
         mDrawn = state;
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-#ifndef __EMSCRIPTEN__
-    if (target == 0) glDrawBuffer(GL_BACK);
-#endif
+    if (target == 0) render::drawToBackBuffer();
     mOffscreen->copyInto(0);
 }
 

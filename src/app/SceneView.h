@@ -28,6 +28,8 @@ public:
     void picture(const core::SceneState& state, int width, int height, GLuint target);
     // Whether the offscreen picture is the state's (nothing left to draw).
     bool pictureIsFor(const core::SceneState& state) const { return mDrawn && *mDrawn == state; }
+    // The next picture() draws anew even for the same state (a benchmark's frames).
+    void redraw() { mDrawn.reset(); }
     // The lines over the picture: the probe's arrows and the lights of these kinds
     // (core::lightGizmos's bits).
     void overlay(const core::SceneState& state, int width, int height, unsigned kinds);

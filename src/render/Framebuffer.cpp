@@ -47,10 +47,19 @@ std::array<std::uint8_t, 4> Framebuffer::pixel(int x, int y) const {
     return rgba;
 }
 
+void drawToBackBuffer() {
+#ifdef __EMSCRIPTEN__
+    const GLenum back = GL_BACK;  // OpenGL ES names the back buffer so, and only in glDrawBuffers
+    glDrawBuffers(1, &back);
+#else
+    glDrawBuffer(GL_BACK);
+#endif
+}
+
 void Framebuffer::blitToWindow() const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, mFramebuffer.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glDrawBuffer(GL_BACK);
+    drawToBackBuffer();
     glBlitFramebuffer(0, 0, mWidth, mHeight, 0, 0, mWidth, mHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

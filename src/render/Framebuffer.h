@@ -33,6 +33,9 @@ private:
     FramebufferObject mFramebuffer;
 };
 
+// The default framebuffer's back buffer as the one drawn into (bound as GL_DRAW_FRAMEBUFFER).
+void drawToBackBuffer();
+
 // Reads the bound read framebuffer (its colour attachment 0 or, for the window, its back buffer).
 core::Image readPixels(int width, int height);
 

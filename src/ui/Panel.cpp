@@ -1,5 +1,7 @@
 #include "ui/Panel.h"
 
+#include "core/Presentation.h"
+
 #include "core/Input.h"
 #include "core/Parameters.h"
 #include "io/PatternFile.h"
@@ -15,22 +17,6 @@ namespace {
 
 using core::ParameterType;
 using core::ParameterValue;
-
-// The panel's groups, each a list of the table's names in the table's order. A parameter the
-// table has and no group names falls into "More" (the test for the panel keeps them all shown).
-struct Group {
-    const char* title;
-    std::vector<std::string_view> names;
-};
-const std::vector<Group>& groups() {
-    static const std::vector<Group> all = {
-        {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y"}},
-        {"Egg and pattern", {"egg-a", "egg-b", "egg-length", "egg-preset", "egg-breadth", "egg-shift", "egg-d4", "pattern"}},
-        {"Material and model", {"specular", "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
-        {"Camera and picture", {"eye", "zoom", "width", "height", "background", "no-axes", "show-normals"}},
-    };
-    return all;
-}
 
 // The parameter a field of light 0 stands for (the table's light-zero rows), by the light's kind.
 std::string_view lightZeroParameter(std::string_view field, core::LightKind kind) {
@@ -157,12 +143,6 @@ std::optional<ParameterValue> effective(const core::SceneState& s, std::string_v
     return std::nullopt;
 }
 
-std::string triple(glm::vec3 v) {
-    char text[96];
-    v += 0.0f;  // -0 as 0
-    std::snprintf(text, sizeof text, "(%.3g, %.3g, %.3g)", double(v.x), double(v.y), double(v.z));
-    return text;
-}
 
 }  // namespace
 
@@ -259,11 +239,11 @@ bool Panel::draw(core::SceneState& state) {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 26, ImGui::GetIO().DisplaySize.y), ImGuiCond_FirstUseEver);
     ImGui::Begin("lightlab");
-    ImGui::TextWrapped("%s", equationText(state).c_str());
+    ImGui::TextWrapped("%s", core::equationText(state).c_str());
     if (!mProblem.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", mProblem.c_str());
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 8);
     std::vector<bool> grouped(core::parameters().size());
-    for (const Group& g : groups()) {
+    for (const core::ParameterGroup& g : core::parameterGroups()) {
         const bool open = ImGui::CollapsingHeader(g.title, ImGuiTreeNodeFlags_DefaultOpen);
         for (std::string_view name : g.names) {
             const core::Parameter* p = core::findParameter(name);
@@ -310,41 +290,5 @@ void drawKeyHelp() {
     ImGui::End();
 }
 
-std::string equationText(const core::SceneState& s) {
-    std::ostringstream out;
-    const core::Terms terms = s.effectiveTerms();
-    const glm::vec3 cm = s.effectiveObjectColor();
-    const bool sheet = s.lights.size() == 1 && s.lights[0].kind == core::LightKind::Directional && s.specular == 0.0f;
-    if (sheet) {
-        const core::LightSource& l = s.lights[0];
-        if (s.stage == core::Stage::Ambient || !terms.diffuse)
-            out << "C_f = C_m * C_l * A_l   (eq. 1)\n";
-        else
-            out << "C_f = C_m * C_l * (A_l + A_d),  A_d = " << (s.twoSided ? "|dot(n, l)|" : "max(0, dot(n, l))")
-                << "   (eq. 3)\n";
-        out << "C_m = " << triple(cm) << (s.ornament() ? " (the ornament's where it lies)" : "") << ", C_l = "
-            << triple(l.color) << ", A_l = " << l.ambient << ", l = -L = " << triple(-l.direction);
-    } else {
-        out << "C_f = clamp(sum_i att_i * spot_i * (C_m * C_i * (A_i + d_i) + C_i * k_s * s_i))\n"
-            << "d_i = " << (s.twoSided ? "|dot(n, l_i)|" : "max(0, dot(n, l_i))") << ", s_i = "
-            << (s.specularModel == core::SpecularModel::Phong ? "max(0, dot(r_i, v))^alpha" : "max(0, dot(n, h_i))^alpha")
-            << "\nC_m = " << triple(cm) << ", k_s = " << s.specular << ", alpha = " << s.shininess;
-        for (std::size_t i = 0; i < s.lights.size(); ++i) {
-            const core::LightSource& l = s.lights[i];
-            out << "\nlight " << i << ": " << core::lightKindName(l.kind) << ", C = " << triple(l.color)
-                << ", A = " << l.ambient;
-            if (l.kind == core::LightKind::Directional) out << ", l = -L = " << triple(-l.direction);
-            else out << ", P = " << triple(l.position) << ", att = 1 / (" << l.attenuation.x << " + " << l.attenuation.y
-                     << " d + " << l.attenuation.z << " d^2)";
-            if (l.kind == core::LightKind::Spot)
-                out << ", cone " << l.innerDegrees << " to " << l.outerDegrees << " degrees";
-        }
-    }
-    if (!(terms == core::Terms{})) out << "\nterms: " << (terms.ambient ? "ambient " : "") << (terms.diffuse ? "diffuse " : "")
-                                       << (terms.specular ? "specular" : "");
-    if (s.shading == core::Shading::Vertex) out << "\nper vertex (Gouraud): the corners' C_f interpolated";
-    if (s.gamma != 1.0f) out << "\nC_out = C_f^(1 / " << s.gamma << ")";
-    return out.str();
-}
 
 }  // namespace lightlab::ui

@@ -48,9 +48,5 @@ private:
 // An ImGui window in the middle of the screen listing every key and mouse action (H).
 void drawKeyHelp();
 
-// The equation the current state sums, with its numbers: the sheet's eq. 3 (or eq. 1 in the
-// ambient stage) with C_m, C_l, A_l and l, or LIGHTING.md's sum with k_s, alpha, the lights'
-// kinds and gamma. Several lines.
-std::string equationText(const core::SceneState& state);
 
 }  // namespace lightlab::ui

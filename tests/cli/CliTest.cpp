@@ -6,7 +6,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 #include <tiny_obj_loader.h>
 
@@ -38,80 +40,19 @@ TEST_P(CliBadInput, ExitsTwoWithOneLineAndNoFile) {
     EXPECT_EQ(filesLeft(), 0u) << "a failed run left a file";
 }
 
+// The bad inputs and what their messages must name: tests/cli/bad-input.json, which the web
+// page's test (tests/web/web_test.py) reads too, as query parameters.
+std::vector<BadInput> badInputs() {
+    std::ifstream in(LIGHTLAB_SOURCE_DIR "/tests/cli/bad-input.json");
+    std::vector<BadInput> out;
+    for (const auto& entry : nlohmann::json::parse(in))
+        out.push_back({entry.at("args").get<std::vector<std::string>>(), entry.at("mentions").get<std::string>()});
+    return out;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Options, CliBadInput,
-    ::testing::Values(
-        BadInput{{"render", "--ambient", "2", "-o", "x.png"}, "--ambient must be a number in [0, 1], got '2'"},
-        BadInput{{"render", "--ambient", "-0.1", "-o", "x.png"}, "--ambient"},
-        BadInput{{"render", "--ambient", "abc", "-o", "x.png"}, "--ambient"},
-        BadInput{{"render", "--ambient", "", "-o", "x.png"}, "--ambient"},
-        BadInput{{"render", "--ambient", "nan", "-o", "x.png"}, "--ambient"},
-        BadInput{{"render", "--ambient"}, "--ambient"},
-        BadInput{{"render", "--light-color", "1,2,1", "-o", "x.png"}, "--light-color must be R,G,B with each a number in [0, 1]"},
-        BadInput{{"render", "--light-color", "1,1", "-o", "x.png"}, "--light-color"},
-        BadInput{{"render", "--light-color", "1,1,1,1", "-o", "x.png"}, "--light-color"},
-        BadInput{{"render", "--light-dir", "0,0,0", "-o", "x.png"}, "--light-dir must be X,Y,Z, three numbers not all zero"},
-        BadInput{{"render", "--light-dir", "1,inf,0", "-o", "x.png"}, "--light-dir"},
-        BadInput{{"render", "--object-color", "-1,0,0", "-o", "x.png"}, "--object-color"},
-        BadInput{{"render", "--rotate-x", "ten", "-o", "x.png"}, "--rotate-x"},
-        BadInput{{"render", "--rotate-y", "1e9", "-o", "x.png"}, "--rotate-y"},
-        BadInput{{"render", "--egg-a", "0", "-o", "x.png"}, "--egg-a must be a number in [0.001, 100], got '0'"},
-        BadInput{{"render", "--egg-b", "-1", "-o", "x.png"}, "--egg-b"},
-        BadInput{{"render", "--stacks", "2", "-o", "x.png"}, "--stacks must be an integer in [3, 4096], got '2'"},
-        BadInput{{"render", "--stacks", "4097", "-o", "x.png"}, "--stacks"},
-        BadInput{{"render", "--stacks", "3.5", "-o", "x.png"}, "--stacks"},
-        BadInput{{"render", "--slices", "x", "-o", "x.png"}, "--slices"},
-        BadInput{{"render", "--normals", "round", "-o", "x.png"}, "--normals must be one of flat, smooth"},
-        BadInput{{"render", "--stage", "phong", "-o", "x.png"}, "--stage must be one of ambient, diffuse, ellipsoid, pisanka, specular, point, spot, lights"},
-        BadInput{{"render", "--object", "sphere", "-o", "x.png"}, "--object"},
-        // The lighting model past the sheet (LIGHTING.md)
-        BadInput{{"render", "--specular", "1.5", "-o", "x.png"}, "--specular must be a number in [0, 1], got '1.5'"},
-        BadInput{{"render", "--shininess", "0.5", "-o", "x.png"}, "--shininess must be a number in [1, 1024], got '0.5'"},
-        BadInput{{"render", "--specular-model", "gouraud", "-o", "x.png"}, "--specular-model must be one of phong, blinn-phong"},
-        BadInput{{"render", "--shading", "pixel", "-o", "x.png"}, "--shading must be one of fragment, vertex"},
-        BadInput{{"render", "--light-pos", "1,2", "-o", "x.png"}, "--light-pos must be X,Y,Z, three numbers in [-1000, 1000]"},
-        BadInput{{"render", "--attenuation", "0,0,0", "-o", "x.png"}, "--attenuation must be C,L,Q, three numbers in [0, 1000], not all zero, got '0,0,0'"},
-        BadInput{{"render", "--attenuation", "-1,0,1", "-o", "x.png"}, "--attenuation must be C,L,Q"},
-        BadInput{{"render", "--spot-dir", "0,-1,0", "-o", "x.png"}, "--spot-dir needs a position for light 0 (--light-pos X,Y,Z)"},
-        BadInput{{"render", "--light-pos", "0,3,0", "--spot-dir", "0,0,0", "-o", "x.png"}, "--spot-dir must be X,Y,Z, three numbers not all zero"},
-        BadInput{{"render", "--spot-angles", "30,20", "-o", "x.png"}, "--spot-angles must be INNER,OUTER, two numbers in [0, 90), the first <= the second, got '30,20'"},
-        BadInput{{"render", "--spot-angles", "10,90", "-o", "x.png"}, "--spot-angles must be INNER,OUTER"},
-        BadInput{{"render", "--eye", "0,0,0", "-o", "x.png"}, "--eye must be X,Y,Z, three numbers in [-50, 50], not all zero"},
-        BadInput{{"render", "--gamma", "0.5", "-o", "x.png"}, "--gamma must be a number in [1, 3]"},
-        BadInput{{"render", "--terms", "glow", "-o", "x.png"}, "--terms must be a comma-separated list of ambient, diffuse, specular"},
-        BadInput{{"render", "--terms", "", "-o", "x.png"}, "--terms must be"},
-        BadInput{{"render", "--background", "2,0,0", "-o", "x.png"}, "--background must be R,G,B with each a number in [0, 1]"},
-        BadInput{{"render", "--scene", "missing.toml", "-o", "x.png"}, "--scene cannot read 'missing.toml': there is no such file"},
-        BadInput{{"render", "--scene", "scene.txt", "-o", "x.png"}, "--scene must name a .toml file"},
-        BadInput{{"render", "--save-scene", "x.png", "-o", "x.png"}, "--save-scene must name a .toml file"},
-        BadInput{{"view", "--scene-out", "x.png"}, "--scene-out must name a .toml file, got 'x.png'"},
-        BadInput{{"view", "--panel", "open"}, "--panel must be one of show, hide, got 'open'"},
-        BadInput{{"view", "--ui-scale", "9"}, "--ui-scale must be a number in [0.5, 4], got '9'"},
-        BadInput{{"view", "--scene-out", "no/such/folder/x.toml"}, "--scene-out: the folder 'no/such/folder' does not exist"},
-        BadInput{{"render", "--scene-out", "x.toml", "-o", "x.png"}, "--scene-out is not an option of render: it is for view"},
-        BadInput{{"render", "--width", "15", "-o", "x.png"}, "--width must be an integer in [16, 8192]"},
-        BadInput{{"render", "--height", "9000", "-o", "x.png"}, "--height"},
-        BadInput{{"render", "-o", "x.jpg"}, "-o must name a .png file"},
-        BadInput{{"export", "-o", "x.png"}, "-o must name a .obj, .ply, .stl or .glb file"},
-        BadInput{{"export", "-o", "x.fbx"}, "-o must name a .obj, .ply, .stl or .glb file"},
-        BadInput{{"render", "--egg-shift", "1.3", "-o", "x.png"}, "--egg-shift must be a number in [0, L/2)"},
-        BadInput{{"render", "--egg-length", "1", "--egg-shift", "0.6", "-o", "x.png"}, "--egg-shift"},
-        BadInput{{"render", "--egg-d4", "0.1", "-o", "x.png"}, "--egg-d4: no valid egg: with D = 0.1 the profile crosses the axis"},
-        BadInput{{"render", "--egg-d4", "nan", "-o", "x.png"}, "--egg-d4"},
-        BadInput{{"render", "--egg-breadth", "-2", "-o", "x.png"}, "--egg-breadth"},
-        BadInput{{"render", "--egg-length", "inf", "-o", "x.png"}, "--egg-length"},
-        BadInput{{"render", "--egg-preset", "dodo", "-o", "x.png"}, "--egg-preset must be one of hen"},
-        BadInput{{"render", "--pattern", "nothing", "-o", "x.png"}, "--pattern must be a preset"},
-        BadInput{{"render", "--pattern", "missing.toml", "-o", "x.png"}, "--pattern cannot read 'missing.toml': there is no such file"},
-        BadInput{{"export", "--scale", "0", "-o", "x.stl"}, "--scale must be a number in [1e-06, 1e+06]"},
-        BadInput{{"render", "--zoom", "0.5", "-o", "x.png"}, "--zoom must be a number in [1, 10]"},
-        BadInput{{"render", "--object", "egg", "-o", "x.png"}, "--object must be one of cube, ellipsoid, hugelschaffer, universal-egg, pisanka"},
-        BadInput{{"probe", "--at", "800,10"}, "--at must be X,Y, whole numbers inside the 800 x 600 picture"},
-        BadInput{{"probe", "--at", "1.5,2"}, "--at"},
-        BadInput{{"probe", "--at", "12"}, "--at"},
-        BadInput{{"render", "--frobnicate"}, "--frobnicate"},
-        BadInput{{"render", "extra-argument"}, "extra-argument"},
-        BadInput{{"--stacks", "0"}, "--stacks"}),
+    ::testing::ValuesIn(badInputs()),
     [](const ::testing::TestParamInfo<BadInput>& info) {
         std::string name = std::to_string(info.index);
         for (const std::string& a : info.param.args)

@@ -3,6 +3,7 @@
 // OpenGL renderer on a real headless context without a GL object or an allocation more per frame
 // after the first.
 #include "core/Parameters.h"
+#include "core/Presentation.h"
 #include "platform/EglContext.h"
 #include "render/Framebuffer.h"
 #include "support/GlObjects.h"
@@ -67,15 +68,15 @@ TEST(Panel, ShowsEveryParameterOfTheTable) {
 TEST(Panel, TheEquationCarriesTheStatesNumbers) {
     core::SceneState s;
     s.lights[0].ambient = 0.3f;
-    std::string text = ui::equationText(s);
+    std::string text = core::equationText(s);
     EXPECT_NE(text.find("C_f = C_m * C_l * (A_l + A_d)"), std::string::npos) << text;
     EXPECT_NE(text.find("A_l = 0.3"), std::string::npos) << text;
     EXPECT_NE(text.find("l = -L = (0, 1, 0)"), std::string::npos) << text;  // no "-0"
     s.stage = core::Stage::Ambient;
-    EXPECT_NE(ui::equationText(s).find("(eq. 1)"), std::string::npos);
+    EXPECT_NE(core::equationText(s).find("(eq. 1)"), std::string::npos);
     core::applyStage(s, core::Stage::Lights);
     s.gamma = 2.2f;
-    text = ui::equationText(s);
+    text = core::equationText(s);
     EXPECT_NE(text.find("k_s = 0.5"), std::string::npos) << text;
     EXPECT_NE(text.find("light 2: spot"), std::string::npos) << text;
     EXPECT_NE(text.find("C_out = C_f^(1 / 2.2)"), std::string::npos) << text;

@@ -1,0 +1,24 @@
+# Files embedded as raw strings at build time: the shaders and the pattern presets, for the
+# native build and the web page's alike (after cmake/Sources.cmake, which sets LIGHTLAB_ROOT).
+set(LIGHTLAB_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/EmbedFiles.cmake)
+# lightlab_embed(OUTPUT_VAR NAMESPACE FUNCTION HEADER FILES...)
+function(lightlab_embed output namespace function header)
+  string(REPLACE ";" "|" inputs "${ARGN}")
+  get_filename_component(stem "${header}" NAME_WE)
+  set(cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/${stem}.cpp)
+  add_custom_command(
+    OUTPUT ${cpp}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${cpp} "-DINPUTS=${inputs}" -DNAMESPACE=${namespace} -DFUNCTION=${function}
+            -DHEADER=${header} -P ${LIGHTLAB_EMBED_SCRIPT}
+    DEPENDS ${ARGN} ${LIGHTLAB_EMBED_SCRIPT}
+    COMMENT "Embedding ${header}"
+    VERBATIM)
+  set(${output} ${cpp} PARENT_SCOPE)
+endfunction()
+
+file(GLOB LIGHTLAB_SHADERS CONFIGURE_DEPENDS ${LIGHTLAB_ROOT}/shaders/*.glsl
+     ${LIGHTLAB_ROOT}/shaders/*.vert ${LIGHTLAB_ROOT}/shaders/*.frag)
+lightlab_embed(LIGHTLAB_SHADER_CPP lightlab::render embeddedShader render/EmbeddedShaders.h ${LIGHTLAB_SHADERS})
+file(GLOB LIGHTLAB_PATTERNS CONFIGURE_DEPENDS ${LIGHTLAB_ROOT}/patterns/*.toml)
+lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatterns.h ${LIGHTLAB_PATTERNS})
+

@@ -1,0 +1,67 @@
+#include "core/Presentation.h"
+
+#include "core/Parameters.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace lightlab::core {
+namespace {
+
+std::string triple(glm::vec3 v) {
+    char text[96];
+    v += 0.0f;  // -0 as 0
+    std::snprintf(text, sizeof text, "(%.3g, %.3g, %.3g)", double(v.x), double(v.y), double(v.z));
+    return text;
+}
+
+}  // namespace
+
+const std::vector<ParameterGroup>& parameterGroups() {
+    static const std::vector<ParameterGroup> all = {
+        {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y"}},
+        {"Egg and pattern", {"egg-a", "egg-b", "egg-length", "egg-preset", "egg-breadth", "egg-shift", "egg-d4", "pattern"}},
+        {"Material and model", {"specular", "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
+        {"Camera and picture", {"eye", "zoom", "width", "height", "background", "no-axes", "show-normals"}},
+    };
+    return all;
+}
+
+std::string equationText(const SceneState& s) {
+    std::ostringstream out;
+    const Terms terms = s.effectiveTerms();
+    const glm::vec3 cm = s.effectiveObjectColor();
+    const bool sheet = s.lights.size() == 1 && s.lights[0].kind == LightKind::Directional && s.specular == 0.0f;
+    if (sheet) {
+        const LightSource& l = s.lights[0];
+        if (s.stage == Stage::Ambient || !terms.diffuse)
+            out << "C_f = C_m * C_l * A_l   (eq. 1)\n";
+        else
+            out << "C_f = C_m * C_l * (A_l + A_d),  A_d = " << (s.twoSided ? "|dot(n, l)|" : "max(0, dot(n, l))")
+                << "   (eq. 3)\n";
+        out << "C_m = " << triple(cm) << (s.ornament() ? " (the ornament's where it lies)" : "") << ", C_l = "
+            << triple(l.color) << ", A_l = " << l.ambient << ", l = -L = " << triple(-l.direction);
+    } else {
+        out << "C_f = clamp(sum_i att_i * spot_i * (C_m * C_i * (A_i + d_i) + C_i * k_s * s_i))\n"
+            << "d_i = " << (s.twoSided ? "|dot(n, l_i)|" : "max(0, dot(n, l_i))") << ", s_i = "
+            << (s.specularModel == SpecularModel::Phong ? "max(0, dot(r_i, v))^alpha" : "max(0, dot(n, h_i))^alpha")
+            << "\nC_m = " << triple(cm) << ", k_s = " << s.specular << ", alpha = " << s.shininess;
+        for (std::size_t i = 0; i < s.lights.size(); ++i) {
+            const LightSource& l = s.lights[i];
+            out << "\nlight " << i << ": " << lightKindName(l.kind) << ", C = " << triple(l.color)
+                << ", A = " << l.ambient;
+            if (l.kind == LightKind::Directional) out << ", l = -L = " << triple(-l.direction);
+            else out << ", P = " << triple(l.position) << ", att = 1 / (" << l.attenuation.x << " + " << l.attenuation.y
+                     << " d + " << l.attenuation.z << " d^2)";
+            if (l.kind == LightKind::Spot)
+                out << ", cone " << l.innerDegrees << " to " << l.outerDegrees << " degrees";
+        }
+    }
+    if (!(terms == Terms{})) out << "\nterms: " << (terms.ambient ? "ambient " : "") << (terms.diffuse ? "diffuse " : "")
+                                       << (terms.specular ? "specular" : "");
+    if (s.shading == Shading::Vertex) out << "\nper vertex (Gouraud): the corners' C_f interpolated";
+    if (s.gamma != 1.0f) out << "\nC_out = C_f^(1 / " << s.gamma << ")";
+    return out.str();
+}
+
+}  // namespace lightlab::core
