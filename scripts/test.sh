@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it: installs, builds Release with tests and benchmarks, runs
-# every test (core, GL on llvmpipe through EGL, command line, the window under Xvfb), then
-# builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs them all again, runs the
+# every test (core, GL on llvmpipe through EGL, command line, the window under Xvfb), builds the
+# web page (Emscripten) and tests it in headless Chromium, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs them all again, runs the
 # benchmarks once briefly to show they work, and finally fuzzes the pattern-file reader and the
 # command-line parser (libFuzzer, clang) for 60 s each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/deps.sh
+bash scripts/deps.sh web
 jobs=$(nproc)
 
 # The CI presets are release and sanitize with warnings as errors (build/ci, build/ci-sanitize):
@@ -15,6 +15,10 @@ echo "== Release build (warnings are errors) and tests"
 cmake --preset ci >/dev/null
 cmake --build --preset ci
 ctest --preset ci -j "$jobs"
+
+echo "== The web page: built with Emscripten, tested in headless Chromium against the native build"
+bash scripts/web.sh --build-only
+/usr/bin/python3 tests/web/web_test.py build/ci/lightlab
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset ci-sanitize >/dev/null

@@ -224,7 +224,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_click(int x, int y) {
     page.view->picture(page.state, w, h, 0);
     std::string text = page.view->click(page.state, w, h, x, y);
     page.probe = page.view->probed() ? text : std::string();
-    return reply(text);
+    return reply(page.probe);
 }
 
 EMSCRIPTEN_KEEPALIVE const char* ll_probe() { return reply(page.probe); }

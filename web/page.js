@@ -19,7 +19,6 @@ var Module = {
 let ll = null;           // the program's functions
 let dirty = true;        // a frame to draw
 let fixedSize = false;   // width and height came with the address: the canvas keeps them
-let overlayShown = true; // the lines over the picture (off while a PNG is taken)
 
 function start() {
   const f = (name, result, args) => Module.cwrap(name, result, args);
@@ -60,7 +59,14 @@ function start() {
   loadAddress(location.search);
   connect();
   requestAnimationFrame(frame);
-  window.lightlab = { ready: true, picturePNG, benchmark: (frames) => ll.benchmark(frames), query: () => ll.query() };
+  // For tests and the benchmark: the picture as the PNG download has it, a state loaded as a new
+  // address would load it, the frame time.
+  window.lightlab = {
+    ready: true,
+    picturePNG,
+    open: (search) => { history.replaceState(null, '', '?' + search); loadAddress(search); },
+    benchmark: (frames) => ll.benchmark(frames),
+  };
 }
 
 // ---- the state -------------------------------------------------------------------------------
@@ -90,6 +96,7 @@ function sizeCanvas() {
   canvas.height = h;
   canvas.style.width = w + 'px';
   canvas.style.height = h + 'px';
+  document.body.classList.toggle('fixed', fixedSize);  // a picture of its own size, centred
 }
 
 // The state changed: draw it, and say it in the address and the title.
@@ -105,7 +112,8 @@ function changed() {
 function frame() {
   if (dirty) {
     dirty = false;
-    if (ll.draw(overlayShown ? 1 : 0)) showProbe(ll.probe());
+    if (ll.draw(1)) showProbe(ll.probe());
+    if (window.lightlabFrames === 0) window.lightlabFirstFrame = performance.now();  // since navigation
     window.lightlabFrames += 1;
   }
   requestAnimationFrame(frame);
@@ -322,8 +330,13 @@ function control(p) {
   if (!field.update) {
     field.update = (v) => {
       if (document.activeElement === field) return;
-      if (field.type === 'checkbox') field.checked = v === 'true';
-      else field.value = v;
+      if (field.type === 'checkbox') {
+        field.checked = v === 'true';
+        return;
+      }
+      if (field.tagName === 'SELECT' && ![...field.options].some((o) => o.value === v))
+        field.add(new Option(v === '' ? 'the stage\'s' : v, v));  // a pattern file, or left to the stage
+      field.value = v;
     };
   }
   field.title = p.help + (p.allowed ? ' (' + p.allowed + ')' : '');
