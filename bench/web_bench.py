@@ -33,8 +33,8 @@ def main():
         for _ in range(5):
             browser.open('width=800&height=600')
             firsts.append(browser.driver.execute_script('return window.lightlabFirstFrame'))
-        print('navigation to the first frame (800 x 600 cube, 5 loads): median %.0f ms, min %.0f ms'
-              % (statistics.median(firsts), min(firsts)))
+        print('navigation to the first frame (800 x 600 cube): %.0f ms the first time (nothing cached), then %s ms; '
+              'median %.0f ms' % (firsts[0], ', '.join('%.0f' % t for t in firsts[1:]), statistics.median(firsts)))
         page = {}
         # BM_RenderFrame's scene: the diffuse stage's light on the 120 x 60 ellipsoid (14,400 triangles).
         for name, query in (('BM_RenderFrame', 'object=ellipsoid&stacks=120&slices=60&width=800&height=600'),
@@ -48,12 +48,15 @@ def main():
     finally:
         browser.close()
     if os.path.exists(bench):
-        out = subprocess.run([bench, '--benchmark_filter=^BM_RenderFrame(Specular)?$', '--benchmark_format=json',
-                              '--benchmark_repetitions=3'], capture_output=True, text=True, check=True).stdout
+        out = os.path.join(os.path.dirname(WEB), 'web-bench-native.json')
+        subprocess.run([bench, '--benchmark_filter=^BM_RenderFrame(Specular)?/', '--benchmark_out=' + out,
+                        '--benchmark_out_format=json', '--benchmark_repetitions=3'], capture_output=True, check=True)
+        with open(out) as f:
+            results = json.load(f)['benchmarks']
         runs = {}
-        for b in json.loads(out)['benchmarks']:
+        for b in results:
             if b.get('run_type') == 'iteration':
-                runs.setdefault(b['run_name'], []).append(b['real_time'] if b['time_unit'] == 'ms' else b['real_time'] / 1e6)
+                runs.setdefault(b['run_name'].split('/')[0], []).append(b['real_time'] if b['time_unit'] == 'ms' else b['real_time'] / 1e6)
         for name, times in runs.items():
             print('native %-25s %.2f ms a frame (min of %d; the page takes %.1f times as long)'
                   % (name, min(times), len(times), page.get(name, 0) / min(times)))

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it: installs, builds Release with tests and benchmarks, runs
 # every test (core, GL on llvmpipe through EGL, command line, the window under Xvfb), builds the
-# web page (Emscripten) and tests it in headless Chromium, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs them all again, runs the
-# benchmarks once briefly to show they work, and finally fuzzes the pattern-file reader and the
-# command-line parser (libFuzzer, clang) for 60 s each.
+# web page (Emscripten) and tests it in headless Chromium, then builds with AddressSanitizer +
+# UndefinedBehaviorSanitizer and runs them all again, runs the benchmarks once briefly to show
+# they work, and finally fuzzes the pattern-file reader, the command-line parser and the scene
+# reader (libFuzzer, clang) for 60 s each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh web
