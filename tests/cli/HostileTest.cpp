@@ -460,6 +460,7 @@ TEST_F(Hostile, EveryOptionActsOrIsNoted) {
         {"--gamma", "2.2"},
         {"--terms", "diffuse"},
         {"--background", "1,1,1"},
+        {"--light", "type:point;position:1,2,2;color:1,0.5,0"},
     };
     const std::vector<std::vector<std::string>> scenes = {
         {"--stage", "diffuse"}, {"--stage", "ellipsoid"}, {"--stage", "pisanka"}, {"--stage", "ambient"},
