@@ -189,7 +189,7 @@ function pageAction(action) {
 function connect() {
   document.addEventListener('keydown', (e) => {
     if (e.target.closest && e.target.closest('#panel') && e.code !== 'Tab') return;  // typed into a field
-    if (e.ctrlKey && e.code === 'KeyL') {
+    if ((e.ctrlKey && e.code === 'KeyL') || (e.code === 'KeyU' && !e.ctrlKey && !e.altKey && !e.metaKey)) {
       e.preventDefault();
       copyLink();
       return;
