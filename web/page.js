@@ -51,10 +51,13 @@ function start() {
     showMessages([problem]);
     return;
   }
-  for (const [keys, does] of JSON.parse(ll.keys())) {
+  // The window's list, where the page does otherwise said so, and the page's own key.
+  const here = { 'Esc': 'nothing here (close the tab to leave)', 'Shift+F12': 'as F12 (the panel is the page\'s, not the picture\'s)',
+                 'F12': 'download the picture as render writes it (PNG)', 'Ctrl+S': 'download the scene file' };
+  for (const [keys, does] of [...JSON.parse(ll.keys()), ['U / Ctrl+L', 'copy the address of this picture']]) {
     const row = $('key-table').insertRow();
     row.insertCell().textContent = keys;
-    row.insertCell().textContent = does;
+    row.insertCell().textContent = here[keys] || does;
   }
   loadAddress(location.search);
   connect();
