@@ -1,5 +1,5 @@
 # Files embedded as raw strings at build time: the shaders and the pattern presets, for the
-# native build and the web page's alike (after cmake/Sources.cmake, which sets LIGHTLAB_ROOT).
+# native build and the web page's alike; and the data files (the species' eggs) (after cmake/Sources.cmake, which sets LIGHTLAB_ROOT).
 set(LIGHTLAB_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/EmbedFiles.cmake)
 # lightlab_embed(OUTPUT_VAR NAMESPACE FUNCTION HEADER FILES...)
 function(lightlab_embed output namespace function header)
@@ -22,3 +22,5 @@ lightlab_embed(LIGHTLAB_SHADER_CPP lightlab::render embeddedShader render/Embedd
 file(GLOB LIGHTLAB_PATTERNS CONFIGURE_DEPENDS ${LIGHTLAB_ROOT}/patterns/*.toml)
 lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatterns.h ${LIGHTLAB_PATTERNS})
 
+lightlab_embed(LIGHTLAB_DATA_CPP lightlab::core embeddedData core/EmbeddedData.h
+               ${LIGHTLAB_ROOT}/data/stoddard2017/egg-shape-by-species.csv)

@@ -18,6 +18,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Comparison.cpp
   src/core/Text.cpp
   src/core/Presentation.cpp
+  src/core/Species.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp

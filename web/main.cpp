@@ -246,7 +246,7 @@ EMSCRIPTEN_KEEPALIVE int ll_gizmos() { return int(page.gizmos); }
 // "parameters" (name, type, lo, hi, choices, value, help, valueName) and "lights" (each as
 // core::formatLightSpec writes it).
 EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
-    static constexpr const char* TYPES[] = {"number", "integer", "flag", "choice", "triple", "pair", "list", "path"};
+    static constexpr const char* TYPES[] = {"number", "integer", "flag", "choice", "triple", "pair", "list", "path", "name"};
     std::string out = "{\"parameters\":[";
     bool first = true;
     for (const core::Parameter& p : core::parameters()) {

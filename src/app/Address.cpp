@@ -123,7 +123,7 @@ std::string writeQuery(const core::SceneState& s) {
         out.append("&").append(name).append("=").append(percentEncoded(value));
     };
     const core::EggPreset* preset = core::findEggPreset(s.eggPreset);
-    const bool presetEgg = preset && core::scaledEgg(*preset, s.egg.length) == s.egg;
+    const bool presetEgg = (preset && core::scaledEgg(*preset, s.egg.length) == s.egg) || !s.egg.species.empty();
     for (const core::Parameter& p : core::parameters()) {
         if (p.lightZero || p.name == "stage" || p.name == "width" || p.name == "height") continue;
         if (presetEgg && (p.name == "egg-breadth" || p.name == "egg-shift" || p.name == "egg-d4")) continue;

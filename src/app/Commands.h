@@ -12,6 +12,7 @@ int runView(const CommandLine& c);
 int runRender(const CommandLine& c);
 int runExport(const CommandLine& c);
 int runProbe(const CommandLine& c);
+int runEggs(const CommandLine& c);
 
 
 }  // namespace lightlab::app

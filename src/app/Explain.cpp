@@ -256,8 +256,12 @@ std::string windowTitle(const core::SceneState& s) {
                         std::string(core::normalsName(s.effectiveNormals())) + " normals";
     if (s.isEgg()) {
         const core::EggParams& e = s.egg;
-        title += " | L " + describe(float(e.length)) + " B " + describe(float(e.breadth)) + " w " + describe(float(e.shift));
-        if (s.effectiveObject() != core::ObjectKind::Hugelschaffer) title += " D " + describe(float(e.effectiveD4()));
+        if (!e.species.empty()) {  // measured: Baker's profile of the species, at the egg's length
+            title += " | L " + describe(float(e.length)) + " " + std::string(e.species);
+        } else {
+            title += " | L " + describe(float(e.length)) + " B " + describe(float(e.breadth)) + " w " + describe(float(e.shift));
+            if (s.effectiveObject() != core::ObjectKind::Hugelschaffer) title += " D " + describe(float(e.effectiveD4()));
+        }
         if (!s.eggPreset.empty()) title += " (" + s.eggPreset + ")";
     }
     if (s.ornament()) title += " | pattern " + core::escaped(s.patternName);

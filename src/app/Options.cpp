@@ -4,6 +4,7 @@
 #include "core/Parameters.h"
 #include "core/Text.h"
 #include "core/Shapes.h"
+#include "core/Species.h"
 #include "io/AtomicFile.h"
 #include "io/MeshFormat.h"
 #include "io/PatternFile.h"
@@ -54,6 +55,9 @@ std::optional<std::pair<int, int>> toPair(const std::string& text) {
     return std::pair<int, int>(int(*x), int(*y));
 }
 
+// The columns of `lightlab eggs`, as --sort names them.
+constexpr const char* EGG_COLUMNS = "name, family, length, breadth, asymmetry, ellipticity, eggs, volume";
+
 // The commands an option belongs to; given to another, CLI11 leaves it over and the message says
 // where it belongs.
 enum : unsigned { VIEW = 1, RENDER = 2, EXPORT = 4, PROBE = 8, ALL = 15 };
@@ -76,6 +80,8 @@ const OptionSpec COMMAND_OPTIONS[] = {
                         "the stage's and the scene file's"},
     {"--scale", "S", "positions times S, 0.000001..1000000 (default 1; 10 makes a 2.6-unit egg 26 mm long in STL)",
      EXPORT},
+    {"--real-size", "", "a measured egg (--egg-species, or a measured --egg-preset) at its species' average length, "
+                        "in millimetres (for printing)", EXPORT},
     {"-o,--output", "FILE", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default "
                             "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it)",
      VIEW | RENDER | EXPORT},
@@ -165,6 +171,10 @@ public:
     RawOptions(CLI::App& app, unsigned command) {
         for (const OptionSpec& spec : options()) {
             if (!(spec.commands & command)) continue;
+            if (spec.name == "--real-size") {  // a flag among the commands' options
+                mRealSize = app.add_flag(spec.name, spec.help);
+                continue;
+            }
             if (spec.name == "--light") {  // the one option given more than once on purpose
                 mLightOption = app.add_option(spec.name, mLights, spec.help)
                                    ->type_name(spec.value)
@@ -194,10 +204,12 @@ public:
     }
     // Every --light given, in order.
     const std::vector<std::string>& lights() const { return mLights; }
+    bool realSize() const { return mRealSize && mRealSize->count() > 0; }
     // The options given here, by their table name.
     std::vector<std::string> given() const {
         std::vector<std::string> names;
         if (mLightOption && mLightOption->count() > 0) names.push_back("--light");
+        if (realSize()) names.push_back("--real-size");
         for (const auto& [name, option] : mOptions)
             if (option->count() > 0) names.push_back(name);
         for (const auto& [name, option] : mFlags)
@@ -211,6 +223,7 @@ private:
     std::map<std::string, CLI::Option*> mOptions, mFlags;
     std::vector<std::string> mLights;
     CLI::Option* mLightOption = nullptr;
+    CLI::Option* mRealSize = nullptr;
 };
 
 // The command's options, then those given on the top level before the command.
@@ -230,8 +243,10 @@ public:
     const std::vector<std::string>& lights() const {
         return !mCommand.lights().empty() || !mTop ? mCommand.lights() : mTop->lights();
     }
+    bool realSize() const { return mCommand.realSize() || (mTop && mTop->realSize()); }
     bool has(const std::string& name) const {
         if (name == "--light") return !lights().empty();
+        if (name == "--real-size") return realSize();
         const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
         return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
     }
@@ -258,8 +273,11 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     if (object != ObjectKind::Pisanka) unused({"--pattern"}, the + " has no ornament (it decorates the pisanka)");
     if (object != ObjectKind::Ellipsoid) unused({"--egg-a", "--egg-b"}, "they shape the ellipsoid, not " + the);
     if (!s.isEgg())
-        unused({"--egg-preset", "--egg-length", "--egg-breadth", "--egg-shift", "--egg-d4"},
+        unused({"--egg-preset", "--egg-species", "--egg-length", "--egg-breadth", "--egg-shift", "--egg-d4"},
                "they shape the eggs (hugelschaffer, universal-egg, pisanka), not " + the);
+    else if (!s.egg.species.empty())
+        unused({"--egg-breadth", "--egg-shift", "--egg-d4"},
+               "the egg is a measured species' (" + std::string(s.egg.species) + "): its breadth and shape are the table's");
     else if (object == ObjectKind::Hugelschaffer)
         unused({"--egg-d4"}, "Hugelschaffer's egg has no D (the universal egg and the pisanka do)");
     if (object == ObjectKind::Cube)
@@ -390,6 +408,16 @@ CommandLine interpret(Command command, const Given& o) {
     c.state = interpretScene(o, c.notes, input);
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
+    if (o.realSize()) {
+        if (o["--scale"]) throw UsageError("--real-size and --scale both set the size: give one of them");
+        const core::Species* species = s.isEgg() && !s.egg.species.empty() ? core::findSpecies(s.egg.species) : nullptr;
+        if (!species)
+            throw UsageError("--real-size needs a measured egg: --egg-species NAME (lightlab eggs lists them) or a measured "
+                             "--egg-preset, on an egg (hugelschaffer, universal-egg, pisanka), not the " +
+                             std::string(core::objectName(s.effectiveObject())) +
+                             (s.isEgg() ? std::string(" without a species") : std::string()));
+        c.scale = species->lengthMm() / s.egg.length;  // the file's units are millimetres
+    }
     if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
     if (auto v = o["--scene-out"]) c.sceneOut = sceneFileToWrite("--scene-out", *v);
     // --compare, or the scene file's `compare` (for the window and render; the others note it).
@@ -499,6 +527,16 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         subcommands[i]->allow_extras();
         raw.push_back(std::make_unique<RawOptions>(*subcommands[i], 1u << i));
     }
+    // The species' table: no scene, options of its own.
+    CLI::App* eggs = app.add_subcommand("eggs", "list the measured eggs of 1,400 bird species (Stoddard et al. 2017) that "
+                                                "--egg-species makes");
+    eggs->allow_extras();
+    std::string eggsSearch, eggsSort, eggsFormat;
+    eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
+        ->type_name("TEXT");
+    eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN");
+    eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT");
+    eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
     std::string topic;
     help->add_option("command", topic, "view, render, export or probe")->type_name("COMMAND");
@@ -541,9 +579,37 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                 std::cout << sub->help();
                 return std::nullopt;
             }
+        if (topic == "eggs") {
+            std::cout << eggs->help();
+            return std::nullopt;
+        }
         throw UsageError("help: unknown command " + core::quoted(topic) +
                          didYouMean(topic, {"view", "render", "export", "probe"}) +
                          "; the commands are view, render, export and probe");
+    }
+    if (eggs->parsed()) {
+        if (!eggs->remaining().empty())
+            throw UsageError("eggs takes --search, --sort and --format, not " + core::quoted(eggs->remaining().front()) +
+                             " (lightlab eggs --help)");
+        CommandLine c;
+        c.command = Command::Eggs;
+        c.eggsSearch = eggsSearch;
+        if (!eggsSort.empty()) {
+            const std::string_view columns(EGG_COLUMNS);
+            bool known = false;
+            for (std::size_t at = 0; at < columns.size();) {
+                const std::size_t end = std::min(columns.find(',', at), columns.size());
+                known = known || columns.substr(at, end - at) == eggsSort;
+                at = end + 2;
+            }
+            if (!known) throw UsageError("--sort must be one of " + std::string(EGG_COLUMNS) + got(eggsSort));
+            c.eggsSort = eggsSort;
+        }
+        if (!eggsFormat.empty()) {
+            if (eggsFormat != "table" && eggsFormat != "csv") throw UsageError("--format must be one of table, csv" + got(eggsFormat));
+            c.eggsFormat = eggsFormat;
+        }
+        return c;
     }
     int index = 0;
     for (int i = 0; i < 4; ++i)

@@ -11,7 +11,7 @@
 
 namespace lightlab::app {
 
-enum class Command { View, Render, Export, Probe };
+enum class Command { View, Render, Export, Probe, Eggs };
 
 struct CommandLine {
     Command command = Command::View;
@@ -25,6 +25,9 @@ struct CommandLine {
     std::optional<core::Comparison> compare;  // view, render: the halves' parameter and values (--compare)
     float uiScale = 0.0f;       // view: the panel's scale (--ui-scale); 0: the monitor's
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
+    // eggs: the rows whose names, family or order contain this (any case; empty: all), sorted by
+    // a column, as a table or CSV.
+    std::string eggsSearch, eggsSort = "name", eggsFormat = "table";
     // Remarks that are no error, for stderr: options that change nothing in what this command
     // makes, a pattern's dyes out of wax-resist order.
     std::vector<std::string> notes;

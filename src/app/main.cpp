@@ -37,6 +37,7 @@ int run(int argc, char** argv) {
             case Command::Render: return runRender(*commandLine);
             case Command::Export: return runExport(*commandLine);
             case Command::Probe: return runProbe(*commandLine);
+            case Command::Eggs: return runEggs(*commandLine);
         }
     } catch (const std::bad_alloc&) {
         return fail(1, "out of memory; try smaller --stacks, --slices, --width or --height, or raise ulimit -v");

@@ -18,6 +18,12 @@ constexpr Dual operator-(Dual a, Dual b) { return {a.v - b.v, a.d - b.d}; }
 constexpr Dual operator-(Dual a) { return {-a.v, -a.d}; }
 constexpr Dual operator*(Dual a, Dual b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
 constexpr Dual operator/(Dual a, Dual b) { return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
+// a^p for a >= 0: at a = 0 with p < 1 the slope is infinite (+inf for a rising a), never NaN.
+inline Dual pow(Dual a, double p) {
+    const double v = std::pow(a.v, p);
+    if (a.d == 0.0) return {v, 0.0};
+    return {v, p * std::pow(a.v, p - 1.0) * a.d};
+}
 inline Dual sqrt(Dual a) {
     const double s = std::sqrt(a.v);
     return {s, a.d / (2.0 * s)};

@@ -3,6 +3,7 @@
 #include "core/EggPresets.h"
 #include "core/Revolution.h"
 #include "core/Shapes.h"
+#include "core/Species.h"
 #include "core/Text.h"
 
 #include <algorithm>
@@ -28,7 +29,9 @@ constexpr std::array<std::string_view, 2> SPECULAR_MODEL_CHOICES = {"phong", "bl
 constexpr std::array<std::string_view, 2> SHADING_CHOICES = {"fragment", "vertex"};
 constexpr std::array<std::string_view, 3> TERM_CHOICES = {"ambient", "diffuse", "specular"};
 constexpr std::array<std::string_view, 3> LIGHT_KIND_CHOICES = {"directional", "point", "spot"};
-constexpr std::array<std::string_view, 5> EGG_PRESET_CHOICES = {"hen", "guillemot", "ostrich", "ural-owl", "pear"};
+constexpr std::array<std::string_view, 10> EGG_PRESET_CHOICES = {"hen",           "guillemot",    "ostrich", "mallard",
+                                                                  "pigeon",        "blackbird",    "house-sparrow",
+                                                                  "king-penguin",  "ural-owl",     "pear"};
 
 double number(const Value& v) { return std::get<double>(v); }
 const std::string& text(const Value& v) { return std::get<std::string>(v); }
@@ -146,7 +149,12 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> { return s.eggB; }},
     {.name = "egg-length", .type = T::Number, .valueName = "L", .lo = 0.001, .hi = 1000, .defaultText = "2.6",
      .help = "the egg's length along X",
-     .set = [](SceneState& s, const Value& v) { s.egg.length = number(v); },
+     .set =
+         [](SceneState& s, const Value& v) {
+             s.egg.length = number(v);
+             if (const Species* species = s.egg.species.empty() ? nullptr : findSpecies(s.egg.species))
+                 s.egg = speciesEgg(*species, s.egg.length);  // its breadth and widest point at this length
+         },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.length; }},
     {.name = "egg-preset", .type = T::Choice, .valueName = "NAME", .choices = EGG_PRESET_CHOICES,
      .help = "an egg shape (docs/eggs.md), scaled to the egg's length",
@@ -158,6 +166,22 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.eggPreset.empty()) return std::nullopt;
          return s.eggPreset;
+     }},
+    {.name = "egg-species", .type = T::Name, .valueName = "NAME",
+     .help = "a bird species' average egg, measured (Stoddard et al. 2017; lightlab eggs lists the 1,400): Baker's "
+             "profile of its asymmetry and ellipticity at the egg's length; the paper's or the museum's scientific name, "
+             "without case (\"Uria aalge\")",
+     .set =
+         [](SceneState& s, const Value& v) {
+             const Species* species = findSpecies(text(v));
+             if (!species) throw ParameterError(quoted(text(v)) + " " + speciesProblem(text(v)));
+             s.egg = speciesEgg(*species, s.egg.length);
+             s.eggPreset.clear();
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         const EggPreset* preset = findEggPreset(s.eggPreset);
+         if (s.egg.species.empty() || (preset && preset->species == s.egg.species)) return std::nullopt;  // the preset's
+         return std::string(s.egg.species);
      }},
     {.name = "egg-breadth", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 1000, .defaultText = "1.9",
      .help = "the egg's largest diameter",
@@ -325,6 +349,7 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
         case T::Flag: return "must be true or false";
         case T::Choice:
         case T::Path: return "must be one of " + list(choices);
+        case T::Name: return "must be the name of a species of the table (lightlab eggs lists them)";
         case T::Triple:
             if (valueName == "R,G,B") return "must be R,G,B with each a number" + range;
             return "must be " + names + "three numbers" + range + (nonZero ? (bounded ? ", not all zero" : " not all zero") : "");
@@ -374,6 +399,7 @@ void check(ParameterType type, double lo, double hi, std::span<const std::string
                 fail();
             return;
         case T::Path:
+        case T::Name:
             if (!std::holds_alternative<std::string>(value) || text(value).empty()) fail();
             return;
         case T::Triple:
@@ -542,7 +568,8 @@ Value parseText(ParameterType type, const std::string& text) {
             if (auto v = decimalNumber(text)) value = *v;
             break;
         case T::Choice:
-        case T::Path: value = text; break;
+        case T::Path:
+        case T::Name: value = text; break;
         case T::Triple:
         case T::Pair: {
             std::vector<double> v;
@@ -752,7 +779,7 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
 }
 
 std::optional<SceneProblem> sceneProblem(const SceneState& s) {
-    if (auto egg = eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4))
+    if (auto egg = s.egg.species.empty() ? eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4) : std::nullopt)
         return SceneProblem{"egg-" + egg->parameter, "no valid egg: " + egg->message};
     if (auto lights = validateLights(s.lights)) return SceneProblem{"", *lights};
     return std::nullopt;

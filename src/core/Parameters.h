@@ -27,6 +27,7 @@ enum class ParameterType {
     Pair,       // two numbers, each in [lo, hi] (hi excluded where `upperOpen`); `ordered`: first <= second
     List,       // a comma-separated subset of `choices` (at least one)
     Path,       // a preset name of `choices` or a file (resolved by the caller: the pattern)
+    Name,       // a name its setter looks up (a species of the table), any non-empty text here
 };
 
 // A parameter's value: a flag, a number, a text (Choice, Path) or several numbers or names.

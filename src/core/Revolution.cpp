@@ -39,6 +39,9 @@ Ring makeRing(const Profile& p, const RevolutionOptions& o, int i) {
 }
 
 glm::vec3 ringNormal(const Ring& ring, bool atStart, bool atEnd, double c, double s) {
+    // (r^2)' unbounded (Baker's blunt pole when lambda > 1): the tangent is across the axis there,
+    // so the normal is along it, pointing away from the solid.
+    if (!std::isfinite(ring.halfDr2)) return {ring.halfDr2 > 0 ? -1.0f : 1.0f, 0.0f, 0.0f};
     const glm::dvec3 n{-ring.halfDr2, ring.r * c, ring.r * s};
     if (auto unit = normalizeSafe(n)) return *unit;
     // (r^2)' = 0 at a pole (a pointed tip): the limit of the normal is still along the axis.

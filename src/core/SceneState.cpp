@@ -1,5 +1,7 @@
 #include "core/SceneState.h"
 
+#include "core/Species.h"
+
 #include "core/Shapes.h"
 
 #include <array>
@@ -208,9 +210,16 @@ MeshParams meshParams(const SceneState& s) {
 }
 
 Profile objectProfile(const MeshParams& p) {
+    if (p.object != ObjectKind::Cube && p.object != ObjectKind::Ellipsoid && !p.egg.species.empty()) {
+        const Species* species = findSpecies(p.egg.species);
+        if (!species) throw std::invalid_argument("no species " + std::string(p.egg.species) + " in the table");
+        return bakerProfile(p.egg.length, species->t(), species->lambda());
+    }
     switch (p.object) {
         case ObjectKind::Ellipsoid: return ellipsoidProfile(p.eggA, p.eggB);
-        case ObjectKind::Hugelschaffer: return hugelschafferProfile(p.egg.length, p.egg.breadth, p.egg.shift);
+        case ObjectKind::Hugelschaffer:
+            if (!p.egg.species.empty()) break;
+            return hugelschafferProfile(p.egg.length, p.egg.breadth, p.egg.shift);
         case ObjectKind::UniversalEgg:
         case ObjectKind::Pisanka:
             return universalEggProfile(p.egg.length, p.egg.breadth, p.egg.shift, p.egg.effectiveD4());

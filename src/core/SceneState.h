@@ -34,6 +34,11 @@ struct EggParams {
     double breadth = 1.9;        // B, the largest diameter, at x = -w
     double shift = 0.15;         // w, in [0, L/2)
     std::optional<double> d4;    // D, the diameter at L/4 from the pointed end; absent: Hugelschaffer's
+    // A measured species (core/Species.h, its key): Baker's profile of its asymmetry and
+    // ellipticity at this length takes the place of B, w and D (which then hold the species'
+    // breadth and widest point at this length, for the record). Empty: the formulas above. It
+    // views the key in the table (speciesTable(), which lives as long as the program).
+    std::string_view species;
     double effectiveD4() const;
     bool operator==(const EggParams&) const = default;
 };

@@ -51,6 +51,16 @@ Profile hugelschafferProfile(double length, double breadth, double shift) {
             }};
 }
 
+Profile bakerProfile(double length, double t, double lambda) {
+    const double h = length / 2, a = 1.0 / (1.0 + lambda), b = lambda / (1.0 + lambda);
+    return {-h, h, [h, t, a, b](Dual x) {
+                const Dual u = x / Dual(h);
+                // (L/2)^2 y(u)^2, the powers taken of (1 + u) and (1 - u) apart so that each pole's
+                // slope is that of its own factor (infinite, zero or finite, but never 0 * inf).
+                return Dual(h * h * t * t) * pow(Dual(1.0) + u, 2.0 * a) * pow(Dual(1.0) - u, 2.0 * b);
+            }};
+}
+
 double hugelschafferD4(double length, double breadth, double shift) {
     const double L = length, B = breadth, w = shift;
     return std::sqrt(3.0) * B * L / (2.0 * std::sqrt(L * L + 2 * w * L + 4 * w * w));

@@ -67,6 +67,7 @@ private:
                 return std::nullopt;
             case ParameterType::Choice:
             case ParameterType::Path:
+            case ParameterType::Name:
                 if (const auto* s = node.as_string()) return s->get();
                 return std::nullopt;
             case ParameterType::Triple:
@@ -254,7 +255,8 @@ std::string writeScene(const core::SceneState& s, const std::filesystem::path& f
     // An egg that is its preset at its length is written as the two (so that another
     // --egg-length scales the preset); one changed after the preset, with all its sizes.
     const core::EggPreset* preset = core::findEggPreset(s.eggPreset);
-    const bool presetEgg = preset && core::scaledEgg(*preset, s.egg.length) == s.egg;
+    // A species' egg is its name and length alone, too.
+    const bool presetEgg = (preset && core::scaledEgg(*preset, s.egg.length) == s.egg) || !s.egg.species.empty();
     for (const core::Parameter& p : core::parameters()) {
         if (p.lightZero) continue;  // in the [[light]] tables
         if (presetEgg && (p.name == "egg-breadth" || p.name == "egg-shift" || p.name == "egg-d4")) continue;

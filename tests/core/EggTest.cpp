@@ -148,6 +148,7 @@ TEST(EggProblem, AcceptsGoodEggsAndEveryPreset) {
     EXPECT_FALSE(eggProblem(L, B, W, std::nullopt));
     EXPECT_FALSE(eggProblem(L, B, W, 1.4));
     for (const EggPreset& p : eggPresets()) {
+        if (!p.species.empty()) continue;  // measured: Baker's profile (SpeciesTest)
         EXPECT_FALSE(eggProblem(p.length, p.breadth, p.shift, p.d4)) << p.name;
         const EggParams e = scaledEgg(p, 2.6);
         EXPECT_FALSE(eggProblem(e.length, e.breadth, e.shift, e.d4)) << p.name;

@@ -1,4 +1,5 @@
 // Keys -> actions -> state, without a window.
+#include "core/EggPresets.h"
 #include "core/Input.h"
 
 #include <cmath>
@@ -89,9 +90,16 @@ TEST(Input, OCyclesTheObjectsAndEThePresets) {
     press(s, Key::E);  // from the cube: the universal egg with the first preset
     EXPECT_EQ(s.effectiveObject(), ObjectKind::UniversalEgg);
     EXPECT_EQ(s.eggPreset, "hen");
-    EXPECT_NEAR(s.egg.breadth / s.egg.length, 0.8, 1e-12);
+    EXPECT_EQ(s.egg.species, "Gallus gallus");  // measured: the hen's average egg
+    EXPECT_EQ(s.egg, scaledEgg(*findEggPreset("hen"), s.egg.length));
     press(s, Key::E);
     EXPECT_EQ(s.eggPreset, "guillemot");
+    EXPECT_EQ(s.egg.species, "Uria aalge");
+    for (std::size_t i = 2; i < eggPresets().size(); ++i) press(s, Key::E);
+    EXPECT_EQ(s.eggPreset, "pear");  // the last, illustrative: the universal egg's formula
+    EXPECT_TRUE(s.egg.species.empty());
+    press(s, Key::E);
+    EXPECT_EQ(s.eggPreset, "hen");  // round again
     EXPECT_EQ(actionForKey(Key::P), Action::NextPattern);
     EXPECT_FALSE(applyAction(s, Action::NextPattern));  // the app's: it loads the pattern
 }

@@ -2,6 +2,8 @@
 // against the same mesh (core/RayCast.h, perspective-correct), then the equations. Pixels on an
 // edge (where rasterisation rules and the ray may pick different faces or ornament colours) are
 // left out: a pixel counts when its 8 neighbours meet the same face and colour.
+#include "core/EggPresets.h"
+#include "core/Species.h"
 #include "core/RayCast.h"
 #include "io/PatternFile.h"
 #include "support/GlFixture.h"
@@ -89,4 +91,35 @@ TEST_F(RayProbe, EggPixelsMatchTheRayCastReference) {
         checked += checkPixels(s, 150, random, false);
     }
     EXPECT_GT(checked, 200);
+}
+
+// The pisanka on measured eggs: the most pointed species of the table (the largest asymmetry)
+// and the roundest (the smallest ellipticity), Baker's profile under the ornament.
+TEST_F(RayProbe, MeasuredEggPixelsMatchTheRayCastReference) {
+    const auto table = core::speciesTable();
+    const core::Species* pointed = &table.front();
+    const core::Species* round = &table.front();
+    for (const core::Species& sp : table) {
+        if (sp.asymmetry > pointed->asymmetry) pointed = &sp;
+        if (sp.ellipticity < round->ellipticity) round = &sp;
+    }
+    std::mt19937 random(12);
+    int checked = 0;
+    for (const core::Species* sp : {pointed, round}) {
+        for (const char* pattern : {"classic", "hutsul"}) {
+            core::SceneState s;
+            s.axes = false;
+            s.stage = core::Stage::Pisanka;
+            s.egg = core::speciesEgg(*sp, s.egg.length);
+            s.pattern = io::loadPattern(pattern).ornament;
+            s.rotateX = 15.0f;
+            s.rotateY = sp == pointed ? 30.0f : -40.0f;
+            s.zoom = 2.5f;
+            s.lights[0].direction = glm::normalize(glm::vec3(0.3f, -1, -0.5f));
+            const int n = checkPixels(s, 400, random, false);
+            EXPECT_GT(n, 60) << sp->key << " " << pattern;
+            checked += n;
+        }
+    }
+    EXPECT_GT(checked, 300);
 }

@@ -145,12 +145,12 @@ screenshot_matches --object hugelschaffer --ambient 0.7 --rotate-x 5 --rotate-y 
 press o
 expect_title "universal-egg, smooth normals | L 2.6 B 1.9 w 0.15 D 1.549"
 press e
-expect_title "(hen)"
+expect_title "L 2.6 Gallus gallus (hen)"
 screenshot_matches --object universal-egg --egg-preset hen --ambient 0.7 --rotate-x 5 --rotate-y "$held"
 press e
 expect_title "(guillemot)"
 press o
-expect_title "pisanka, smooth normals | L 2.6 B 1.3 w 0.26 D 0.78 (guillemot) | pattern classic"
+expect_title "pisanka, smooth normals | L 2.6 Uria aalge (guillemot) | pattern classic"
 press p
 expect_title "pattern bukovina"
 screenshot_matches --object pisanka --egg-preset guillemot --pattern bukovina --ambient 0.7 --rotate-x 5 --rotate-y "$held"

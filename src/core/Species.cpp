@@ -1,0 +1,138 @@
+#include "core/Species.h"
+
+#include "core/EmbeddedData.h"
+#include "core/Text.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+namespace lightlab::core {
+namespace {
+
+// Lower case, runs of spaces as one, no spaces at either end.
+std::string folded(std::string_view text) {
+    std::string out;
+    for (char c : text) {
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            if (!out.empty() && out.back() != ' ') out += ' ';
+        } else {
+            out += char(std::tolower(static_cast<unsigned char>(c)));
+        }
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
+std::vector<Species> parseTable() {
+    const char* csv = embeddedData("egg-shape-by-species.csv");
+    if (!csv) throw std::logic_error("the species table is not embedded");
+    std::vector<Species> rows;
+    std::string_view rest(csv);
+    bool header = true;
+    while (!rest.empty()) {
+        const std::size_t end = rest.find('\n');
+        std::string_view line = rest.substr(0, end);
+        rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        if (line.empty()) continue;
+        if (std::exchange(header, false)) continue;
+        std::vector<std::string> f;
+        std::size_t start = 0;
+        for (std::size_t comma; (comma = line.find(',', start)) != std::string_view::npos; start = comma + 1)
+            f.emplace_back(line.substr(start, comma - start));
+        f.emplace_back(line.substr(start));
+        if (f.size() != 9) throw std::logic_error("the species table's row '" + std::string(line) + "' has not 9 fields");
+        Species s;
+        s.order = f[0], s.family = f[1], s.museumName = f[2], s.name = f[3];
+        s.asymmetry = std::strtod(f[4].c_str(), nullptr);
+        s.ellipticity = std::strtod(f[5].c_str(), nullptr);
+        s.lengthCm = std::strtod(f[6].c_str(), nullptr);
+        s.images = std::atoi(f[7].c_str());
+        s.eggs = std::atoi(f[8].c_str());
+        rows.push_back(std::move(s));
+    }
+    // The key: the paper's name where it finds this row (see `answering`), else the museum's.
+    for (Species& s : rows) {
+        const std::string name = folded(s.name);
+        const bool museum = std::any_of(rows.begin(), rows.end(), [&](const Species& o) { return folded(o.museumName) == name; });
+        const auto papers = std::count_if(rows.begin(), rows.end(), [&](const Species& o) { return folded(o.name) == name; });
+        s.key = s.name != "NA" && ((museum && folded(s.museumName) == name) || (!museum && papers == 1)) ? s.name : s.museumName;
+    }
+    return rows;
+}
+
+// The rows a name finds: the one whose museum's name it is (those are unique), else those whose
+// paper's name it is.
+std::vector<const Species*> answering(std::string_view name) {
+    const std::string wanted = folded(name);
+    for (const Species& s : speciesTable())
+        if (folded(s.museumName) == wanted) return {&s};
+    std::vector<const Species*> out;
+    for (const Species& s : speciesTable())
+        if (folded(s.name) == wanted) out.push_back(&s);
+    return out;
+}
+
+}  // namespace
+
+std::span<const Species> speciesTable() {
+    static const std::vector<Species> table = parseTable();
+    return table;
+}
+
+const Species* findSpecies(std::string_view name) {
+    const auto rows = answering(name);
+    return rows.size() == 1 ? rows.front() : nullptr;
+}
+
+std::string speciesProblem(std::string_view name) {
+    const auto rows = answering(name);
+    if (rows.size() > 1) {
+        std::string list;
+        for (const Species* s : rows) list.append(list.empty() ? "" : ", ").append(quoted(s->museumName));
+        return "names " + std::to_string(rows.size()) + " species of the table (the paper's name of each): write the museum's name of one, " + list;
+    }
+    std::string list;
+    for (const std::string& key : nearestSpecies(name)) list.append(list.empty() ? "" : ", ").append(quoted(key));
+    return "is no species of the table (lightlab eggs --search WORD lists them); the nearest: " + list;
+}
+
+std::vector<std::string> nearestSpecies(std::string_view name, std::size_t count) {
+    const std::string wanted = folded(name);
+    std::vector<std::pair<std::size_t, const Species*>> near;
+    for (const Species& s : speciesTable())
+        near.emplace_back(std::min(editDistance(wanted, folded(s.key)), editDistance(wanted, folded(s.museumName))), &s);
+    count = std::min(count, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(count), near.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::string> keys;
+    for (std::size_t i = 0; i < count; ++i) keys.push_back(near[i].second->key);
+    return keys;
+}
+
+double bakerY(double t, double lambda, double u) {
+    const double a = 1.0 / (1.0 + lambda), b = lambda / (1.0 + lambda);
+    return t * std::pow(1.0 + u, a) * std::pow(1.0 - u, b);
+}
+
+double bakerWidestU(double lambda) { return (1.0 - lambda) / (1.0 + lambda); }
+
+double bakerMaxY(double t, double lambda) {
+    const double a = 1.0 / (1.0 + lambda), b = lambda / (1.0 + lambda);
+    return t * std::pow(2.0 * a, a) * std::pow(2.0 * b, b);
+}
+
+double bakerVolume(double length, double t, double lambda) {
+    const double a = 1.0 / (1.0 + lambda), b = lambda / (1.0 + lambda), h = length / 2.0;
+    return std::numbers::pi * h * h * h * t * t * (8.0 / 6.0) * std::tgamma(2.0 * a + 1.0) * std::tgamma(2.0 * b + 1.0);
+}
+
+double Species::breadthMm() const { return lengthMm() * bakerMaxY(t(), lambda()); }
+double Species::volumeCm3() const { return bakerVolume(lengthCm, t(), lambda()); }
+
+}  // namespace lightlab::core
