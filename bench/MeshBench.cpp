@@ -2,6 +2,7 @@
 // fresh buffer with memset, measured in the same run.
 #include "core/Revolution.h"
 #include "core/Shapes.h"
+#include "core/Species.h"
 
 #include <benchmark/benchmark.h>
 #include <cstring>
@@ -51,7 +52,24 @@ void BM_MakeUniversalEgg(benchmark::State& state) {
     }
     state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(meshBytes(o)));
 }
-BENCHMARK(BM_MakeUniversalEgg)->Args({1000, 1000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MakeUniversalEgg)->Args({1000, 1000})->Args({96, 96})->Unit(benchmark::kMillisecond);
+
+// A measured species' egg as --egg-species makes it: the name resolved in the table (without
+// case) and Baker's profile built, then the same 96 x 96 mesh as BM_MakeUniversalEgg/96/96 (the
+// table itself is parsed once, before the first iteration, as in a run of lightlab).
+void BM_MakeSpeciesEgg(benchmark::State& state) {
+    RevolutionOptions o = options(state);
+    o.spacing = Spacing::Cosine;
+    benchmark::DoNotOptimize(speciesTable().data());
+    for (auto _ : state) {
+        const Species* species = findSpecies("uria AALGE");
+        const Profile profile = bakerProfile(2.6, species->t(), species->lambda());
+        Mesh mesh = makeRevolution(profile, o);
+        benchmark::DoNotOptimize(mesh.vertices.data());
+        benchmark::DoNotOptimize(mesh.indices.data());
+    }
+}
+BENCHMARK(BM_MakeSpeciesEgg)->Args({96, 96})->Unit(benchmark::kMillisecond);
 
 // The same bytes as BM_MakeEllipsoid's mesh, memset into a fresh buffer each time (so both pay
 // for the first touch of new pages).

@@ -50,11 +50,12 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 # The command line, through the real binary; files read back by independent libraries
 # (stb_image for PNG, tinyobjloader for OBJ).
 add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp cli/ProbeCliTest.cpp cli/SceneCliTest.cpp
-               cli/CompareCliTest.cpp)
+               cli/CompareCliTest.cpp cli/EggsCliTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
+find_package(assimp REQUIRED)
 target_link_libraries(lightlab_cli_tests PRIVATE lightlab_core GTest::gtest_main PkgConfig::STB PkgConfig::TINYOBJ
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json assimp::assimp)
 target_compile_definitions(lightlab_cli_tests PRIVATE LIGHTLAB_BINARY="$<TARGET_FILE:lightlab>"
                            LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(lightlab_cli_tests lightlab)

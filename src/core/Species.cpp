@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace lightlab::core {
@@ -57,11 +59,18 @@ std::vector<Species> parseTable() {
         rows.push_back(std::move(s));
     }
     // The key: the paper's name where it finds this row (see `answering`), else the museum's.
+    std::unordered_map<std::string, int> papers;
+    std::unordered_set<std::string> museums;
     for (Species& s : rows) {
-        const std::string name = folded(s.name);
-        const bool museum = std::any_of(rows.begin(), rows.end(), [&](const Species& o) { return folded(o.museumName) == name; });
-        const auto papers = std::count_if(rows.begin(), rows.end(), [&](const Species& o) { return folded(o.name) == name; });
-        s.key = s.name != "NA" && ((museum && folded(s.museumName) == name) || (!museum && papers == 1)) ? s.name : s.museumName;
+        s.foldedName = folded(s.name);
+        s.foldedMuseumName = folded(s.museumName);
+        ++papers[s.foldedName];
+        museums.insert(s.foldedMuseumName);
+    }
+    for (Species& s : rows) {
+        const bool museum = museums.count(s.foldedName) > 0;
+        const bool finds = museum ? s.foldedMuseumName == s.foldedName : papers[s.foldedName] == 1;
+        s.key = s.name != "NA" && finds ? s.name : s.museumName;
     }
     return rows;
 }
@@ -71,10 +80,10 @@ std::vector<Species> parseTable() {
 std::vector<const Species*> answering(std::string_view name) {
     const std::string wanted = folded(name);
     for (const Species& s : speciesTable())
-        if (folded(s.museumName) == wanted) return {&s};
+        if (s.foldedMuseumName == wanted) return {&s};
     std::vector<const Species*> out;
     for (const Species& s : speciesTable())
-        if (folded(s.name) == wanted) out.push_back(&s);
+        if (s.foldedName == wanted) out.push_back(&s);
     return out;
 }
 
@@ -106,7 +115,7 @@ std::vector<std::string> nearestSpecies(std::string_view name, std::size_t count
     const std::string wanted = folded(name);
     std::vector<std::pair<std::size_t, const Species*>> near;
     for (const Species& s : speciesTable())
-        near.emplace_back(std::min(editDistance(wanted, folded(s.key)), editDistance(wanted, folded(s.museumName))), &s);
+        near.emplace_back(std::min(editDistance(wanted, folded(s.key)), editDistance(wanted, s.foldedMuseumName)), &s);
     count = std::min(count, near.size());
     std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(count), near.end(),
                       [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -20,6 +20,7 @@ struct Species {
     // The name that finds this row alone: the paper's where no other row answers to it, else the
     // museum's ("Junco hyemalis1" is three rows' paper name).
     std::string key;
+    std::string foldedName, foldedMuseumName;  // lower case, single spaces: what lookups compare
     // The profile's numbers (SOURCE.md): T = 1 / (1 + ellipticity), lambda = 1 + asymmetry.
     double t() const { return 1.0 / (1.0 + ellipticity); }
     double lambda() const { return 1.0 + asymmetry; }
