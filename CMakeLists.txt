@@ -86,6 +86,7 @@ target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_rend
 add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES}
   src/app/Commands.cpp
   src/app/WindowFrame.cpp
+  src/app/EggFigure.cpp
 )
 target_link_libraries(lightlab_app PUBLIC lightlab_render lightlab_platform lightlab_io lightlab_ui CLI11::CLI11)
 

@@ -48,13 +48,30 @@ for pattern in classic hutsul bukovina lemko opole podlasie sorbian; do
     --width 480 --height 360
 done
 echo "Egg shapes: every egg preset"
-for egg in hen guillemot ostrich ural-owl pear; do
+for egg in hen guillemot ostrich mallard pigeon blackbird house-sparrow king-penguin ural-owl pear; do
   shot ".gallery/egg-$egg" --object universal-egg --egg-preset "$egg" --zoom 2.4 --rotate-x 10 --rotate-y 25 --no-axes \
     --light-dir -0.3,-1,-0.5 --ambient 0.35 --width 320 --height 240
 done
+echo "Real eggs: ten species of the table from round to pointed (asymmetry at its tenths)"
+mapfile -t species < <("$bin" eggs --sort asymmetry --format csv | tail -n +2 | cut -d, -f1)
+for i in $(seq 0 9); do
+  name=${species[$((i * (${#species[@]} - 1) / 9))]}
+  shot ".gallery/real-$i-${name// /-}" --object universal-egg --egg-species "$name" --zoom 2.4 --rotate-x 10 \
+    --rotate-y 25 --no-axes --light-dir -0.3,-1,-0.5 --ambient 0.35 --object-color 0.96,0.9,0.74 --width 320 --height 240
+done
+echo "The morphospace: every species by asymmetry and ellipticity, some as their eggs"
+"$bin" eggs --plot "$out/egg-morphospace.png" >/dev/null
 # One picture per gallery, labelled (ImageMagick's montage).
 montage -label '%t' "$out"/.gallery/pisanka-*.png -tile 4x -geometry +4+4 -background black -fill white \
   "$out/gallery-pisanki.png"
 montage -label '%t' "$out"/.gallery/egg-*.png -tile 5x -geometry +4+4 -background black -fill white "$out/gallery-eggs.png"
+# The real eggs in their order (the file names sort by it), each labelled with its species.
+labels=()
+for f in "$out"/.gallery/real-*.png; do
+  base=$(basename "$f" .png)
+  name=${base#real-?-}
+  labels+=(-label "${name//-/ }" "$f")
+done
+montage "${labels[@]}" -tile 5x -geometry +4+4 -background black -fill white "$out/gallery-real-eggs.png"
 rm -rf "$out/.gallery"
-echo "  wrote $out/gallery-pisanki.png and $out/gallery-eggs.png"
+echo "  wrote $out/gallery-pisanki.png, $out/gallery-eggs.png, $out/gallery-real-eggs.png and $out/egg-morphospace.png"

@@ -15,6 +15,7 @@
 #include "render/Framebuffer.h"
 #include "render/Renderer.h"
 #include "core/Gizmos.h"
+#include "app/EggFigure.h"
 #include "app/Explain.h"
 #include "app/WindowFrame.h"
 #include "ui/ImGuiLayer.h"
@@ -322,6 +323,13 @@ int runProbe(const CommandLine& c) {
 }
 
 int runEggs(const CommandLine& c) {
+    if (!c.eggsPlot.empty()) {
+        std::cerr << "lightlab: drawing 1,400 species and their eggs ..." << std::endl;
+        io::writePng(c.eggsPlot, eggMorphospace([](const core::SceneState& s) { return renderHeadless(s); }));
+        std::cout << "lightlab: wrote " << absolute(c.eggsPlot) << " (the eggs of 1,400 species by asymmetry and ellipticity)"
+                  << std::endl;
+        return 0;
+    }
     const auto lower = [](std::string t) {
         for (char& ch : t) ch = char(std::tolower(static_cast<unsigned char>(ch)));
         return t;

@@ -531,11 +531,14 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App* eggs = app.add_subcommand("eggs", "list the measured eggs of 1,400 bird species (Stoddard et al. 2017) that "
                                                 "--egg-species makes");
     eggs->allow_extras();
-    std::string eggsSearch, eggsSort, eggsFormat;
+    std::string eggsSearch, eggsSort, eggsFormat, eggsPlot;
     eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
         ->type_name("TEXT");
     eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN");
     eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT");
+    eggs->add_option("--plot", eggsPlot, "instead of the list, the figure: every species in the plane of asymmetry and "
+                                         "ellipticity, some drawn as their eggs, into a PNG")
+        ->type_name("FILE.png");
     eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
     std::string topic;
@@ -604,6 +607,10 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             }
             if (!known) throw UsageError("--sort must be one of " + std::string(EGG_COLUMNS) + got(eggsSort));
             c.eggsSort = eggsSort;
+        }
+        if (!eggsPlot.empty()) {
+            checkOutput(Command::Render, eggsPlot);
+            c.eggsPlot = eggsPlot;
         }
         if (!eggsFormat.empty()) {
             if (eggsFormat != "table" && eggsFormat != "csv") throw UsageError("--format must be one of table, csv" + got(eggsFormat));

@@ -28,6 +28,7 @@ struct CommandLine {
     // eggs: the rows whose names, family or order contain this (any case; empty: all), sorted by
     // a column, as a table or CSV.
     std::string eggsSearch, eggsSort = "name", eggsFormat = "table";
+    std::string eggsPlot;  // eggs: the morphospace figure's PNG (--plot), if not empty
     // Remarks that are no error, for stderr: options that change nothing in what this command
     // makes, a pattern's dyes out of wax-resist order.
     std::vector<std::string> notes;

@@ -10,6 +10,7 @@
 #include "support/MeshChecks.h"
 
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -166,6 +167,7 @@ TEST(Species, EveryMeshIsClosedOutwardFiniteAndHasItsVolume) {
     }
     EXPECT_EQ(checked, 1400u);
     EXPECT_LT(worst, 0.005);
+    std::printf("the worst 256 x 256 mesh volume of the 1,400: %.4f%% below the closed form\n", 100.0 * worst);
 }
 
 TEST(Species, TheParameterMakesTheSpeciesEggAtTheEggsLength) {
