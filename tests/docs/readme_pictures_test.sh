@@ -113,6 +113,12 @@ for picture in $shown; do
     elif [ -z "${commanded[$picture]:-}" ]; then
         if [[ "$picture" == docs/gallery-*.png ]] && grep -qF "\$out/${picture#docs/}" "$src/scripts/make-docs.sh"; then
             echo "ok: $picture exists (a gallery: scripts/make-docs.sh montages it)"
+        elif grep -qF "lightlab eggs --plot $picture" "$readme"; then
+            # The eggs' figure: drawn again by its own command, pixel for pixel.
+            "$bin" eggs --plot "$work/plot.png" >/dev/null 2>&1 || fail "lightlab eggs --plot failed"
+            n=$(compare -metric AE "$work/plot.png" "$picture" null: 2>&1 || true)
+            if [ "$n" = "0" ]; then echo "ok: $picture is what lightlab eggs --plot draws"
+            else fail "$picture differs from lightlab eggs --plot in $n pixels (bash scripts/make-docs.sh draws it again)"; fi
         else
             fail "README.md shows $picture without its command (\`lightlab render OPTIONS -o $picture\`)"
         fi
