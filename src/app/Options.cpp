@@ -510,7 +510,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
                  "\"Basics of the OpenGL lighting model\" (docs/lab.md).\n"
                  "With no command it opens the window; render draws headless into a PNG; export writes the "
-                 "object as OBJ, PLY, STL or glTF binary; probe explains one pixel.",
+                 "object as OBJ, PLY, STL or glTF binary; probe explains one pixel; eggs lists the 1,400 measured "
+                 "species' eggs.",
                  "lightlab"};
     app.set_version_flag("--version", "lightlab 0.1.0");
     app.allow_extras();
@@ -542,7 +543,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
     std::string topic;
-    help->add_option("command", topic, "view, render, export or probe")->type_name("COMMAND");
+    help->add_option("command", topic, "view, render, export, probe or eggs")->type_name("COMMAND");
     subcommands[1]->footer("Example:\n  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png");
     subcommands[2]->footer("Example:\n  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl");
     subcommands[3]->footer("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250");
@@ -587,8 +588,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             return std::nullopt;
         }
         throw UsageError("help: unknown command " + core::quoted(topic) +
-                         didYouMean(topic, {"view", "render", "export", "probe"}) +
-                         "; the commands are view, render, export and probe");
+                         didYouMean(topic, {"view", "render", "export", "probe", "eggs"}) +
+                         "; the commands are view, render, export, probe and eggs");
     }
     if (eggs->parsed()) {
         if (!eggs->remaining().empty())

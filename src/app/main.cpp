@@ -1,4 +1,5 @@
-// lightlab: the window (default), `render` (headless PNG), `export` (mesh files), `probe` (one pixel explained).
+// lightlab: the window (default), `render` (headless PNG), `export` (mesh files), `probe` (one pixel explained),
+// `eggs` (the measured species' eggs).
 // Exit status: 0 success, 2 usage error (one line naming the option), 1 runtime failure (one line
 // saying what failed and what to do). No exception leaves main.
 #include "app/Commands.h"
