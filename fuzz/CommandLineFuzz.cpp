@@ -34,6 +34,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -213,7 +214,14 @@ void checkCommandLine(const app::CommandLine& c) {
     if (!in(s.zoom, core::MIN_ZOOM, core::MAX_ZOOM)) fuzz::fail("an accepted zoom outside [1, 10]", std::to_string(s.zoom));
     if (c.probeX < 0 || c.probeX >= s.width || c.probeY < 0 || c.probeY >= s.height)
         fuzz::fail("an accepted --at outside the picture", std::to_string(c.probeX) + "," + std::to_string(c.probeY));
-    if (c.command != app::Command::View && c.output.empty()) fuzz::fail("no output file for render, export or probe", "");
+    if (c.command == app::Command::Eggs) {  // the species' listing: a known column and format
+        static const std::set<std::string> columns = {"name", "family", "length", "breadth", "asymmetry", "ellipticity", "eggs", "volume"};
+        if (!columns.count(c.eggsSort)) fuzz::fail("an accepted eggs --sort that is no column", c.eggsSort);
+        if (c.eggsFormat != "table" && c.eggsFormat != "csv") fuzz::fail("an accepted eggs --format", c.eggsFormat);
+        if (!c.eggsPlot.empty() && !core::endsWithIgnoringCase(c.eggsPlot, ".png")) fuzz::fail("an accepted --plot not a .png", c.eggsPlot);
+    } else if (c.command != app::Command::View && c.output.empty()) {
+        fuzz::fail("no output file for render, export or probe", "");
+    }
     if (s.pattern.layers.empty()) fuzz::fail("an accepted pattern without motifs", s.patternName);
     fuzz::checkOrnament(s.pattern, "the accepted --pattern");
 }
