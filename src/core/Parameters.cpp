@@ -185,7 +185,10 @@ const Parameter PARAMETERS[] = {
      }},
     {.name = "egg-breadth", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 1000, .defaultText = "1.9",
      .help = "the egg's largest diameter",
-     .set = [](SceneState& s, const Value& v) { s.egg.breadth = number(v); },
+     .set =
+         [](SceneState& s, const Value& v) {
+             if (s.egg.species.empty()) s.egg.breadth = number(v);  // a species' breadth is the table's
+         },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.breadth; }},
     {.name = "egg-shift", .type = T::Number, .valueName = "W", .lo = 0, .hi = 1000, .rangeText = "[0, L/2)",
      .defaultText = "0.15",
@@ -195,12 +198,15 @@ const Parameter PARAMETERS[] = {
              if (number(v) >= s.egg.length / 2)
                  throw ParameterError("must be a number in [0, L/2) = [0, " + shortestNumber(s.egg.length / 2, true) +
                                       ")");
-             s.egg.shift = number(v);
+             if (s.egg.species.empty()) s.egg.shift = number(v);
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.shift; }},
     {.name = "egg-d4", .type = T::Number, .valueName = "D", .lo = 0.001, .hi = 1000, .defaultText = "Hugelschaffer's",
      .help = "the diameter at L/4 from the pointed end (universal egg and pisanka)",
-     .set = [](SceneState& s, const Value& v) { s.egg.d4 = number(v); },
+     .set =
+         [](SceneState& s, const Value& v) {
+             if (s.egg.species.empty()) s.egg.d4 = number(v);
+         },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.egg.d4) return std::nullopt;
          return *s.egg.d4;

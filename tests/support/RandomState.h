@@ -50,6 +50,11 @@ inline core::SceneState randomState(std::mt19937& random) {
         s.egg = core::scaledEgg(preset, s.egg.length);
         s.eggPreset = std::string(preset.name);
     }
+    if (pick(4) == 0) {  // a measured species' egg, at the egg's length
+        const auto table = core::speciesTable();
+        s.egg = core::speciesEgg(table[std::size_t(pick(int(table.size())))], s.egg.length);
+        s.eggPreset.clear();
+    }
     if (pick(2)) s.stacks = 3 + pick(200);
     if (pick(2)) s.slices = 3 + pick(200);
     if (pick(2)) s.normals = core::NormalMode(pick(2));
