@@ -182,11 +182,15 @@ TEST(Parameters, LightZeroBecomesPointThenSpot) {
 
 TEST(Parameters, EggParametersApplyInTheirOrder) {
     // The preset is scaled to the length, whatever order they were given in; then breadth overrides.
-    const SceneState s = build({{"egg-breadth", "1.5"}, {"egg-preset", "hen"}, {"egg-length", "3"}});
+    const SceneState s = build({{"egg-breadth", "1.5"}, {"egg-preset", "pear"}, {"egg-length", "3"}});
     EXPECT_EQ(s.egg.length, 3.0);
     EXPECT_EQ(s.egg.breadth, 1.5);
-    EXPECT_EQ(s.eggPreset, "hen");
-    EXPECT_EQ(s.egg.shift, scaledEgg(*findEggPreset("hen"), 3.0).shift);
+    EXPECT_EQ(s.eggPreset, "pear");
+    EXPECT_EQ(s.egg.shift, scaledEgg(*findEggPreset("pear"), 3.0).shift);
+    // A measured preset is its species' egg at the length: the breadth given changes nothing.
+    const SceneState hen = build({{"egg-breadth", "1.5"}, {"egg-preset", "hen"}, {"egg-length", "3"}});
+    EXPECT_EQ(hen.egg, scaledEgg(*findEggPreset("hen"), 3.0));
+    EXPECT_EQ(hen.egg.species, "Gallus gallus");
     try {
         build({{"egg-shift", "1.4"}});
         FAIL() << "a shift past L/2 was accepted";
