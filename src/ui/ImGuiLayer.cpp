@@ -63,10 +63,13 @@ void ImGuiLayer::endFrame(bool fresh) {
     const int width = int(data->DisplaySize.x * data->FramebufferScale.x);
     const int height = int(data->DisplaySize.y * data->FramebufferScale.y);
     if (width <= 0 || height <= 0) return;
+    // The bounds of what the panel draws, its vertices (not its commands' clip rectangles: a
+    // window's frame is clipped to the whole screen, and copying that much of the layer would
+    // cover the picture with the layer's clear colour).
     ImVec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
-    for (const ImDrawCmd& cmd : data->CmdLists[0]->CmdBuffer) {
-        lo = ImVec2(std::min(lo.x, cmd.ClipRect.x), std::min(lo.y, cmd.ClipRect.y));
-        hi = ImVec2(std::max(hi.x, cmd.ClipRect.z), std::max(hi.y, cmd.ClipRect.w));
+    for (const ImDrawVert& v : data->CmdLists[0]->VtxBuffer) {
+        lo = ImVec2(std::min(lo.x, v.pos.x), std::min(lo.y, v.pos.y));
+        hi = ImVec2(std::max(hi.x, v.pos.x), std::max(hi.y, v.pos.y));
     }
     const ImVec2 scale = data->FramebufferScale, origin = data->DisplayPos;
     const int x0 = std::clamp(int(std::floor((lo.x - origin.x) * scale.x)), 0, width);

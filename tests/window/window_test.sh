@@ -402,6 +402,12 @@ key_shot F12 "$work/panel"
 n=$(differing "$with_panel" "$shot")
 [ "$n" -gt 20000 ] || fail "Tab showed no panel: Shift+F12 differs from F12 in only $n pixels"
 echo "ok: Tab shows the panel (Shift+F12 differs from F12 in $n pixels; F12 equals lightlab render)"
+# Beside the panel (which is 26 characters wide, 338 pixels here) the window still shows the picture.
+convert "$with_panel" -crop 440x600+360+0 +repage "$work/panel/right-with.png"
+convert "$shot" -crop 440x600+360+0 +repage "$work/panel/right-without.png"
+n=$(differing "$work/panel/right-with.png" "$work/panel/right-without.png")
+[ "$n" = "0" ] || fail "with the panel shown, the picture beside it differs from F12's in $n pixels (the panel's layer covers it?)"
+echo "ok: beside the panel the window shows the picture, pixel for pixel"
 # Ctrl+click on rotate-x's slider makes it a text field: 123 typed there is its value, not the
 # keys 1, 2 and 3 (the stages ambient, diffuse, ellipsoid).
 xdotool mousemove --window "$wid" 110 253 keydown ctrl click 1 keyup ctrl
