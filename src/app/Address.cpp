@@ -1,7 +1,6 @@
 #include "app/Address.h"
 
 #include "app/Options.h"
-#include "core/EggPresets.h"
 #include "core/Parameters.h"
 #include "io/PatternFile.h"
 
@@ -122,21 +121,17 @@ std::string writeQuery(const core::SceneState& s) {
     const auto add = [&](std::string_view name, const std::string& value) {
         out.append("&").append(name).append("=").append(percentEncoded(value));
     };
-    const core::EggPreset* preset = core::findEggPreset(s.eggPreset);
-    const bool presetEgg = (preset && core::scaledEgg(*preset, s.egg.length) == s.egg) || !s.egg.species.empty();
-    for (const core::Parameter& p : core::parameters()) {
-        if (p.lightZero || p.name == "stage" || p.name == "width" || p.name == "height") continue;
-        if (presetEgg && (p.name == "egg-breadth" || p.name == "egg-shift" || p.name == "egg-d4")) continue;
-        const auto value = p.get(s);
-        if (!value) continue;  // left to the stage
+    for (const auto& [parameter, value] : core::writtenParameters(s)) {
+        const core::Parameter& p = *parameter;
+        if (p.name == "stage" || p.name == "width" || p.name == "height") continue;  // first and last
         if (p.type == core::ParameterType::Path && !s.patternFile.empty()) {
             add(p.name, s.patternFile);
             continue;
         }
-        const std::string text = core::formatParameter(p, *value);
+        const std::string text = core::formatParameter(p, value);
         const auto own = p.get(stage);
         if (own && core::formatParameter(p, *own) == text) continue;
-        if (p.type == core::ParameterType::Flag) add(p.name, std::get<bool>(*value) ? "1" : "0");
+        if (p.type == core::ParameterType::Flag) add(p.name, std::get<bool>(value) ? "1" : "0");
         else add(p.name, text);
     }
     if (s.lights != stage.lights) {

@@ -556,6 +556,18 @@ void checkLightField(const LightField& f, ParameterValue& value) {
     check(f.type, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen, true, value, allowedText(f));
 }
 
+std::vector<std::pair<const Parameter*, ParameterValue>> writtenParameters(const SceneState& s) {
+    const EggPreset* preset = findEggPreset(s.eggPreset);
+    const bool impliedEgg = (preset && scaledEgg(*preset, s.egg.length) == s.egg) || !s.egg.species.empty();
+    std::vector<std::pair<const Parameter*, ParameterValue>> out;
+    for (const Parameter& p : PARAMETERS) {
+        if (p.lightZero) continue;
+        if (impliedEgg && (p.name == "egg-breadth" || p.name == "egg-shift" || p.name == "egg-d4")) continue;
+        if (auto value = p.get(s)) out.emplace_back(&p, std::move(*value));  // else left to the stage
+    }
+    return out;
+}
+
 bool isDoubleParameter(const Parameter& p) { return p.name.starts_with("egg-"); }
 
 namespace {

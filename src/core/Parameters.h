@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -74,6 +75,12 @@ ParameterValue parseParameter(const Parameter& p, const std::string& text);
 void checkParameter(const Parameter& p, ParameterValue& value);
 // The terms kept, as --terms writes them: {"ambient", "specular"}.
 std::vector<std::string> termNames(const Terms& terms);
+
+// What a state is written as (scene files, the web page's address), in the table's order: every
+// parameter whose value the state holds, except light 0's fields (written with the lights) and
+// the egg's sizes where a preset at its length or a measured species implies them (so that
+// another --egg-length scales the preset).
+std::vector<std::pair<const Parameter*, ParameterValue>> writtenParameters(const SceneState& state);
 
 // Whether a parameter is kept in double (the egg's sizes), not float.
 bool isDoubleParameter(const Parameter& p);

@@ -1,6 +1,5 @@
 #include "io/SceneFile.h"
 
-#include "core/EggPresets.h"
 #include "core/Text.h"
 #include "io/AtomicFile.h"
 #include "io/Toml.h"
@@ -252,23 +251,15 @@ core::SceneInput loadScene(const std::string& path) {
 
 std::string writeScene(const core::SceneState& s, const std::filesystem::path& folder, const core::Comparison* comparison) {
     std::string out = "# A lightlab scene: lightlab render --scene THIS.toml draws it (docs: README, \"Scene files\").\n";
-    // An egg that is its preset at its length is written as the two (so that another
-    // --egg-length scales the preset); one changed after the preset, with all its sizes.
-    const core::EggPreset* preset = core::findEggPreset(s.eggPreset);
-    // A species' egg is its name and length alone, too.
-    const bool presetEgg = (preset && core::scaledEgg(*preset, s.egg.length) == s.egg) || !s.egg.species.empty();
-    for (const core::Parameter& p : core::parameters()) {
-        if (p.lightZero) continue;  // in the [[light]] tables
-        if (presetEgg && (p.name == "egg-breadth" || p.name == "egg-shift" || p.name == "egg-d4")) continue;
-        auto value = p.get(s);
-        if (!value) continue;  // left to the stage
+    for (auto [parameter, value] : core::writtenParameters(s)) {  // light 0's fields: in the [[light]] tables
+        const core::Parameter& p = *parameter;
         if (p.type == ParameterType::Path && !s.patternFile.empty()) {
             std::error_code error;
             const auto file = std::filesystem::absolute(s.patternFile, error);
             const auto relative = std::filesystem::relative(file, std::filesystem::absolute(folder, error), error);
             value = relative.empty() || error ? file.string() : relative.string();
         }
-        out.append(p.name).append(" = ").append(tomlValue(*value, p.name.starts_with("egg-"))).append("\n");
+        out.append(p.name).append(" = ").append(tomlValue(value, p.name.starts_with("egg-"))).append("\n");
     }
     if (comparison)
         out.append("compare = ")
