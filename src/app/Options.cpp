@@ -315,20 +315,21 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     return notes;
 }
 
-void checkOutput(Command command, const std::string& text) {
+// The file an option writes (-o; eggs --plot): named by its format, in a folder that exists.
+void checkOutput(Command command, const std::string& text, const std::string& option = "-o") {
     const std::filesystem::path path(text);
     const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
     if (command == Command::Export) {
-        if (!named || !io::meshFormatFromPath(path)) throw UsageError("-o must name a .obj, .ply, .stl or .glb file" + got(text));
+        if (!named || !io::meshFormatFromPath(path)) throw UsageError(option + " must name a .obj, .ply, .stl or .glb file" + got(text));
     } else if (!named || !core::endsWithIgnoringCase(text, ".png")) {
-        throw UsageError("-o must name a .png file" + got(text));
+        throw UsageError(option + " must name a .png file" + got(text));
     }
     const std::filesystem::path dir = io::folderOf(path);
     std::error_code error;
     if (!std::filesystem::is_directory(dir, error))
-        throw UsageError("-o: the folder " + core::quoted(dir.string()) + " does not exist: create it first (mkdir -p " +
+        throw UsageError(option + ": the folder " + core::quoted(dir.string()) + " does not exist: create it first (mkdir -p " +
                          core::quoted(dir.string()) + ") or name a file in another folder");
-    if (std::filesystem::is_directory(path, error)) throw UsageError("-o names a folder, not a file" + got(text));
+    if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(text));
 }
 
 // The scene: the scene file's settings (--scene), then those given on the command line, applied
@@ -592,9 +593,12 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                          "; the commands are view, render, export, probe and eggs");
     }
     if (eggs->parsed()) {
-        if (!eggs->remaining().empty())
-            throw UsageError("eggs takes --search, --sort and --format, not " + core::quoted(eggs->remaining().front()) +
+        if (!eggs->remaining().empty()) {
+            const std::string arg = eggs->remaining().front();  // remaining() returns a copy
+            throw UsageError("eggs takes --search, --sort, --format and --plot, not " + core::quoted(arg) +
+                             didYouMean(arg.substr(0, arg.find('=')), {"--search", "--sort", "--format", "--plot"}) +
                              " (lightlab eggs --help)");
+        }
         CommandLine c;
         c.command = Command::Eggs;
         c.eggsSearch = eggsSearch;
@@ -610,7 +614,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             c.eggsSort = eggsSort;
         }
         if (!eggsPlot.empty()) {
-            checkOutput(Command::Render, eggsPlot);
+            checkOutput(Command::Render, eggsPlot, "--plot");
             c.eggsPlot = eggsPlot;
         }
         if (!eggsFormat.empty()) {
