@@ -21,11 +21,13 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(GIF REQUIRED)  # giflib: Debian 12 ships no pkg-config file for it
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev, its backends included
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux)  # libwebpmux: the animation encoder
 
 # ---- libFuzzer targets (fuzz/, scripts/fuzz.sh; preset fuzz): clang only --------------------
 # Every target is instrumented for coverage and ASan + UBSan; the fuzz executables link
@@ -54,13 +56,14 @@ target_include_directories(lightlab_core PUBLIC src)
 target_link_libraries(lightlab_core PUBLIC glm::glm)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
 
-# ---- io: PNG and mesh files (no GL) -------------------------------------------------------
+# ---- io: PNG, GIF and WebP animations, mesh files (no GL) ----------------------------------
 add_library(lightlab_io STATIC ${LIGHTLAB_IO_SOURCES}
   src/io/Png.cpp
+  src/io/Animation.cpp
   src/io/MeshFile.cpp
   ${LIGHTLAB_PATTERN_CPP}
 )
-target_link_libraries(lightlab_io PUBLIC lightlab_core PRIVATE PNG::PNG PkgConfig::TOMLPP)
+target_link_libraries(lightlab_io PUBLIC lightlab_core PRIVATE PNG::PNG GIF::GIF PkgConfig::WEBP PkgConfig::TOMLPP)
 
 # ---- render: GL only ------------------------------------------------------------------------
 add_library(lightlab_render STATIC ${LIGHTLAB_RENDER_SOURCES} ${LIGHTLAB_SHADER_CPP})

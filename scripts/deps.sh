@@ -6,9 +6,9 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libepoxy-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgl-dev
   libegl1 libegl-mesa0 libgl1 libglx-mesa0
-  libpng-dev libcli11-dev libtomlplusplus-dev
+  libpng-dev libgif-dev libwebp-dev libcli11-dev libtomlplusplus-dev
   libimgui-dev libgtest-dev libgmock-dev libbenchmark-dev libstb-dev libtinyobjloader-dev libassimp-dev nlohmann-json3-dev
-  xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
+  xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core python3-pil
   clang libclang-rt-14-dev
 )
 # `deps.sh web`: also what the web page needs (Emscripten) and its tests (Chromium, its driver,

@@ -31,6 +31,7 @@ add_executable(lightlab_gl_tests
   gl/GoldenTest.cpp
   gl/ProbeTest.cpp
   gl/LightModelProbeTest.cpp
+  gl/FigureTest.cpp
   ui/PanelTest.cpp
   ui/WindowFrameTest.cpp
 )
@@ -50,7 +51,7 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 # The command line, through the real binary; files read back by independent libraries
 # (stb_image for PNG, tinyobjloader for OBJ).
 add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp cli/ProbeCliTest.cpp cli/SceneCliTest.cpp
-               cli/CompareCliTest.cpp cli/EggsCliTest.cpp)
+               cli/CompareCliTest.cpp cli/EggsCliTest.cpp cli/FigureCliTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
@@ -67,11 +68,12 @@ add_test(NAME window.keys_match_render
 set_tests_properties(window.keys_match_render PROPERTIES LABELS window TIMEOUT 400 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
 
 # Mesh files read back by independent libraries: assimp (all four formats), tinyobjloader (OBJ),
-# nlohmann::json for the glTF structure rules.
+# nlohmann::json for the glTF structure rules; GIF and WebP animations by Pillow (/usr/bin/python3
+# with python3-pil).
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_executable(lightlab_io_tests io/MeshFileTest.cpp io/PatternFileTest.cpp io/GlbTextureTest.cpp io/SceneFileTest.cpp
-               io/AddressTest.cpp)
+               io/AddressTest.cpp io/AnimationTest.cpp)
 target_include_directories(lightlab_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_io_tests PRIVATE lightlab_io lightlab_app assimp::assimp nlohmann_json::nlohmann_json
                       PkgConfig::TINYOBJ PkgConfig::STB GTest::gtest_main)

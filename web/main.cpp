@@ -68,7 +68,7 @@ std::optional<core::Key> translate(std::string_view code, bool shift, bool ctrl)
     };
     static constexpr Name NAMES[] = {
         {"ArrowUp", K::Up}, {"ArrowDown", K::Down}, {"ArrowLeft", K::Left}, {"ArrowRight", K::Right},
-        {"F1", K::F1}, {"F2", K::F2}, {"F3", K::F3}, {"F4", K::F4}, {"F5", K::F5}, {"F6", K::F6},
+        {"F1", K::F1}, {"F2", K::F2}, {"F3", K::F3}, {"F4", K::F4}, {"F5", K::F5}, {"F6", K::F6}, {"F7", K::F7},
         {"Digit1", K::Digit1}, {"Digit2", K::Digit2}, {"Digit3", K::Digit3}, {"Digit4", K::Digit4},
         {"Digit5", K::Digit5}, {"Digit6", K::Digit6}, {"Digit7", K::Digit7}, {"Digit8", K::Digit8},
         {"Numpad1", K::Digit1}, {"Numpad2", K::Digit2}, {"Numpad3", K::Digit3}, {"Numpad4", K::Digit4},

@@ -7,12 +7,14 @@
 #include "core/Text.h"
 #include "io/MeshFile.h"
 #include "io/AtomicFile.h"
+#include "io/Animation.h"
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
 #include "io/Png.h"
 #include "platform/EglContext.h"
 #include "platform/GlfwWindow.h"
 #include "render/Framebuffer.h"
+#include "render/GpuMesh.h"
 #include "render/Renderer.h"
 #include "core/Gizmos.h"
 #include "app/EggFigure.h"
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unistd.h>
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -73,22 +76,109 @@ std::string pictureAdvice(const core::SceneState& s) {
     return "try a smaller --width and --height (now " + std::to_string(s.width) + " x " + std::to_string(s.height) + ")";
 }
 
+// What a figure draws over the picture (render's --show-vectors and --gizmos): the window's lines.
+struct FigureLines {
+    std::optional<std::pair<int, int>> vectorsAt;  // the pixel whose surface point shows its vectors
+    bool gizmos = false;
+};
+
+// Headless drawing (EGL): one context, renderer and framebuffer for every picture of a command
+// (a turntable's frames).
+class Headless {
+public:
+    explicit Headless(const core::SceneState& state, bool comparison = false)
+        // A comparison's halves have their samples: they are copied into a plain picture (a copy
+        // into a multisampled one is not GL 3.3's).
+        : mFramebuffer(state.width, state.height, comparison ? 1 : state.samples) {
+        if (!comparison && mFramebuffer.samples() < state.samples)
+            std::cerr << "lightlab: the driver offers at most " << mFramebuffer.samples() << " samples a pixel: --samples "
+                      << state.samples << " draws with " << mFramebuffer.samples() << std::endl;
+    }
+    // The state's picture, as `lightlab render` writes it (the background's alpha 0 where it is
+    // transparent, edge pixels multiplied by their coverage); with a figure's lines over it, and
+    // the vectors' labels.
+    core::Image draw(const core::SceneState& state, const std::optional<core::Comparison>& comparison = std::nullopt,
+                     const FigureLines& figure = {}) {
+        mFramebuffer.bind();
+        withMemory("building and drawing the " + std::string(core::objectName(state.effectiveObject())), meshBytes(state),
+                   meshAdvice(state), [&] {
+                       drawPicture(mRenderer, state, comparison, state.width, state.height, mHalves);
+                   });
+        std::vector<core::ProbeVector> vectors;
+        if (figure.vectorsAt || figure.gizmos) {
+            core::Mesh lines = core::lightGizmos(state, figure.gizmos ? core::ALL_LIGHT_GIZMOS : 0);
+            if (figure.vectorsAt)
+                if (auto hit = core::castPixel(mesh(state), state, figure.vectorsAt->first, figure.vectorsAt->second)) {
+                    vectors = core::probeVectors(state, *hit);
+                    core::append(lines, core::probeArrows(state, *hit));
+                }
+            mRenderer.drawOverlay(render::GpuMesh(lines), state, state.width, state.height);
+        }
+        mFramebuffer.resolve();
+        core::Image image = withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
+                                       pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
+        labelVectors(image, state, vectors);
+        return image;
+    }
+    // The object's mesh for a state (built again only when its parameters change).
+    const core::Mesh& mesh(const core::SceneState& state) {
+        const core::MeshParams params = core::meshParams(state);
+        if (!mMesh || !(mMeshParams == params)) {
+            mMesh = core::makeObjectMesh(params);
+            mMeshParams = params;
+        }
+        return *mMesh;
+    }
+
+private:
+    // Each vector's name in its arrow's colour (over a dark shadow) beyond its tip, moved further
+    // out where an earlier label is in the way (n, l and r can point the same way).
+    static void labelVectors(core::Image& image, const core::SceneState& state, const std::vector<core::ProbeVector>& vectors) {
+        const int scale = std::max(1, state.height / 300);
+        const glm::mat4 toClip = core::projectionMatrix(state.width, state.height, state.zoom) * core::viewMatrix(state.eye);
+        const auto toPixel = [&](glm::vec3 world) -> std::optional<glm::vec2> {
+            const glm::vec4 clip = toClip * glm::vec4(world, 1.0f);
+            if (clip.w <= 0.0f) return std::nullopt;
+            return glm::vec2((clip.x / clip.w + 1.0f) * 0.5f * float(state.width), (1.0f - clip.y / clip.w) * 0.5f * float(state.height));
+        };
+        std::vector<glm::ivec4> placed;  // x, y, width, height
+        for (const core::ProbeVector& v : vectors) {
+            const auto tip = toPixel(v.tip()), from = toPixel(v.from);
+            if (!tip || !from) continue;
+            const int w = ui::labelWidth(v.name, scale), h = ui::labelHeight(scale);
+            const glm::vec2 along = glm::length(*tip - *from) > 1.0f ? glm::normalize(*tip - *from) : glm::vec2(0, -1);
+            glm::ivec4 box{};
+            for (int step = 1; step <= 12; ++step) {
+                const glm::vec2 c = *tip + along * (float(step) * 0.6f * float(h)) + glm::vec2(step > 6 ? float(h) : 0.0f, 0.0f);
+                box = {int(c.x) - w / 2, int(c.y) - h / 2, w, h};
+                const bool free = std::none_of(placed.begin(), placed.end(), [&](const glm::ivec4& o) {
+                    return box.x < o.x + o.z + scale && o.x < box.x + box.z + scale && box.y < o.y + o.w && o.y < box.y + box.w;
+                });
+                if (free) break;
+            }
+            placed.push_back(box);
+            const std::array<std::uint8_t, 3> color{core::toUnorm8(v.color.r), core::toUnorm8(v.color.g), core::toUnorm8(v.color.b)};
+            ui::drawLabel(image, box.x + scale, box.y + scale, v.name, scale, 0, 1 << 30, {0, 0, 0});
+            ui::drawLabel(image, box.x, box.y, v.name, scale, 0, 1 << 30, color);
+        }
+    }
+
+    platform::EglContext mContext;  // before any GL object
+    render::Renderer mRenderer;
+    render::Framebuffer mFramebuffer;
+    Halves mHalves;
+    std::optional<core::Mesh> mMesh;
+    core::MeshParams mMeshParams;
+};
+
 // Renders the state headless into an image (what `lightlab render` writes); `driver` gets
 // GL_RENDERER / GL_VERSION while the context is still there.
 core::Image renderHeadless(const core::SceneState& state, std::string* driver = nullptr,
                            const std::optional<core::Comparison>& comparison = std::nullopt) {
-    platform::EglContext context;  // before any GL object
-    render::Renderer renderer;
-    render::Framebuffer framebuffer(state.width, state.height);
-    framebuffer.bind();
-    withMemory("building and drawing the " + std::string(core::objectName(state.effectiveObject())), meshBytes(state),
-               meshAdvice(state), [&] {
-                   Halves halves;
-                   drawPicture(renderer, state, comparison, state.width, state.height, halves);
-               });
+    Headless headless(state, comparison.has_value());
+    core::Image image = headless.draw(state, comparison);
     if (driver) *driver = render::Renderer::contextDescription();
-    return withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
-                      pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
+    return image;
 }
 
 // The next free lightlab-KIND-NNN.EXT in dir; with a FILE given (-o, --scene-out), FILE first,
@@ -112,6 +202,26 @@ void writeTextFile(const std::string& path, const std::string& text) {
     io::writeFileAtomically(path, [&](std::FILE* file) {
         if (std::fputs(text.c_str(), file) < 0) throw std::runtime_error("cannot write " + absolute(path));
     });
+}
+
+// --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
+// `render --rotate-y` gives at its angle, into a GIF or WebP; a progress line on stderr.
+void writeTurntable(Headless& headless, const CommandLine& c) {
+    core::SceneState frame = c.state;
+    const io::AnimationFormat format = *io::animationFormatFromPath(c.output);  // checked with the options
+    io::AnimationWriter writer(c.output, format, frame.width, frame.height, c.fps, frame.transparentBackground);
+    const bool terminal = isatty(fileno(stderr));
+    for (int i = 0; i < c.turntable; ++i) {
+        frame.rotateY = float(double(c.state.rotateY) + 360.0 * i / c.turntable);
+        core::Image image = headless.draw(frame, c.compare);
+        if (frame.transparentBackground) core::unpremultiply(image);
+        writer.add(image);
+        if (terminal) std::cerr << "\rlightlab: turntable frame " << i + 1 << " of " << c.turntable << std::flush;
+        else if ((i + 1) % std::max(1, c.turntable / 4) == 0 || i + 1 == c.turntable)
+            std::cerr << "lightlab: turntable frame " << i + 1 << " of " << c.turntable << std::endl;
+    }
+    if (terminal) std::cerr << std::endl;
+    writer.finish();
 }
 
 }  // namespace
@@ -265,10 +375,28 @@ int runRender(const CommandLine& c) {
         if (triangles > 2'000'000)  // seconds of work: say so before it starts
             std::cerr << "lightlab: building and drawing " << triangles << " triangles ..." << std::endl;
     }
-    std::string driver;
-    io::writePng(c.output, renderHeadless(state, &driver, c.compare));
-    std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
-              << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+    Headless headless(state, c.compare.has_value());
+    const std::string driver = render::Renderer::contextDescription();
+    if (c.turntable > 0) {
+        writeTurntable(headless, c);
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << c.turntable << " frames of " << state.width << " x "
+                  << state.height << " at " << c.fps << " fps, rot_y from " << state.rotateY << " degrees in steps of "
+                  << 360.0 / c.turntable << ", stage " << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+    } else {
+        core::Image picture = headless.draw(state, c.compare, {c.vectorsAt, c.gizmos});
+        if (state.transparentBackground) core::unpremultiply(picture);
+        io::writePng(c.output, picture, state.transparentBackground);
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
+                  << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+        if (c.vectorsAt) {
+            // The terms at the pixel, as `lightlab probe --at X,Y` prints them (on the picture
+            // without the lines).
+            const auto [x, y] = *c.vectorsAt;
+            const auto px = headless.draw(state).at(x, y);
+            writeProbe(std::cout, state, headless.mesh(state), x, y, glm::vec3(px[0], px[1], px[2]));
+            std::cout << std::flush;
+        }
+    }
     if (!c.saveScene.empty()) {
         writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene), c.compare ? &*c.compare : nullptr));
         std::cout << "lightlab: wrote " << absolute(c.saveScene) << " (the scene: lightlab render --scene "

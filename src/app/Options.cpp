@@ -38,10 +38,11 @@ std::string number(double v) {
 
 // A number in [lo, hi], as written (in double: the egg's profile is evaluated in double; a float
 // field takes it rounded). Sizes have a lo > 0 that a float holds, so that no mesh collapses.
-double numberIn(const std::string& option, const std::string& text, double lo, double hi) {
+double numberIn(const std::string& option, const std::string& text, double lo, double hi, bool whole = false) {
     const auto v = toNumber(text);
-    if (!v || *v < lo || *v > hi)
-        throw UsageError(option + " must be a number in [" + number(lo) + ", " + number(hi) + "]" + got(text));
+    if (!v || *v < lo || *v > hi || (whole && (*v != std::floor(*v) || text.find_first_of(".eE") != std::string::npos)))
+        throw UsageError(option + " must be " + (whole ? "a whole number" : "a number") + " in [" + number(lo) + ", " +
+                         number(hi) + "]" + got(text));
     return *v;
 }
 
@@ -86,6 +87,14 @@ const OptionSpec COMMAND_OPTIONS[] = {
                             "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it)",
      VIEW | RENDER | EXPORT},
     {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
+    {"--show-vectors", "X,Y", "draws n, l, v and r (or h) at the surface point under pixel X,Y, labelled, and prints "
+                              "the probe's terms there: a figure of the equations", RENDER},
+    {"--gizmos", "", "draws the lights: an arrow along a directional light, a wire ball at a point light, a spot "
+                     "light's cones", RENDER},
+    {"--turntable", "N", "an animation of N frames, 2..720, rot_y turning 360/N degrees a frame, into -o's .gif or "
+                         ".webp (lossless)", RENDER},
+    {"--fps", "F", "the turntable's frames a second, 1..100 (default 24; a GIF keeps whole hundredths of a second)",
+     RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
     {"--compare", "NAME=A,B", "the picture split in two halves, the left with parameter NAME at A, the right at B, "
@@ -171,8 +180,8 @@ public:
     RawOptions(CLI::App& app, unsigned command) {
         for (const OptionSpec& spec : options()) {
             if (!(spec.commands & command)) continue;
-            if (spec.name == "--real-size") {  // a flag among the commands' options
-                mRealSize = app.add_flag(spec.name, spec.help);
+            if (spec.value.empty()) {  // a flag among the commands' options
+                mCommandFlags[spec.name] = app.add_flag(spec.name, spec.help);
                 continue;
             }
             if (spec.name == "--light") {  // the one option given more than once on purpose
@@ -204,12 +213,17 @@ public:
     }
     // Every --light given, in order.
     const std::vector<std::string>& lights() const { return mLights; }
-    bool realSize() const { return mRealSize && mRealSize->count() > 0; }
+    // A command's flag (--real-size, --gizmos): whether it was given.
+    bool commandFlag(const std::string& name) const {
+        const auto at = mCommandFlags.find(name);
+        return at != mCommandFlags.end() && at->second->count() > 0;
+    }
     // The options given here, by their table name.
     std::vector<std::string> given() const {
         std::vector<std::string> names;
         if (mLightOption && mLightOption->count() > 0) names.push_back("--light");
-        if (realSize()) names.push_back("--real-size");
+        for (const auto& [name, option] : mCommandFlags)
+            if (option->count() > 0) names.push_back(name);
         for (const auto& [name, option] : mOptions)
             if (option->count() > 0) names.push_back(name);
         for (const auto& [name, option] : mFlags)
@@ -220,10 +234,9 @@ public:
 private:
     std::map<std::string, std::string> mValues;
     std::map<std::string, bool> mFlagValues;
-    std::map<std::string, CLI::Option*> mOptions, mFlags;
+    std::map<std::string, CLI::Option*> mOptions, mFlags, mCommandFlags;
     std::vector<std::string> mLights;
     CLI::Option* mLightOption = nullptr;
-    CLI::Option* mRealSize = nullptr;
 };
 
 // The command's options, then those given on the top level before the command.
@@ -243,10 +256,12 @@ public:
     const std::vector<std::string>& lights() const {
         return !mCommand.lights().empty() || !mTop ? mCommand.lights() : mTop->lights();
     }
-    bool realSize() const { return mCommand.realSize() || (mTop && mTop->realSize()); }
+    bool commandFlag(const std::string& name) const {
+        return mCommand.commandFlag(name) || (mTop && mTop->commandFlag(name));
+    }
     bool has(const std::string& name) const {
         if (name == "--light") return !lights().empty();
-        if (name == "--real-size") return realSize();
+        if (name == "--real-size" || name == "--gizmos") return commandFlag(name);
         const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
         return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
     }
@@ -270,7 +285,7 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
             if (o.has(n)) list += (list.empty() ? "" : ", ") + std::string(n);
         if (!list.empty()) notes.push_back(list + " changes nothing here: " + why);
     };
-    if (object != ObjectKind::Pisanka) unused({"--pattern"}, the + " has no ornament (it decorates the pisanka)");
+    if (object != ObjectKind::Pisanka) unused({"--pattern", "--ornament-edges"}, the + " has no ornament (it decorates the pisanka)");
     if (object != ObjectKind::Ellipsoid) unused({"--egg-a", "--egg-b"}, "they shape the ellipsoid, not " + the);
     if (!s.isEgg())
         unused({"--egg-preset", "--egg-species", "--egg-length", "--egg-breadth", "--egg-shift", "--egg-d4"},
@@ -287,7 +302,8 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     if (command == Command::Export) {
         unused({"--light", "--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
                 "--two-sided", "--no-axes", "--show-normals", "--light-pos", "--attenuation", "--spot-dir", "--spot-angles", "--specular",
-                "--shininess", "--specular-model", "--shading", "--eye", "--gamma", "--terms", "--background"},
+                "--shininess", "--specular-model", "--shading", "--eye", "--gamma", "--terms", "--background", "--samples",
+                "--ornament-edges"},
                "export writes the object's shape and colours, not a picture");
         return notes;
     }
@@ -316,11 +332,14 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
 }
 
 // The file an option writes (-o; eggs --plot): named by its format, in a folder that exists.
-void checkOutput(Command command, const std::string& text, const std::string& option = "-o") {
+void checkOutput(Command command, const std::string& text, const std::string& option = "-o", bool animation = false) {
     const std::filesystem::path path(text);
     const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
     if (command == Command::Export) {
         if (!named || !io::meshFormatFromPath(path)) throw UsageError(option + " must name a .obj, .ply, .stl or .glb file" + got(text));
+    } else if (animation) {
+        if (!named || !(core::endsWithIgnoringCase(text, ".gif") || core::endsWithIgnoringCase(text, ".webp")))
+            throw UsageError(option + " must name a .gif or .webp file for --turntable" + got(text));
     } else if (!named || !core::endsWithIgnoringCase(text, ".png")) {
         throw UsageError(option + " must name a .png file" + got(text));
     }
@@ -409,7 +428,7 @@ CommandLine interpret(Command command, const Given& o) {
     c.state = interpretScene(o, c.notes, input);
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
-    if (o.realSize()) {
+    if (o.commandFlag("--real-size")) {
         if (o["--scale"]) throw UsageError("--real-size and --scale both set the size: give one of them");
         const core::Species* species = s.isEgg() && !s.egg.species.empty() ? core::findSpecies(s.egg.species) : nullptr;
         if (!species)
@@ -442,12 +461,18 @@ CommandLine interpret(Command command, const Given& o) {
     }
     if (auto v = o["--ui-scale"]) c.uiScale = float(numberIn("--ui-scale", *v, 0.5, 4.0));
 
+    if (auto v = o["--turntable"]) c.turntable = int(numberIn("--turntable", *v, 2, 720, true));
+    if (auto v = o["--fps"]) {
+        c.fps = numberIn("--fps", *v, 1, 100);
+        if (!c.turntable) c.notes.push_back("--fps changes nothing here: it is the --turntable's frame rate");
+    }
     if (auto v = o["-o,--output"]) {
-        checkOutput(command, *v);
+        checkOutput(command, *v, "-o", c.turntable > 0);
         c.output = *v;
     } else if (command != Command::View) {
-        c.output = command == Command::Export ? "lightlab.obj" : "lightlab.png";
+        c.output = command == Command::Export ? "lightlab.obj" : c.turntable ? "lightlab.gif" : "lightlab.png";
     }
+    c.gizmos = o.commandFlag("--gizmos");
     c.probeX = s.width / 2;
     c.probeY = s.height / 2;
     if (auto v = o["--at"]) {
@@ -457,6 +482,14 @@ CommandLine interpret(Command command, const Given& o) {
                              std::to_string(s.height) + " picture" + got(*v));
         c.probeX = xy->first;
         c.probeY = xy->second;
+    }
+    if (auto v = o["--show-vectors"]) {
+        const auto xy = toPair(*v);
+        if (!xy || xy->first < 0 || xy->first >= s.width || xy->second < 0 || xy->second >= s.height)
+            throw UsageError("--show-vectors must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
+                             std::to_string(s.height) + " picture" + got(*v));
+        if (c.turntable) throw UsageError("--show-vectors and --turntable: the vectors are at one pixel of one picture, give one of them");
+        c.vectorsAt = xy;
     }
     c.screenshotDir = o["--screenshot-dir"].value_or(".");
     std::error_code error;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lightlab::app {
@@ -25,6 +26,12 @@ struct CommandLine {
     std::optional<core::Comparison> compare;  // view, render: the halves' parameter and values (--compare)
     float uiScale = 0.0f;       // view: the panel's scale (--ui-scale); 0: the monitor's
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
+    // render: the vectors drawn at a pixel (--show-vectors), the lights' gizmos (--gizmos), an
+    // animation of this many frames turning about Y (--turntable) at `fps`.
+    std::optional<std::pair<int, int>> vectorsAt;
+    bool gizmos = false;
+    int turntable = 0;
+    double fps = 24.0;
     // eggs: the rows whose names, family or order contain this (any case; empty: all), sorted by
     // a column, as a table or CSV.
     std::string eggsSearch, eggsSort = "name", eggsFormat = "table";

@@ -11,13 +11,16 @@ namespace lightlab::app {
 void SceneView::drawScene(const core::SceneState& state, int width, int height) { mRenderer.render(state, width, height); }
 
 void SceneView::picture(const core::SceneState& state, int width, int height, GLuint target) {
-    if (!mOffscreen || mOffscreen->width() != width || mOffscreen->height() != height) {
-        mOffscreen.emplace(width, height);
+    if (!mOffscreen || mOffscreen->width() != width || mOffscreen->height() != height ||
+        mOffscreenSamples != offscreenSamples(state)) {
+        mOffscreenSamples = offscreenSamples(state);
+        mOffscreen.emplace(width, height, mOffscreenSamples);
         mDrawn.reset();
     }
     if (!pictureIsFor(state)) {
         mOffscreen->bind();
         drawScene(state, width, height);
+        mOffscreen->resolve();
         mDrawn = state;
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);

@@ -48,6 +48,8 @@ public:
 protected:
     // The picture of the state into the bound framebuffer (the window's draws a comparison).
     virtual void drawScene(const core::SceneState& state, int width, int height);
+    // The samples a pixel of the offscreen picture drawScene draws into.
+    virtual int offscreenSamples(const core::SceneState& state) const { return state.samples; }
     render::Renderer& renderer() { return mRenderer; }
 
 private:
@@ -56,6 +58,7 @@ private:
 
     render::Renderer mRenderer;
     std::optional<render::Framebuffer> mOffscreen;
+    int mOffscreenSamples = 1;  // the samples asked of it (it may have fewer)
     std::optional<core::SceneState> mDrawn;  // the state the offscreen picture shows
     // The probe: a surface point (kept in object space, so it turns with the object).
     std::optional<core::RayHit> mProbe;

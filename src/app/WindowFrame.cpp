@@ -37,9 +37,13 @@ void drawPicture(render::Renderer& renderer, const core::SceneState& state,
         const core::SceneState side = core::comparedSide(state, *comparison, right);
         const int w = right ? core::rightWidth(width) : core::leftWidth(width);
         std::optional<render::Framebuffer>& half = halves.side[right];
-        if (!half || half->width() != w || half->height() != height) half.emplace(w, height);
+        if (!half || half->width() != w || half->height() != height || halves.samples[right] != side.samples) {
+            half.emplace(w, height, side.samples);
+            halves.samples[right] = side.samples;
+        }
         half->bind();
         renderer.render(side, w, height);
+        half->resolve();
         glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
         half->copyInto(right ? core::leftWidth(width) : 0);
     }

@@ -20,6 +20,7 @@ namespace lightlab::app {
 // would round the interpolated values differently on llvmpipe), then copied side by side.
 struct Halves {
     std::optional<render::Framebuffer> side[2];
+    int samples[2] = {1, 1};  // asked of each
 };
 // The labels of a comparison: a dark band as wide as the picture with NAME=A centred over the
 // left half and NAME=B over the right (the value alone where the name does not fit), larger on a
@@ -58,6 +59,8 @@ public:
 
 private:
     void drawScene(const core::SceneState& state, int width, int height) override;
+    // A comparison's halves are multisampled each, then copied into a plain picture.
+    int offscreenSamples(const core::SceneState& state) const override { return mComparison ? 1 : state.samples; }
 
     std::optional<core::Comparison> mComparison;
     ui::ImGuiLayer mImGui;

@@ -62,24 +62,32 @@ SurfacePoint surfacePoint(const SceneState& s, const RayHit& hit) {
             unitOr(normalMatrix(model) * hit.objectNormal, glm::vec3(0, 1, 0))};
 }
 
-Mesh probeArrows(const SceneState& s, const RayHit& hit) {
+std::vector<ProbeVector> probeVectors(const SceneState& s, const RayHit& hit) {
     const SurfacePoint point = surfacePoint(s, hit);
     const glm::vec3 p = point.position, n = point.normal;
     const glm::vec3 v = unitOr(s.eye - p, n);
-    LineMesh out;
-    const auto arrow = [&](glm::vec3 d, glm::vec3 color) { out.arrow(p, d, ARROW_LENGTH, across(d, v), color); };
-    arrow(n, NORMAL_ARROW);
-    for (const LightSource& light : s.lights) {
+    std::vector<ProbeVector> out;
+    out.push_back({"n", p, n, NORMAL_ARROW});
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        const LightSource& light = s.lights[i];
         const glm::vec3 l = light.kind == LightKind::Directional ? unitOr(-light.direction, n)
                                                                   : unitOr(light.position - p, n);
-        arrow(l, visible(light.color));
+        out.push_back({s.lights.size() == 1 ? "l" : "l" + std::to_string(i), p, l, visible(light.color)});
     }
-    arrow(v, VIEW_ARROW);
-    const LightSource& first = s.lights.front();
-    const glm::vec3 l = first.kind == LightKind::Directional ? unitOr(-first.direction, n) : unitOr(first.position - p, n);
-    const glm::vec3 mirror = s.specularModel == SpecularModel::Phong ? unitOr(2.0f * glm::dot(n, l) * n - l, n)
-                                                                     : unitOr(l + v, n);
-    arrow(mirror, MIRROR_ARROW);
+    out.push_back({"v", p, v, VIEW_ARROW});
+    const glm::vec3 l = out[1].direction;  // light 0's
+    const bool phong = s.specularModel == SpecularModel::Phong;
+    const glm::vec3 mirror = phong ? unitOr(2.0f * glm::dot(n, l) * n - l, n) : unitOr(l + v, n);
+    out.push_back({phong ? "r" : "h", p, mirror, MIRROR_ARROW});
+    return out;
+}
+
+Mesh probeArrows(const SceneState& s, const RayHit& hit) {
+    const std::vector<ProbeVector> vectors = probeVectors(s, hit);
+    const glm::vec3 v = vectors[vectors.size() - 2].direction;  // each head lies in the plane facing the viewer
+    LineMesh out;
+    for (const ProbeVector& a : vectors)
+        out.arrow(a.from, a.direction, ARROW_LENGTH, across(a.direction, v), a.color);
     return std::move(out.mesh);
 }
 

@@ -6,6 +6,9 @@
 #include "core/RayCast.h"
 #include "core/SceneState.h"
 
+#include <string>
+#include <vector>
+
 namespace lightlab::core {
 
 // The colours of the probe's arrows (each light's l is drawn in that light's colour).
@@ -21,6 +24,15 @@ struct SurfacePoint {
     glm::vec3 position{0.0f}, normal{0.0f};
 };
 SurfacePoint surfacePoint(const SceneState& state, const RayHit& hit);
+
+// The vectors of the equations at the hit's point, as the arrows draw them: n, l (l0, l1, ...
+// where there are several lights), v, and r or h; each a unit direction from the point.
+struct ProbeVector {
+    std::string name;
+    glm::vec3 from{0.0f}, direction{0.0f}, color{0.0f};
+    glm::vec3 tip() const { return from + direction * ARROW_LENGTH; }
+};
+std::vector<ProbeVector> probeVectors(const SceneState& state, const RayHit& hit);
 
 // World-space arrows from the hit's point: n, l_i for each light (in its colour, grey where it
 // is too dark to see), v, and r or h of light 0 (by the specular model), each ARROW_LENGTH long

@@ -1,5 +1,6 @@
 #pragma once
 // An 8-bit RGBA picture, rows top to bottom (as PNG stores them), 4 bytes a pixel.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -20,5 +21,16 @@ struct Image {
         return {pixels[i], pixels[i + 1], pixels[i + 2], pixels[i + 3]};
     }
 };
+
+// A picture drawn over a transparent clear colour, multisampled, holds each edge pixel's colour
+// already multiplied by its coverage (its alpha): divided back, as a PNG's straight alpha wants.
+inline void unpremultiply(Image& image) {
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) {
+        const unsigned a = image.pixels[i + 3];
+        if (a == 255) continue;
+        for (std::size_t c = 0; c < 3; ++c)
+            image.pixels[i + c] = a == 0 ? 0 : std::uint8_t(std::min(255u, (image.pixels[i + c] * 255u + a / 2) / a));
+    }
+}
 
 }  // namespace lightlab::core

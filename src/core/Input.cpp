@@ -48,6 +48,7 @@ std::optional<Action> actionForKey(Key key) {
         case Key::F4: return Action::SpecularUp;
         case Key::F5: return Action::ShininessDown;
         case Key::F6: return Action::ShininessUp;
+        case Key::F7: return Action::ToggleSamples;
         case Key::Digit1: return Action::StageAmbient;
         case Key::Digit2: return Action::StageDiffuse;
         case Key::Digit3: return Action::StageEllipsoid;
@@ -128,6 +129,7 @@ bool applyAction(SceneState& s, Action action) {
         case Action::SpecularUp: s.specular = steppedUnit(s.specular, SPECULAR_KEY_STEPS, +1); break;
         case Action::ShininessDown: s.shininess = scaledShininess(s.shininess, -1); break;
         case Action::ShininessUp: s.shininess = scaledShininess(s.shininess, +1); break;
+        case Action::ToggleSamples: s.samples = s.samples == 1 ? SAMPLES_KEY_VALUE : 1; return true;
         case Action::ResetView: {
             const SceneState start;
             s.eye = start.eye;
@@ -199,6 +201,7 @@ std::span<const KeyHelp> keyHelp() {
         {"G", "gamma 1 / 2.2"},
         {"F3 / F4", "k_s - / + 0.1"},
         {"F5 / F6", "shininess / 2, * 2"},
+        {"F7", "smooth edges: 4 samples a pixel / 1 (exact pixels)"},
         {"T", "one-sided / two-sided light"},
         {"A", "axes"},
         {"K", "normals drawn as lines"},

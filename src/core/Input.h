@@ -11,10 +11,11 @@ namespace lightlab::core {
 // What the keys step through, within LIGHTING.md's ranges.
 constexpr int SPECULAR_KEY_STEPS = 10;                           // F3 / F4: k_s -/+ 1/10, in [0, 1]
 constexpr float SHININESS_KEY_MIN = 1.0f, SHININESS_KEY_MAX = 1024.0f;  // F5 / F6 halve / double alpha
-constexpr float GAMMA_KEY_VALUE = float(2.2);  // G: gamma 1 <-> this, the float --gamma 2.2 parses to
+constexpr float GAMMA_KEY_VALUE = float(2.2);
+constexpr int SAMPLES_KEY_VALUE = 4;  // F7: 1 sample <-> this many (smooth edges)  // G: gamma 1 <-> this, the float --gamma 2.2 parses to
 
 enum class Key {
-    Up, Down, Left, Right, F1, F2, F3, F4, F5, F6,
+    Up, Down, Left, Right, F1, F2, F3, F4, F5, F6, F7,
     Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
     N, O, E, P, M, V, G, F12, Escape,
     Home, Plus, Minus, T, A, F11, Tab, L, K, H,
@@ -48,6 +49,7 @@ enum class Action {
     SpecularUp,           // F4: k_s + 0.1
     ShininessDown,        // F5: alpha halved, kept in [1, 1024]
     ShininessUp,          // F6: alpha doubled
+    ToggleSamples,        // F7: multisampling off (1 sample, the exact pixels) <-> SAMPLES_KEY_VALUE samples
     ResetView,            // Home: the eye, the rotation and the zoom as they start
     ZoomIn,               // +: zoom * 1.25, kept in [MIN_ZOOM, MAX_ZOOM]
     ZoomOut,              // -: zoom / 1.25

@@ -27,6 +27,7 @@ constexpr double INF = std::numeric_limits<double>::infinity();
 
 constexpr std::array<std::string_view, 2> SPECULAR_MODEL_CHOICES = {"phong", "blinn-phong"};
 constexpr std::array<std::string_view, 2> SHADING_CHOICES = {"fragment", "vertex"};
+constexpr std::array<std::string_view, 2> ORNAMENT_EDGES_CHOICES = {"smooth", "sharp"};
 constexpr std::array<std::string_view, 3> TERM_CHOICES = {"ambient", "diffuse", "specular"};
 constexpr std::array<std::string_view, 3> LIGHT_KIND_CHOICES = {"directional", "point", "spot"};
 constexpr std::array<std::string_view, 10> EGG_PRESET_CHOICES = {"hen",           "guillemot",    "ostrich", "mallard",
@@ -216,6 +217,14 @@ const Parameter PARAMETERS[] = {
              ".toml file (docs/patterns.md)",
      .title = "pattern",
      .get = [](const SceneState& s) -> std::optional<Value> { return s.patternFile.empty() ? s.patternName : s.patternFile; }},
+    {.name = "ornament-edges", .type = T::Choice, .valueName = "E", .choices = ORNAMENT_EDGES_CHOICES,
+     .defaultText = "smooth",
+     .help = "the pisanka's motif edges: smooth (each filtered over its pixels; lines thinner than a pixel fade) or "
+             "sharp (every pixel the reference's colour at its centre, for checking)",
+     .set = [](SceneState& s, const Value& v) { s.ornamentEdges = OrnamentEdges(indexOf(ORNAMENT_EDGES_CHOICES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         return std::string(ORNAMENT_EDGES_CHOICES[std::size_t(s.ornamentEdges)]);
+     }},
     {.name = "stacks", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
      .defaultText = "50; eggs 96", .help = "segments along X",
      .set = [](SceneState& s, const Value& v) { s.stacks = int(number(v)); },
@@ -294,9 +303,25 @@ const Parameter PARAMETERS[] = {
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return termNames(s.terms); }},
     {.name = "background", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
-     .help = "the background colour (1,1,1 for printed handouts)",
-     .set = [](SceneState& s, const Value& v) { s.background = vec(v); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.background); }},
+     .help = "the background colour (1,1,1 for printed handouts), or transparent: a PNG with alpha, clear where "
+             "nothing is drawn",
+     .word = "transparent",
+     .set = [](SceneState& s, const Value& v) {
+         s.transparentBackground = std::holds_alternative<std::string>(v);
+         s.background = s.transparentBackground ? glm::vec3(0.0f) : vec(v);
+     },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (s.transparentBackground) return std::string("transparent");
+         return of(s.background);
+     }},
+    {.name = "samples", .type = T::Integer, .valueName = "N", .lo = 1, .hi = 8, .rangeText = "{1, 2, 4, 8}",
+     .defaultText = "1: the exact pixels", .help = "samples a pixel for smooth silhouettes and edges (multisampling)",
+     .set = [](SceneState& s, const Value& v) {
+         const int n = int(number(v));
+         if (n != 1 && n != 2 && n != 4 && n != 8) throw ParameterError("must be 1, 2, 4 or 8");
+         s.samples = n;
+     },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.samples); }},
 };
 
 const LightField LIGHT_FIELDS[] = {
@@ -541,7 +566,8 @@ std::string shortestNumber(double value, bool isDouble) {
 }
 
 std::string allowedText(const Parameter& p) {
-    return allowed(p.type, p.valueName, p.rangeText, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen);
+    const std::string text = allowed(p.type, p.valueName, p.rangeText, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen);
+    return p.word.empty() ? text : text + ", or " + std::string(p.word);
 }
 
 std::string allowedText(const LightField& f) {
@@ -549,6 +575,7 @@ std::string allowedText(const LightField& f) {
 }
 
 void checkParameter(const Parameter& p, ParameterValue& value) {
+    if (const auto* t = std::get_if<std::string>(&value); t && !p.word.empty() && *t == p.word) return;
     check(p.type, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, !isDoubleParameter(p), value, allowedText(p));
 }
 
@@ -616,7 +643,7 @@ Value parseText(ParameterType type, const std::string& text) {
 }  // namespace
 
 ParameterValue parseParameter(const Parameter& p, const std::string& text) {
-    Value value = parseText(p.type, text);
+    Value value = !p.word.empty() && text == p.word ? Value(text) : parseText(p.type, text);
     if (p.type == T::Integer && text.find_first_of(".eE") != std::string::npos) value = std::string();
     checkParameter(p, value);
     return value;

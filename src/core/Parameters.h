@@ -50,6 +50,8 @@ struct Parameter {
     std::string_view help = {};
     std::string_view title = {};  // the window title's label, where the title shows it; empty: not shown
     bool nonZero = false, ordered = false, upperOpen = false;
+    // A word taken in place of the value ("transparent" for the background), held as a text.
+    std::string_view word = {};
     // Stores a checked value; throws ParameterError where it depends on other parameters
     // (--spot-dir without a position).
     void (*set)(SceneState&, const ParameterValue&) = nullptr;

@@ -23,6 +23,9 @@ enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, 
 constexpr int STAGES = 8;
 // Where the sum of LIGHTING.md is evaluated: per fragment (Phong shading) or per vertex (Gouraud).
 enum class Shading { Fragment, Vertex };
+// A pisanka's motif edges: filtered over each pixel (figures) or each pixel the colour at its
+// centre (exactly the CPU reference's, for checking).
+enum class OrnamentEdges { Smooth, Sharp };
 enum class ObjectKind { Cube, Ellipsoid, Hugelschaffer, UniversalEgg, Pisanka };
 constexpr int OBJECT_KINDS = 5;
 
@@ -70,6 +73,7 @@ struct SceneState {
     Ornament pattern = defaultOrnament();    // the pisanka's decoration
     std::string patternName = "classic";     // its preset's name or file, for the title
     std::string patternFile;                 // the .toml file it came from, as given; empty for a preset
+    OrnamentEdges ornamentEdges = OrnamentEdges::Smooth;
     float specular = 0.0f;                   // k_s in [0, 1]
     float shininess = 32.0f;                 // alpha in [1, 1024]
     SpecularModel specularModel = SpecularModel::Phong;
@@ -78,6 +82,8 @@ struct SceneState {
     float gamma = 1.0f;                      // C_out = C_f^(1 / gamma), gamma in [1, 3]
     Terms terms;                             // the parts the sum keeps (--terms)
     glm::vec3 background{0.0f};              // the clear colour
+    bool transparentBackground = false;      // cleared to alpha 0 instead (the picture's PNG has alpha)
+    int samples = 1;                         // multisampling: 1, 2, 4 or 8 (1: the exact pixels)
 
     // The light the sheet's stages are lit by: directional, white, straight down, A_l 0.5.
     static LightSource sheetLight();

@@ -9,7 +9,7 @@
 
 namespace lightlab::io {
 
-std::vector<std::uint8_t> encodePng(const core::Image& image) {
+std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha) {
     std::vector<std::uint8_t> bytes;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -17,7 +17,8 @@ std::vector<std::uint8_t> encodePng(const core::Image& image) {
         png_destroy_write_struct(&png, nullptr);
         throw std::runtime_error("libpng could not start");
     }
-    std::vector<png_byte> row(std::size_t(image.width) * 3);
+    const std::size_t channels = alpha ? 4 : 3;
+    std::vector<png_byte> row(std::size_t(image.width) * channels);
     // libpng reports errors by longjmp; nothing with a destructor is created after this point.
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
@@ -31,13 +32,13 @@ std::vector<std::uint8_t> encodePng(const core::Image& image) {
             out->insert(out->end(), data, data + size);
         },
         nullptr);
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGB,
+    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y) {
         const std::uint8_t* src = image.pixels.data() + std::size_t(y) * std::size_t(image.width) * 4;
         for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < 3; ++c) row[std::size_t(x) * 3 + c] = src[std::size_t(x) * 4 + c];
+            for (std::size_t c = 0; c < channels; ++c) row[std::size_t(x) * channels + c] = src[std::size_t(x) * 4 + c];
         png_write_row(png, row.data());
     }
     png_write_end(png, nullptr);
@@ -45,10 +46,10 @@ std::vector<std::uint8_t> encodePng(const core::Image& image) {
     return bytes;
 }
 
-void writePng(const std::filesystem::path& path, const core::Image& image) {
+void writePng(const std::filesystem::path& path, const core::Image& image, bool alpha) {
     std::vector<std::uint8_t> bytes;
     try {
-        bytes = encodePng(image);
+        bytes = encodePng(image, alpha);
     } catch (const std::exception& e) {
         throw std::runtime_error("cannot write " + core::quoted(path.string()) + ": " + e.what());
     }

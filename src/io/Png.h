@@ -1,5 +1,6 @@
 #pragma once
-// PNG through libpng: 8-bit RGB, no gamma chunk (the values are written as computed).
+// PNG through libpng: 8-bit RGB, or RGBA where the picture has a transparent background; no gamma
+// chunk (the values are written as computed).
 #include "core/Image.h"
 
 #include <cstdint>
@@ -9,9 +10,9 @@
 namespace lightlab::io {
 
 // The PNG file's bytes. Throws std::runtime_error when libpng fails.
-std::vector<std::uint8_t> encodePng(const core::Image& image);
+std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha = false);
 
 // Atomic (io/AtomicFile.h); throws std::runtime_error naming the file on failure.
-void writePng(const std::filesystem::path& path, const core::Image& image);
+void writePng(const std::filesystem::path& path, const core::Image& image, bool alpha = false);
 
 }  // namespace lightlab::io

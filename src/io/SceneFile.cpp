@@ -101,6 +101,7 @@ private:
         std::string must(" ");  // appended piece by piece: GCC 12's -Wrestrict misfires on " " + std::string
         must.append(tomlAllowed(p.type, core::allowedText(p))).append(", got ").append(describe(node));
         auto value = shaped(p.type, node);
+        if (const auto* word = node.as_string(); word && !p.word.empty() && word->get() == p.word) value = word->get();
         if (!value) fail(node.source(), std::string(p.name) + must);
         try {
             if (const auto* text = std::get_if<std::string>(&*value); text && p.type == ParameterType::List)

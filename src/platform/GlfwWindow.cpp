@@ -31,6 +31,7 @@ std::optional<core::Key> translate(int key, int mods) {
         case GLFW_KEY_F4: return core::Key::F4;
         case GLFW_KEY_F5: return core::Key::F5;
         case GLFW_KEY_F6: return core::Key::F6;
+        case GLFW_KEY_F7: return core::Key::F7;
         case GLFW_KEY_1: case GLFW_KEY_KP_1: return core::Key::Digit1;
         case GLFW_KEY_2: case GLFW_KEY_KP_2: return core::Key::Digit2;
         case GLFW_KEY_3: case GLFW_KEY_KP_3: return core::Key::Digit3;

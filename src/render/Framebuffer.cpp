@@ -1,5 +1,6 @@
 #include "render/Framebuffer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -7,28 +8,61 @@
 
 namespace lightlab::render {
 
-Framebuffer::Framebuffer(int width, int height) : mWidth(width), mHeight(height) {
+int maxSamples() {
+    GLint n = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &n);
+    return std::max(1, int(n));
+}
+
+Framebuffer::Framebuffer(int width, int height, int samples)
+    : mWidth(width), mHeight(height), mSamples(std::clamp(samples, 1, maxSamples())) {
     while (glGetError() != GL_NO_ERROR) {
     }
     glBindRenderbuffer(GL_RENDERBUFFER, mColor.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, mDepth.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-    const GLenum error = glGetError();
+    if (mSamples > 1) {
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, mSamples, GL_DEPTH_COMPONENT24, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, mMultisampledColor.id());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, mSamples, GL_RGBA8, width, height);
+    } else {
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    }
+    GLenum error = glGetError();
     glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, mColor.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, mDepth.id());
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (mSamples > 1) {
+        glBindFramebuffer(GL_FRAMEBUFFER, mMultisampled.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, mMultisampledColor.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, mDepth.id());
+        if (status == GL_FRAMEBUFFER_COMPLETE) status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    } else {
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, mDepth.id());
+        status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    }
+    if (error == GL_NO_ERROR) error = glGetError();
     if (error == GL_NO_ERROR && status == GL_FRAMEBUFFER_COMPLETE) return;
-    const std::size_t mib = (std::size_t(width) * std::size_t(height) * 8) >> 20;
+    const std::size_t mib = (std::size_t(width) * std::size_t(height) * (8 + 8 * std::size_t(mSamples > 1 ? mSamples : 0))) >> 20;
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", unsigned(error != GL_NO_ERROR ? error : status));
     throw std::runtime_error("out of memory: the driver cannot make the " + std::to_string(width) + " x " +
-                             std::to_string(height) + " offscreen picture (about " + std::to_string(mib) +
-                             " MiB; GL " + code + "); try a smaller --width and --height");
+                             std::to_string(height) + " offscreen picture" +
+                             (mSamples > 1 ? " with " + std::to_string(mSamples) + " samples a pixel" : std::string()) +
+                             " (about " + std::to_string(mib) + " MiB; GL " + code + "); try a smaller --width and --height" +
+                             (mSamples > 1 ? " or fewer --samples" : ""));
 }
 
-void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id()); }
+void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mSamples > 1 ? mMultisampled.id() : mFramebuffer.id()); }
+
+void Framebuffer::resolve() const {
+    if (mSamples > 1) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, mMultisampled.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, mFramebuffer.id());
+        glBlitFramebuffer(0, 0, mWidth, mHeight, 0, 0, mWidth, mHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id());
+}
 
 void Framebuffer::copyInto(int x) const {
     GLint target = 0;

@@ -1,6 +1,8 @@
 #pragma once
 // An offscreen RGBA8 colour + 24-bit depth framebuffer (headless rendering and tests), and the
-// read-back of whatever framebuffer is bound, as an Image with rows top to bottom.
+// read-back of whatever framebuffer is bound, as an Image with rows top to bottom. Multisampled
+// (--samples), it is drawn with that many samples a pixel and resolved into a plain picture, the
+// one every copy and read takes.
 #include "core/Image.h"
 #include "render/GlObject.h"
 
@@ -11,10 +13,17 @@ namespace lightlab::render {
 
 class Framebuffer {
 public:
-    // Throws std::runtime_error when the driver cannot make it complete.
-    Framebuffer(int width, int height);
+    // Throws std::runtime_error when the driver cannot make it complete. `samples` above what the
+    // driver offers (GL_MAX_SAMPLES) become that many: samples() says how many it has.
+    Framebuffer(int width, int height, int samples = 1);
+    // Binds the framebuffer to draw into (the multisampled one, where there are samples).
     void bind() const;
+    // After drawing: averages each pixel's samples into the picture (nothing to do at 1 sample)
+    // and binds that picture, to read it or to draw more over it without samples.
+    void resolve() const;
+    // The resolved picture's framebuffer.
     GLuint id() const { return mFramebuffer.id(); }
+    int samples() const { return mSamples; }
     // Copies the colour, pixel for pixel, into the bound window's back buffer (same size): the
     // window shows exactly the offscreen pixels, whatever its own format's rounding would be.
     void blitToWindow() const;
@@ -27,11 +36,17 @@ public:
     int height() const { return mHeight; }
 
 private:
-    int mWidth, mHeight;
+    int mWidth, mHeight, mSamples;
     Renderbuffer mColor;
     Renderbuffer mDepth;
     FramebufferObject mFramebuffer;
+    // Where there are samples: what is drawn into (mDepth is its depth, mColor the resolved colour).
+    Renderbuffer mMultisampledColor;
+    FramebufferObject mMultisampled;
 };
+
+// The most samples a pixel the current context's framebuffers can have.
+int maxSamples();
 
 // The default framebuffer's back buffer as the one drawn into (bound as GL_DRAW_FRAMEBUFFER).
 void drawToBackBuffer();

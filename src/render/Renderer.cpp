@@ -89,7 +89,7 @@ ProgramLight programLight(const core::LightSource& light) {
     }
     return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
 }
-constexpr std::uint32_t KEY_FLAGS = 6, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
+constexpr std::uint32_t KEY_FLAGS = 7, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
@@ -147,9 +147,10 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state) {
     const bool specular = state.specular > 0.0f && state.effectiveTerms().specular;
     const bool blinn = specular && state.specularModel == core::SpecularModel::BlinnPhong;
     const bool sheet = directional && !specular && count == 1;
+    const bool smoothOrnament = state.ornament() && state.ornamentEdges == core::OrnamentEdges::Smooth;
     return ProgramKey(state.gamma != 1.0f) | ProgramKey(state.shading == core::Shading::Vertex) << 1 |
            ProgramKey(specular) << 2 | ProgramKey(blinn) << 3 | ProgramKey(state.twoSided) << 4 |
-           ProgramKey(sheet) << 5 | ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
+           ProgramKey(sheet) << 5 | ProgramKey(smoothOrnament) << 6 | ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
 namespace {
@@ -157,7 +158,8 @@ namespace {
 // TWO_SIDED, SHEET, and LIGHTS as "LIGHT_POINT(0) LIGHT_SPOT(1) ..."; ORNAMENT with the
 // pattern's ornamentColor() appended.
 ShaderProgram litVariant(std::uint32_t key, std::string_view ornamentSource) {
-    constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA", "GOURAUD", "SPECULAR", "BLINN_PHONG", "TWO_SIDED", "SHEET"};
+    constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA", "GOURAUD", "SPECULAR", "BLINN_PHONG", "TWO_SIDED", "SHEET",
+                                                   "SMOOTH_ORNAMENT"};
     std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
@@ -223,7 +225,7 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
     prepareObject(state);
 
     glViewport(0, 0, width, height);
-    glClearColor(state.background.r, state.background.g, state.background.b, 1.0f);
+    glClearColor(state.background.r, state.background.g, state.background.b, state.transparentBackground ? 0.0f : 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);  // every object is closed and winds counter-clockwise outward

@@ -37,8 +37,8 @@ private:
     // The lit programs: one per key, with or without an ornament. A key is what only a program
     // can leave out on llvmpipe, which runs both sides of a branch (see lighting.glsl): bit 0
     // gamma != 1, bit 1 vertex shading, bit 2 specular light, bit 3 Blinn-Phong (with specular
-    // light), bit 4 two-sided, bit 5 the sheet's one light; bits 6 to 9 the number of lights;
-    // from bit 10, two bits a light, its kind (the lights' layout, written into the program).
+    // light), bit 4 two-sided, bit 5 the sheet's one light, bit 6 a pisanka's smooth ornament edges; bits 7
+    // to 10 the number of lights; from bit 11, two bits a light, its kind (the lights' layout, written into the program).
     using ProgramKey = std::uint32_t;
     static ProgramKey programKey(const core::SceneState& state);
     struct OrnamentProgram {

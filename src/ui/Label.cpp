@@ -38,7 +38,8 @@ int labelWidth(std::string_view text, int scale) {
     return int(std::ceil(width)) * scale;
 }
 
-void drawLabel(core::Image& image, int x, int y, std::string_view text, int scale, int clipLeft, int clipRight) {
+void drawLabel(core::Image& image, int x, int y, std::string_view text, int scale, int clipLeft, int clipRight,
+               std::array<std::uint8_t, 3> color) {
     clipLeft = std::max(clipLeft, 0);
     clipRight = std::min(clipRight, image.width);
     const Font& f = font();
@@ -58,7 +59,8 @@ void drawLabel(core::Image& image, int x, int y, std::string_view text, int scal
                         const int px = x + (gx + u - u0) * scale + sx, py = y + (gy + v - v0) * scale + sy;
                         if (px < clipLeft || py < 0 || px >= clipRight || py >= image.height) continue;
                         std::uint8_t* p = image.pixels.data() + (std::size_t(py) * std::size_t(image.width) + std::size_t(px)) * 4;
-                        for (int k = 0; k < 3; ++k) p[k] = std::uint8_t((p[k] * (255 - alpha) + 255 * alpha + 127) / 255);
+                        for (int k = 0; k < 4; ++k)
+                            p[k] = std::uint8_t((p[k] * (255 - alpha) + (k < 3 ? color[std::size_t(k)] : 255) * alpha + 127) / 255);
                     }
             }
         pen += g->AdvanceX;

@@ -58,14 +58,14 @@ TEST(ShaderSource, GeneratedOrnamentHasEveryLayerInOrderWithExactConstants) {
     o.layers = {{MotifKind::Dots, {0.5f, 8, 0.07f, 0.1f}, {1, 0.5f, 0}, {0, 0, 0, 0}},
                 {MotifKind::Star, {0.3f, 4, 0.2f, 8}, {0.25f, 0, 1}, {0.4f, 0.5f, 0, 0}}};
     const std::string glsl = lightlab::render::ornamentShaderSource(o, 2.6f);
-    const std::size_t dots = glsl.find("motifCovers(4, vec4(0.5, 8.0, 0.0700000003, 0.100000001)");
-    const std::size_t star = glsl.find("motifCovers(8, vec4(0.300000012, 4.0, 0.200000003, 8.0), vec4(0.400000006, 0.5, 0.0, 0.0)");
+    const std::size_t dots = glsl.find("motifCoverage(4, vec4(0.5, 8.0, 0.0700000003, 0.100000001)");
+    const std::size_t star = glsl.find("motifCoverage(8, vec4(0.300000012, 4.0, 0.200000003, 8.0), vec4(0.400000006, 0.5, 0.0, 0.0)");
     ASSERT_NE(dots, std::string::npos) << glsl;
     ASSERT_NE(star, std::string::npos) << glsl;
     EXPECT_LT(dots, star);  // lightest first: the first covering layer wins
-    EXPECT_NE(glsl.find("return vec3(1.0, 0.5, 0.0);"), std::string::npos) << glsl;
-    EXPECT_NE(glsl.find("s, t, rho, 2.5999999)"), std::string::npos) << glsl;
-    EXPECT_NE(glsl.find("return baseColor;"), std::string::npos);
+    EXPECT_NE(glsl.find("color += left * c * vec3(1.0, 0.5, 0.0);"), std::string::npos) << glsl;
+    EXPECT_NE(glsl.find("S, T, rho, 2.5999999)"), std::string::npos) << glsl;
+    EXPECT_NE(glsl.find("return color + left * baseColor;"), std::string::npos);
     // Every float literal reads back as the float it was written from.
     EXPECT_EQ(std::stof("0.0700000003"), 0.07f);
     EXPECT_EQ(std::stof("2.5999999"), 2.6f);

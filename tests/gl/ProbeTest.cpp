@@ -112,6 +112,9 @@ TEST_F(RayProbe, MeasuredEggPixelsMatchTheRayCastReference) {
             s.stage = core::Stage::Pisanka;
             s.egg = core::speciesEgg(*sp, s.egg.length);
             s.pattern = io::loadPattern(pattern).ornament;
+            // Every pixel its centre's colour (the smooth default mixes a pixel's neighbourhood:
+            // FigureTest holds it to the reference a pixel away from every edge).
+            s.ornamentEdges = core::OrnamentEdges::Sharp;
             s.rotateX = 15.0f;
             s.rotateY = sp == pointed ? 30.0f : -40.0f;
             s.zoom = 2.5f;

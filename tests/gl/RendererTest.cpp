@@ -203,6 +203,7 @@ TEST_P(PisankaProbe, MatchesTheReferenceWithItsOrnament) {
     s.stage = core::Stage::Pisanka;
     s.axes = false;
     s.zoom = 2.0f;  // larger on screen: more probes, each further from an ornament's edge
+    s.ornamentEdges = core::OrnamentEdges::Sharp;  // each probe its centre's colour (the smooth default: FigureTest)
     s.rotateX = -20;
     s.rotateY = 35;
     s.lights[0].direction = glm::normalize(glm::vec3(-0.5f, -1, -0.7f));

@@ -185,7 +185,8 @@ def bad_inputs(browser, native):
     with open(os.path.join(ROOT, 'tests', 'cli', 'bad-input.json')) as f:
         cases = json.load(f)
     browser.open('width=320&height=240')
-    not_parameters = {'--scene', '--save-scene', '--scene-out', '--panel', '--ui-scale', '-o', '--at', '--scale'}
+    not_parameters = {'--scene', '--save-scene', '--scene-out', '--panel', '--ui-scale', '-o', '--at', '--scale',
+                      '--turntable', '--fps', '--show-vectors'}
     tried = wrong = 0
     for case in cases:
         args = case['args']

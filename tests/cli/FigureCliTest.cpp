@@ -1,0 +1,203 @@
+// `lightlab render`'s figures through the real binary, read back by independent readers
+// (stb_image for PNG, Pillow for GIF and WebP): a transparent background, the vectors of the
+// equations at a pixel and the lights' gizmos drawn over the picture, and turntables whose every
+// frame is `render --rotate-y` at its angle.
+#include "support/BinaryTest.h"
+
+#include <array>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stb/stb_image.h>
+#include <string>
+#include <vector>
+
+namespace {
+
+// A PNG read back as 8-bit RGBA (whatever its channels), rows top to bottom.
+struct Picture {
+    int width = 0, height = 0, channels = 0;
+    std::vector<unsigned char> rgba;
+    std::array<int, 4> at(int x, int y) const {
+        const unsigned char* p = rgba.data() + (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
+        return {p[0], p[1], p[2], p[3]};
+    }
+};
+
+Picture load(const std::filesystem::path& path) {
+    Picture p;
+    unsigned char* pixels = stbi_load(path.c_str(), &p.width, &p.height, &p.channels, 4);
+    if (!pixels) return p;
+    p.rgba.assign(pixels, pixels + std::size_t(p.width) * std::size_t(p.height) * 4);
+    stbi_image_free(pixels);
+    return p;
+}
+
+class FigureCli : public lightlab::test::BinaryTest {};
+
+}  // namespace
+
+TEST_F(FigureCli, TransparentBackgroundIsClearWhereNothingIsDrawnAndEdgesKeepTheirColour) {
+    const auto r = lightlab({"render", "--background", "transparent", "--samples", "4", "--no-axes", "--rotate-y", "30",
+                             "-o", "clear.png"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Picture p = load(mDir / "clear.png");
+    ASSERT_EQ(p.channels, 4) << "a PNG with an alpha channel";
+    EXPECT_EQ(p.at(0, 0)[3], 0);
+    EXPECT_EQ(p.at(p.width - 1, p.height - 1)[3], 0);
+    EXPECT_EQ(p.at(p.width / 2, p.height / 2)[3], 255);  // the cube
+    int clear = 0, opaque = 0, partial = 0;
+    for (int y = 1; y < p.height - 1; ++y)
+        for (int x = 1; x < p.width - 1; ++x) {
+            const auto c = p.at(x, y);
+            if (c[3] == 0) {
+                EXPECT_EQ(c[0] + c[1] + c[2], 0) << x << "," << y;
+                ++clear;
+            } else if (c[3] == 255) {
+                ++opaque;
+            } else {
+                ++partial;
+                // Straight alpha: a silhouette pixel half covered has the face's colour, not a
+                // colour darkened by its coverage (the green of the cube's faces is >= 127 here).
+                if (c[3] >= 64) EXPECT_GE(c[1], 110) << "edge pixel " << x << "," << y << " alpha " << c[3];
+            }
+        }
+    EXPECT_GT(clear, 300000);
+    EXPECT_GT(opaque, 30000);
+    EXPECT_GT(partial, 300) << "multisampled silhouettes blend into the clear background";
+    // Without samples, nothing is partly clear.
+    ASSERT_EQ(lightlab({"render", "--background", "transparent", "-o", "hard.png"}).status, 0);
+    const Picture hard = load(mDir / "hard.png");
+    std::set<int> alphas;
+    for (std::size_t i = 3; i < hard.rgba.size(); i += 4) alphas.insert(hard.rgba[i]);
+    EXPECT_EQ(alphas, (std::set<int>{0, 255}));
+}
+
+TEST_F(FigureCli, ShowVectorsDrawsTheArrowsAtThePixelAndPrintsWhatProbePrintsThere) {
+    const std::vector<std::string> scene{"--stage", "specular", "--rotate-y", "30", "--light-dir", "-1,-1,-0.5"};
+    std::vector<std::string> args{"render"};
+    args.insert(args.end(), scene.begin(), scene.end());
+    for (const char* a : {"--show-vectors", "400,250", "-o", "vectors.png"}) args.emplace_back(a);
+    const auto r = lightlab(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<std::string> probeArgs{"probe"};
+    probeArgs.insert(probeArgs.end(), scene.begin(), scene.end());
+    probeArgs.emplace_back("--at");
+    probeArgs.emplace_back("400,250");
+    const auto probe = lightlab(probeArgs);
+    ASSERT_EQ(probe.status, 0) << probe.err;
+    // The render's first line says where it wrote; the rest is exactly the probe's.
+    ASSERT_NE(r.out.find('\n'), std::string::npos);
+    EXPECT_EQ(r.out.substr(r.out.find('\n') + 1), probe.out);
+    EXPECT_NE(probe.out.find("pixel (400, 250)"), std::string::npos) << probe.out;
+
+    args = {"render"};
+    args.insert(args.end(), scene.begin(), scene.end());
+    args.emplace_back("-o");
+    args.emplace_back("plain.png");
+    ASSERT_EQ(lightlab(args).status, 0);
+    const Picture figure = load(mDir / "vectors.png"), plain = load(mDir / "plain.png");
+    // n yellow, v cyan, r magenta and l the light's white, within 60 pixels of the probed point,
+    // where the plain picture has none of them.
+    const std::array<std::array<int, 3>, 4> colours{{{255, 255, 0}, {0, 255, 255}, {255, 0, 255}, {255, 255, 255}}};
+    for (const auto& want : colours) {
+        int inFigure = 0, inPlain = 0;
+        for (int y = 190; y <= 310; ++y)
+            for (int x = 340; x <= 460; ++x) {
+                const auto f = figure.at(x, y), p = plain.at(x, y);
+                inFigure += f[0] == want[0] && f[1] == want[1] && f[2] == want[2];
+                inPlain += p[0] == want[0] && p[1] == want[1] && p[2] == want[2];
+            }
+        EXPECT_GT(inFigure, 8) << want[0] << "," << want[1] << "," << want[2];
+        EXPECT_EQ(inPlain, 0) << want[0] << "," << want[1] << "," << want[2];
+    }
+    // Off the point, the figure is the picture.
+    for (int y = 0; y < 100; ++y)
+        for (int x = 0; x < 100; ++x) ASSERT_EQ(figure.at(x, y), plain.at(x, y)) << x << "," << y;
+}
+
+TEST_F(FigureCli, GizmosDrawTheLightsInTheirColour) {
+    ASSERT_EQ(lightlab({"render", "--stage", "point", "--light-color", "1,0.5,0", "--gizmos", "-o", "g.png"}).status, 0);
+    ASSERT_EQ(lightlab({"render", "--stage", "point", "--light-color", "1,0.5,0", "-o", "p.png"}).status, 0);
+    const Picture g = load(mDir / "g.png"), p = load(mDir / "p.png");
+    int changed = 0;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x)
+            if (g.at(x, y) != p.at(x, y)) {
+                ++changed;
+                const auto c = g.at(x, y);  // 0.5 is 127 or 128 in 8 bits
+                EXPECT_TRUE(c[0] == 255 && std::abs(c[1] - 128) <= 1 && c[2] == 0) << x << "," << y;
+            }
+    EXPECT_GT(changed, 20);
+}
+
+namespace {
+
+// An animation read back by Pillow against reference PNGs.
+nlohmann::json readAnimation(const std::filesystem::path& animation, const std::vector<std::filesystem::path>& frames) {
+    std::vector<std::string> args{std::string(LIGHTLAB_SOURCE_DIR) + "/tests/cli/read_animation.py", animation.string()};
+    for (const auto& f : frames) args.push_back(f.string());
+    const auto r = lightlab::test::run("/usr/bin/python3", args, animation.parent_path());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.status == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
+}  // namespace
+
+TEST_F(FigureCli, TurntableFramesAreTheRendersAtTheirAngles) {
+    const std::vector<std::string> scene{"--stage", "pisanka", "--width", "160", "--height", "120", "--rotate-y", "10"};
+    std::vector<std::filesystem::path> frames;
+    for (int i = 0; i < 8; ++i) {
+        const std::string name = "frame" + std::to_string(i) + ".png";
+        std::vector<std::string> args{"render"};
+        args.insert(args.end(), scene.begin(), scene.end());
+        for (const std::string& a : {std::string("--rotate-y"), std::to_string(10 + 45 * i), std::string("-o"), name})
+            args.push_back(a);
+        ASSERT_EQ(lightlab(args).status, 0);
+        frames.push_back(mDir / name);
+    }
+    for (const char* name : {"spin.gif", "spin.webp"}) {
+        std::vector<std::string> args{"render"};
+        args.insert(args.end(), scene.begin(), scene.end());
+        for (const char* a : {"--turntable", "8", "--fps", "20", "-o", name}) args.emplace_back(a);
+        const auto r = lightlab(args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_NE(r.err.find("frame 8 of 8"), std::string::npos) << "a progress line: " << r.err;
+        const nlohmann::json got = readAnimation(mDir / name, frames);
+        ASSERT_EQ(got["frames"], 8) << got.dump();
+        EXPECT_EQ(got["size"], nlohmann::json::array({160, 120}));
+        EXPECT_EQ(got["loop"], 0) << "loops forever";
+        for (int i = 0; i < 8; ++i) {
+            EXPECT_EQ(got["durations"][i], 50) << name << " frame " << i << ": 20 fps";
+            if (std::string(name) == "spin.webp") {
+                EXPECT_EQ(got["max"][i], 0) << "lossless: frame " << i;
+            } else {
+                EXPECT_LT(got["mean"][i].get<double>(), 2.5) << "the palette's error, frame " << i;
+                EXPECT_LE(got["max"][i].get<int>(), 48) << "frame " << i;
+            }
+        }
+    }
+    // Frames of another angle do not match: the comparison can fail.
+    std::vector<std::filesystem::path> shifted(frames.begin() + 1, frames.end());
+    shifted.push_back(frames.front());
+    const nlohmann::json wrong = readAnimation(mDir / "spin.webp", shifted);
+    EXPECT_GT(wrong["max"][0].get<int>(), 100);
+}
+
+TEST_F(FigureCli, TransparentTurntableKeepsItsAlpha) {
+    const auto r = lightlab({"render", "--width", "120", "--height", "90", "--background", "transparent", "--turntable", "4",
+                             "-o", "clear.webp"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(lightlab({"render", "--width", "120", "--height", "90", "--background", "transparent", "-o", "f0.png"}).status, 0);
+    const nlohmann::json got = readAnimation(mDir / "clear.webp", {mDir / "f0.png"});
+    ASSERT_EQ(got["frames"], 4);
+    EXPECT_EQ(got["max"][0], 0);
+    EXPECT_EQ(got["alpha_flips"][0], 0);
+    ASSERT_EQ(lightlab({"render", "--width", "120", "--height", "90", "--background", "transparent", "--turntable", "4",
+                        "-o", "clear.gif"})
+                  .status,
+              0);
+    const nlohmann::json gif = readAnimation(mDir / "clear.gif", {mDir / "f0.png"});
+    EXPECT_EQ(gif["alpha_flips"][0], 0) << "clear where the PNG is clear, opaque where it is opaque";
+}
