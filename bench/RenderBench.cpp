@@ -3,6 +3,7 @@
 // as fans), as glmark2's shading scene draws its 14,348-triangle model. glFinish closes each
 // frame so that the time is the GPU's (or llvmpipe's) too.
 #include "core/SceneState.h"
+#include "io/Animation.h"
 #include "platform/EglContext.h"
 #include "render/Framebuffer.h"
 #include "render/GpuMesh.h"
@@ -11,6 +12,8 @@
 
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 #include <glm/geometric.hpp>
 #include <sys/resource.h>
 
@@ -27,21 +30,27 @@ double processCpuMs() {
     return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
+// Frames of the scene at its size (800 x 600 unless set) and samples, each resolved where it
+// is multisampled.
 void renderFrames(benchmark::State& state, const core::SceneState& scene) {
     platform::EglContext context;  // before any GL object
     render::Renderer renderer;
-    render::Framebuffer framebuffer(800, 600);
+    const int w = scene.width, h = scene.height;
+    render::Framebuffer framebuffer(w, h, scene.samples);
     framebuffer.bind();
     core::SceneState s = scene;
-    renderer.render(s, 800, 600);  // the one upload
+    renderer.render(s, w, h);  // the one upload
     glFinish();
     const std::size_t lookups = render::ShaderProgram::uniformLookups(), uploads = render::GpuMesh::uploads();
     const double cpuStart = processCpuMs();
     for (auto _ : state) {
         s.rotateY += 1.0f;  // a turning object, as with the arrow keys held
-        renderer.render(s, 800, 600);
+        framebuffer.bind();
+        renderer.render(s, w, h);
+        framebuffer.resolve(renderer.drawnRegion());
         glFinish();
     }
+    state.counters["samples"] = double(framebuffer.samples());
     state.counters["cpu_ms_per_frame"] = (processCpuMs() - cpuStart) / double(state.iterations());
     state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["triangles"] = double(core::makeObjectMesh(core::meshParams(s)).triangleCount());
@@ -108,5 +117,51 @@ void BM_RenderFramePisanka(benchmark::State& state) {
     renderFrames(state, s);
 }
 BENCHMARK(BM_RenderFramePisanka)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A figure: the pisanka at 1920 x 1080 with its smooth ornament, 1 sample a pixel against 8
+// (required: at most 3 times the time of 1; the driver may offer fewer, "samples" says how many).
+void BM_RenderFigurePisanka1080p(benchmark::State& state) {
+    core::SceneState s;
+    s.stage = core::Stage::Pisanka;
+    s.width = 1920;
+    s.height = 1080;
+    s.samples = int(state.range(0));
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFigurePisanka1080p)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The smooth ornament's cost against the sharp one, at 800 x 600.
+void BM_RenderFramePisankaSharp(benchmark::State& state) {
+    core::SceneState s;
+    s.stage = core::Stage::Pisanka;
+    s.ornamentEdges = core::OrnamentEdges::Sharp;
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFramePisankaSharp)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `render --stage pisanka --turntable 36 -o spin.gif` without the process around it: 36 frames
+// of 800 x 600 drawn, read back and written as a GIF (required: under 10 s).
+void BM_TurntableGifPisanka(benchmark::State& state) {
+    platform::EglContext context;
+    render::Renderer renderer;
+    render::Framebuffer framebuffer(800, 600);
+    core::SceneState s;
+    s.stage = core::Stage::Pisanka;
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / ("lightlab-bench-" + std::to_string(getpid()) + ".gif");
+    for (auto _ : state) {
+        io::AnimationWriter writer(path, io::AnimationFormat::Gif, 800, 600, 24.0, false);
+        for (int i = 0; i < 36; ++i) {
+            s.rotateY = float(10 * i);
+            framebuffer.bind();
+            renderer.render(s, 800, 600);
+            framebuffer.resolve(renderer.drawnRegion());
+            writer.add(render::readPixels(800, 600));
+        }
+        writer.finish();
+    }
+    std::filesystem::remove(path);
+    state.SetLabel(render::Renderer::contextDescription());
+}
+BENCHMARK(BM_TurntableGifPisanka)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace

@@ -99,22 +99,22 @@ public:
     // the vectors' labels.
     core::Image draw(const core::SceneState& state, const std::optional<core::Comparison>& comparison = std::nullopt,
                      const FigureLines& figure = {}) {
+        std::vector<core::ProbeVector> vectors;
+        core::Mesh lines = core::lightGizmos(state, figure.gizmos ? core::ALL_LIGHT_GIZMOS : 0);
+        if (figure.vectorsAt)
+            if (auto hit = core::castPixel(mesh(state), state, figure.vectorsAt->first, figure.vectorsAt->second)) {
+                vectors = core::probeVectors(state, *hit);
+                core::append(lines, core::probeArrows(state, *hit));
+            }
+        std::vector<glm::vec3> linePoints;  // where the lines lie: the multisampled region must hold them
+        for (const core::Vertex& v : lines.vertices) linePoints.push_back(v.position);
         mFramebuffer.bind();
         withMemory("building and drawing the " + std::string(core::objectName(state.effectiveObject())), meshBytes(state),
                    meshAdvice(state), [&] {
-                       drawPicture(mRenderer, state, comparison, state.width, state.height, mHalves);
+                       drawPicture(mRenderer, state, comparison, state.width, state.height, mHalves, linePoints);
                    });
-        std::vector<core::ProbeVector> vectors;
-        if (figure.vectorsAt || figure.gizmos) {
-            core::Mesh lines = core::lightGizmos(state, figure.gizmos ? core::ALL_LIGHT_GIZMOS : 0);
-            if (figure.vectorsAt)
-                if (auto hit = core::castPixel(mesh(state), state, figure.vectorsAt->first, figure.vectorsAt->second)) {
-                    vectors = core::probeVectors(state, *hit);
-                    core::append(lines, core::probeArrows(state, *hit));
-                }
-            mRenderer.drawOverlay(render::GpuMesh(lines), state, state.width, state.height);
-        }
-        mFramebuffer.resolve();
+        if (!lines.vertices.empty()) mRenderer.drawOverlay(render::GpuMesh(lines), state, state.width, state.height);
+        mFramebuffer.resolve(mRenderer.drawnRegion());
         core::Image image = withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
                                        pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
         labelVectors(image, state, vectors);

@@ -274,6 +274,7 @@ std::string windowTitle(const core::SceneState& s) {
         title += " | " + setting(s, "shading") + " " + std::string(core::findParameter("shading")->title);
     if (s.gamma != 1.0f) title += " | " + titled(s, "gamma");
     if (s.terms != core::Terms{}) title += " | " + titled(s, "terms");
+    if (s.samples > 1) title += " | " + std::to_string(s.samples) + " samples";
     return title;
 }
 
@@ -286,7 +287,8 @@ void writeProbe(std::ostream& out, const core::SceneState& s, const core::Mesh& 
     if (!hit) {
         const glm::vec3 background = unorm8(glm::dvec3(s.background));
         out << "  the ray through this pixel misses the object: the background, "
-            << (background == glm::vec3(0.0f) ? "black " : "") << triple(background, 0)
+            << (s.transparentBackground ? "transparent (alpha 0) " : background == glm::vec3(0.0f) ? "black " : "")
+            << triple(background, 0)
             << (s.axes ? ", or an axis where one crosses it" : "") << "\n"
             << "  rendered          " << triple(rendered, 0) << "\n";
         return;

@@ -20,7 +20,7 @@ void SceneView::picture(const core::SceneState& state, int width, int height, GL
     if (!pictureIsFor(state)) {
         mOffscreen->bind();
         drawScene(state, width, height);
-        mOffscreen->resolve();
+        mOffscreen->resolve(mRenderer.drawnRegion());
         mDrawn = state;
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);

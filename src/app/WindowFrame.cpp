@@ -26,9 +26,10 @@ core::Image labelBand(const core::Comparison& comparison, int width, int height)
 }
 
 void drawPicture(render::Renderer& renderer, const core::SceneState& state,
-                 const std::optional<core::Comparison>& comparison, int width, int height, Halves& halves) {
+                 const std::optional<core::Comparison>& comparison, int width, int height, Halves& halves,
+                 std::span<const glm::vec3> alsoDrawn) {
     if (!comparison) {
-        renderer.render(state, width, height);
+        renderer.render(state, width, height, alsoDrawn);
         return;
     }
     GLint target = 0;
@@ -43,7 +44,7 @@ void drawPicture(render::Renderer& renderer, const core::SceneState& state,
         }
         half->bind();
         renderer.render(side, w, height);
-        half->resolve();
+        half->resolve(renderer.drawnRegion());
         glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
         half->copyInto(right ? core::leftWidth(width) : 0);
     }

@@ -12,6 +12,7 @@
 #include "ui/Panel.h"
 
 #include <optional>
+#include <span>
 #include <string>
 
 namespace lightlab::app {
@@ -29,7 +30,8 @@ core::Image labelBand(const core::Comparison& comparison, int width, int height)
 // The picture of a state into the bound framebuffer: the scene, or with a comparison its two
 // halves, each exactly the picture of its own width, and their labels over the top.
 void drawPicture(render::Renderer& renderer, const core::SceneState& state,
-                 const std::optional<core::Comparison>& comparison, int width, int height, Halves& halves);
+                 const std::optional<core::Comparison>& comparison, int width, int height, Halves& halves,
+                 std::span<const glm::vec3> alsoDrawn = {});
 
 // The window's frame: the scene view (a comparison in two halves where --compare asks), and the
 // panel with the probe's text.

@@ -55,11 +55,20 @@ Framebuffer::Framebuffer(int width, int height, int samples)
 
 void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mSamples > 1 ? mMultisampled.id() : mFramebuffer.id()); }
 
-void Framebuffer::resolve() const {
+void Framebuffer::resolve(const std::optional<DrawnRegion>& drawn) const {
     if (mSamples > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, mMultisampled.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, mFramebuffer.id());
-        glBlitFramebuffer(0, 0, mWidth, mHeight, 0, 0, mWidth, mHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        if (drawn) {
+            glDisable(GL_SCISSOR_TEST);
+            glClearColor(drawn->outside.r, drawn->outside.g, drawn->outside.b, drawn->outside.a);
+            glClear(GL_COLOR_BUFFER_BIT);
+            if (drawn->width > 0 && drawn->height > 0)
+                glBlitFramebuffer(drawn->x, drawn->y, drawn->x + drawn->width, drawn->y + drawn->height, drawn->x, drawn->y,
+                                  drawn->x + drawn->width, drawn->y + drawn->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        } else {
+            glBlitFramebuffer(0, 0, mWidth, mHeight, 0, 0, mWidth, mHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id());
 }

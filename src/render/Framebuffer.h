@@ -7,9 +7,18 @@
 #include "render/GlObject.h"
 
 #include <array>
+#include <glm/vec4.hpp>
+#include <optional>
 #include <cstdint>
 
 namespace lightlab::render {
+
+// The rectangle of a multisampled picture that was drawn (pixels from the bottom-left, GL's
+// way), and the clear colour everywhere else: a resolve copies only the rectangle.
+struct DrawnRegion {
+    int x = 0, y = 0, width = 0, height = 0;
+    glm::vec4 outside{0.0f};
+};
 
 class Framebuffer {
 public:
@@ -19,8 +28,10 @@ public:
     // Binds the framebuffer to draw into (the multisampled one, where there are samples).
     void bind() const;
     // After drawing: averages each pixel's samples into the picture (nothing to do at 1 sample)
-    // and binds that picture, to read it or to draw more over it without samples.
-    void resolve() const;
+    // and binds that picture, to read it or to draw more over it without samples. Given the
+    // region the drawing covered, only that is averaged, the rest cleared to its colour (on
+    // llvmpipe a resolve costs more than the frame at 1 sample).
+    void resolve(const std::optional<DrawnRegion>& drawn = std::nullopt) const;
     // The resolved picture's framebuffer.
     GLuint id() const { return mFramebuffer.id(); }
     int samples() const { return mSamples; }

@@ -130,7 +130,14 @@ std::string Renderer::contextDescription() {
 void Renderer::prepareObject(const core::SceneState& state) {
     const core::MeshParams params = core::meshParams(state);
     if (mObject && params == mObjectParams) return;
-    mObject.emplace(core::makeObjectMesh(params));
+    const core::Mesh mesh = core::makeObjectMesh(params);
+    mObject.emplace(mesh);
+    mObjectMin = glm::vec3(1e30f);
+    mObjectMax = glm::vec3(-1e30f);
+    for (const core::Vertex& v : mesh.vertices) {
+        mObjectMin = glm::min(mObjectMin, v.position);
+        mObjectMax = glm::max(mObjectMax, v.position);
+    }
     mNormals.reset();
     mObjectParams = params;
 }
@@ -221,11 +228,61 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
     p.setAt(INVERSE_GAMMA, 1.0f / state.gamma);
 }
 
-void Renderer::render(const core::SceneState& state, int width, int height) {
+DrawnRegion Renderer::screenRegion(const core::SceneState& state, int width, int height,
+                                   std::span<const glm::vec3> alsoDrawn) const {
+    const glm::mat4 toClip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye);
+    const glm::mat4 objectToClip = toClip * core::modelMatrix(state);
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    bool behind = false;
+    const auto add = [&](const glm::mat4& m, glm::vec3 p) {
+        const glm::vec4 c = m * glm::vec4(p, 1.0f);
+        if (c.w < 1e-3f) {
+            behind = true;
+            return;
+        }
+        const glm::vec2 ndc = glm::vec2(c) / c.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+    };
+    const glm::vec3 grow(state.showNormals ? NORMAL_LINE_LENGTH : 0.0f);
+    for (int corner = 0; corner < 8; ++corner)
+        add(objectToClip, glm::vec3(corner & 1 ? mObjectMax.x + grow.x : mObjectMin.x - grow.x,
+                                    corner & 2 ? mObjectMax.y + grow.y : mObjectMin.y - grow.y,
+                                    corner & 4 ? mObjectMax.z + grow.z : mObjectMin.z - grow.z));
+    if (state.axes)
+        for (glm::vec3 p : {glm::vec3(0.0f), glm::vec3(core::AXES_LENGTH, 0, 0), glm::vec3(0, core::AXES_LENGTH, 0),
+                            glm::vec3(0, 0, core::AXES_LENGTH)})
+            add(toClip, p);
+    for (glm::vec3 p : alsoDrawn) add(toClip, p);
+    DrawnRegion region{0, 0, width, height, glm::vec4(state.background, state.transparentBackground ? 0.0f : 1.0f)};
+    if (behind || lo.x > hi.x) return region;
+    // Two pixels of margin: a multisampled edge reaches into the pixel it ends in.
+    const int x0 = std::max(0, int(std::floor((lo.x * 0.5f + 0.5f) * float(width))) - 2);
+    const int y0 = std::max(0, int(std::floor((lo.y * 0.5f + 0.5f) * float(height))) - 2);
+    const int x1 = std::min(width, int(std::ceil((hi.x * 0.5f + 0.5f) * float(width))) + 2);
+    const int y1 = std::min(height, int(std::ceil((hi.y * 0.5f + 0.5f) * float(height))) + 2);
+    region.x = std::min(x0, width);
+    region.y = std::min(y0, height);
+    region.width = std::max(0, x1 - region.x);
+    region.height = std::max(0, y1 - region.y);
+    return region;
+}
+
+void Renderer::render(const core::SceneState& state, int width, int height, std::span<const glm::vec3> alsoDrawn) {
     prepareObject(state);
 
     glViewport(0, 0, width, height);
     glClearColor(state.background.r, state.background.g, state.background.b, state.transparentBackground ? 0.0f : 1.0f);
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);  // the bound draw framebuffer's
+    mDrawnRegion.reset();
+    if (samples > 1) {
+        // Samples cost memory bandwidth per pixel (llvmpipe clears and resolves them at a quarter
+        // of the speed of a frame): only where the scene can draw, the rest is the clear colour.
+        mDrawnRegion = screenRegion(state, width, height, alsoDrawn);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(mDrawnRegion->x, mDrawnRegion->y, mDrawnRegion->width, mDrawnRegion->height);
+    }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);  // every object is closed and winds counter-clockwise outward
@@ -262,6 +319,7 @@ void Renderer::render(const core::SceneState& state, int width, int height) {
         mAxes.draw();
     }
     glUseProgram(0);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight) {

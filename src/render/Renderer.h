@@ -8,12 +8,14 @@
 // pattern changed.
 #include "core/Image.h"
 #include "core/SceneState.h"
+#include "render/Framebuffer.h"
 #include "render/GpuMesh.h"
 #include "render/ShaderProgram.h"
 
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace lightlab::render {
@@ -21,8 +23,15 @@ namespace lightlab::render {
 class Renderer {
 public:
     Renderer();
-    // framebuffer size in pixels (the window's framebuffer, not its size in screen units).
-    void render(const core::SceneState& state, int framebufferWidth, int framebufferHeight);
+    // framebuffer size in pixels (the window's framebuffer, not its size in screen units). Into a
+    // multisampled framebuffer it clears and draws only the rectangle the scene (and the world
+    // points `alsoDrawn`, lines to be drawn over it before the resolve) covers on the screen:
+    // drawnRegion() gives it to Framebuffer::resolve.
+    void render(const core::SceneState& state, int framebufferWidth, int framebufferHeight,
+                std::span<const glm::vec3> alsoDrawn = {});
+    // Where the last render() into a multisampled framebuffer drew (nothing after one into a
+    // plain one: the whole picture is drawn).
+    const std::optional<DrawnRegion>& drawnRegion() const { return mDrawnRegion; }
     // An image copied pixel for pixel over the top rows of the bound framebuffer (`height` rows
     // high): the labels of a comparison.
     void drawImageAtTop(const core::Image& image, int framebufferHeight);
@@ -48,6 +57,9 @@ private:
     };
 
     void prepareObject(const core::SceneState& state);
+    // The rectangle of the screen that the object (its bounds), the axes, the normals' lines
+    // and `alsoDrawn` may cover, with a margin; the whole screen where one lies behind the eye.
+    DrawnRegion screenRegion(const core::SceneState& state, int width, int height, std::span<const glm::vec3> alsoDrawn) const;
     // The plain lit program of a key, built the first time it is drawn.
     const ShaderProgram& litProgram(ProgramKey key);
     // The lit program of this ornament and key, built when the ornament (or the egg's length)
@@ -63,6 +75,8 @@ private:
     std::optional<GpuMesh> mObject;
     std::optional<GpuMesh> mNormals;  // --show-normals: the object's normals as lines, made when first shown
     core::MeshParams mObjectParams;
+    glm::vec3 mObjectMin{0.0f}, mObjectMax{0.0f};  // the object's bounds in object space
+    std::optional<DrawnRegion> mDrawnRegion;
     Texture mImage;  // drawImageAtTop's, through mImageFramebuffer
     FramebufferObject mImageFramebuffer;
     int mImageWidth = 0, mImageHeight = 0;

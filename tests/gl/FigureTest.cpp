@@ -27,7 +27,7 @@ protected:
         render::Framebuffer framebuffer(WIDTH, HEIGHT, s.samples);
         framebuffer.bind();
         sRenderer->render(s, WIDTH, HEIGHT);
-        framebuffer.resolve();
+        framebuffer.resolve(sRenderer->drawnRegion());
         return render::readPixels(WIDTH, HEIGHT);
     }
 
@@ -276,4 +276,34 @@ TEST_F(Figure, TheDriverSaysHowManySamplesItHas) {
     EXPECT_EQ(eight.samples(), std::min(8, most));
     render::Framebuffer one(64, 64, 1);
     EXPECT_EQ(one.samples(), 1);
+}
+
+// Multisampled, only the rectangle the scene covers is cleared, drawn and resolved: the picture
+// is the one of the whole screen multisampled (a point behind the eye makes the region the
+// whole screen), pixel for pixel.
+TEST_F(Figure, TheMultisampledRegionIsThePictureOfTheWholeScreen) {
+    for (core::Stage stage : {core::Stage::Diffuse, core::Stage::Pisanka, core::Stage::Spot}) {
+        core::SceneState s;
+        s.stage = stage;
+        core::applyStage(s, stage);
+        s.samples = 4;
+        s.rotateX = 10.0f;
+        s.rotateY = -25.0f;
+        s.showNormals = stage == core::Stage::Diffuse;
+        render::Framebuffer framebuffer(WIDTH, HEIGHT, 4);
+        framebuffer.bind();
+        sRenderer->render(s, WIDTH, HEIGHT);
+        ASSERT_TRUE(sRenderer->drawnRegion());
+        const render::DrawnRegion region = *sRenderer->drawnRegion();
+        EXPECT_LT(region.width * region.height, WIDTH * HEIGHT) << "the scene leaves some of the screen";
+        framebuffer.resolve(sRenderer->drawnRegion());
+        const core::Image part = render::readPixels(WIDTH, HEIGHT);
+        const glm::vec3 behind = s.eye * 2.0f;
+        framebuffer.bind();
+        sRenderer->render(s, WIDTH, HEIGHT, std::span<const glm::vec3>(&behind, 1));
+        EXPECT_EQ(sRenderer->drawnRegion()->width * sRenderer->drawnRegion()->height, WIDTH * HEIGHT);
+        framebuffer.resolve(sRenderer->drawnRegion());
+        const core::Image whole = render::readPixels(WIDTH, HEIGHT);
+        EXPECT_TRUE(part.pixels == whole.pixels) << core::stageName(stage);
+    }
 }

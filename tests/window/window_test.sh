@@ -2,7 +2,7 @@
 # The window under Xvfb with real key presses (xdotool, through XTEST): after F2 three times and
 # the arrows, F12's screenshot must equal `lightlab render` with --ambient and --rotate-* set to
 # match, pixel for pixel; likewise after the stage keys, N, a held key and a resize, and after the
-# keys of LIGHTING.md's model (5-8, M, V, G, F3-F6); and the mouse's drags and wheel and the
+# keys of LIGHTING.md's model (5-8, M, V, G, F3-F6), F7's multisampling; and the mouse's drags and wheel and the
 # presenter's keys, each checked through a Ctrl+S scene rendered against F12's screenshot; and the
 # panel (Tab, Shift+F12, a field typed into).
 # Usage: window_test.sh PATH/TO/lightlab
@@ -114,6 +114,11 @@ screenshot_matches --stage ellipsoid --normals smooth --ambient 0.7 --rotate-x 5
 press 4
 expect_title "pisanka"
 screenshot_matches --stage pisanka --ambient 0.7 --rotate-x 5 --rotate-y -10
+# F7: 4 samples a pixel (smooth silhouettes), as render --samples 4 draws them; again: 1.
+press F7
+expect_title "4 samples"
+screenshot_matches --stage pisanka --samples 4 --ambient 0.7 --rotate-x 5 --rotate-y -10
+press F7
 
 press 1
 expect_title "lightlab | ambient"
