@@ -21,11 +21,20 @@ mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # scene SCENE-FILE PICTURE OPTIONS...: the options' scene saved as SCENE-FILE, then the picture
-# drawn from that file alone.
+# drawn from that file alone, with the figure's lines (--show-vectors X,Y, --gizmos: they draw
+# over a scene, they are not part of it).
 scene() {
   local file=$1 picture=$2; shift 2
-  "$bin" render "$@" -o "$work/options.png" --save-scene "$file" >/dev/null
-  "$bin" render --scene "$file" -o "$picture" | sed 's/^/  /'
+  local figure=() rest=()
+  while [ $# -gt 0 ]; do
+    case $1 in
+      --show-vectors) figure+=("$1" "$2"); shift 2 ;;
+      --gizmos) figure+=("$1"); shift ;;
+      *) rest+=("$1"); shift ;;
+    esac
+  done
+  "$bin" render "${rest[@]}" -o "$work/options.png" --save-scene "$file" >/dev/null
+  "$bin" render --scene "$file" "${figure[@]}" -o "$picture" | sed -n '1s/^/  /p'  # the first line: what it wrote
 }
 shot() { local name=$1; shift; scene "scenes/gallery/${name#.gallery/}.toml" "$out/$name.png" "$@"; }
 
@@ -45,19 +54,20 @@ echo "Pisanki: every pattern preset"
 mkdir -p "$out/.gallery"
 for pattern in classic hutsul bukovina lemko opole podlasie sorbian; do
   shot ".gallery/pisanka-$pattern" --stage pisanka --pattern "$pattern" --zoom 2.4 --rotate-x 12 --rotate-y 30 --no-axes \
-    --width 480 --height 360
+    --samples 4 --width 480 --height 360
 done
 echo "Egg shapes: every egg preset"
 for egg in hen guillemot ostrich mallard pigeon blackbird house-sparrow king-penguin ural-owl pear; do
   shot ".gallery/egg-$egg" --object universal-egg --egg-preset "$egg" --zoom 2.4 --rotate-x 10 --rotate-y 25 --no-axes \
-    --light-dir -0.3,-1,-0.5 --ambient 0.35 --width 320 --height 240
+    --light-dir -0.3,-1,-0.5 --ambient 0.35 --samples 4 --width 320 --height 240
 done
 echo "Real eggs: ten species of the table from round to pointed (asymmetry at its tenths)"
 mapfile -t species < <("$bin" eggs --sort asymmetry --format csv | tail -n +2 | cut -d, -f1)
 for i in $(seq 0 9); do
   name=${species[$((i * (${#species[@]} - 1) / 9))]}
   shot ".gallery/real-$i-${name// /-}" --object universal-egg --egg-species "$name" --zoom 2.4 --rotate-x 10 \
-    --rotate-y 25 --no-axes --light-dir -0.3,-1,-0.5 --ambient 0.35 --object-color 0.96,0.9,0.74 --width 320 --height 240
+    --rotate-y 25 --no-axes --light-dir -0.3,-1,-0.5 --ambient 0.35 --object-color 0.96,0.9,0.74 --samples 4 --width 320 \
+    --height 240
 done
 echo "The morphospace: every species by asymmetry and ellipticity, some as their eggs"
 "$bin" eggs --plot "$out/egg-morphospace.png" >/dev/null
@@ -73,5 +83,16 @@ for f in "$out"/.gallery/real-*.png; do
   labels+=(-label "${name//-/ }" "$f")
 done
 montage "${labels[@]}" -tile 5x -geometry +4+4 -background black -fill white "$out/gallery-real-eggs.png"
+echo "Edges: the exact pixels (sharp ornament, 1 sample) against a figure's (smooth ornament, 4 samples), magnified 4 times"
+shot ".gallery/edges-1-exact" --stage pisanka --ornament-edges sharp --zoom 1.6 --rotate-x 12 --rotate-y 30 --no-axes \
+  --width 480 --height 360
+shot ".gallery/edges-2-figure" --stage pisanka --samples 4 --zoom 1.6 --rotate-x 12 --rotate-y 30 --no-axes --width 480 \
+  --height 360
+for f in "$out"/.gallery/edges-*.png; do convert "$f" -crop 120x90+150+105 +repage -filter point -resize 400% "$f"; done
+montage -label '%t' "$out"/.gallery/edges-*.png -tile 2x -geometry +4+4 -background black -fill white "$out/gallery-edges.png"
+echo "A turntable for slides: 36 frames, 10 degrees each, as a GIF"
+"$bin" render --stage pisanka --pattern hutsul --zoom 2.2 --rotate-x 12 --no-axes --samples 4 --width 320 --height 240 \
+  --turntable 36 --fps 12 -o "$out/turntable.gif" 2>/dev/null | sed 's/^/  /'
 rm -rf "$out/.gallery"
-echo "  wrote $out/gallery-pisanki.png, $out/gallery-eggs.png, $out/gallery-real-eggs.png and $out/egg-morphospace.png"
+echo "  wrote $out/gallery-pisanki.png, $out/gallery-eggs.png, $out/gallery-real-eggs.png, $out/gallery-edges.png," \
+  "$out/turntable.gif and $out/egg-morphospace.png"

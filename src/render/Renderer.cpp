@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 #include <span>
 #include <string_view>
@@ -54,7 +55,7 @@ std::span<const std::string_view> litUniforms() {
     return views;
 }
 
-constexpr std::string_view UNLIT_UNIFORMS[] = {"projectionMatrix", "modelViewMatrix"};
+constexpr std::string_view UNLIT_UNIFORMS[] = {"projectionMatrix", "modelViewMatrix", "colorScale"};
 constexpr float NORMAL_LINE_LENGTH = 0.15f;
 
 // normalize(x), or 0 for a zero vector (as the reference). A vector already of unit length to
@@ -256,11 +257,13 @@ DrawnRegion Renderer::screenRegion(const core::SceneState& state, int width, int
     for (glm::vec3 p : alsoDrawn) add(toClip, p);
     DrawnRegion region{0, 0, width, height, glm::vec4(state.background, state.transparentBackground ? 0.0f : 1.0f)};
     if (behind || lo.x > hi.x) return region;
-    // Two pixels of margin: a multisampled edge reaches into the pixel it ends in.
-    const int x0 = std::max(0, int(std::floor((lo.x * 0.5f + 0.5f) * float(width))) - 2);
-    const int y0 = std::max(0, int(std::floor((lo.y * 0.5f + 0.5f) * float(height))) - 2);
-    const int x1 = std::min(width, int(std::ceil((hi.x * 0.5f + 0.5f) * float(width))) + 2);
-    const int y1 = std::min(height, int(std::ceil((hi.y * 0.5f + 0.5f) * float(height))) + 2);
+    // A margin: a multisampled edge reaches into the pixel it ends in, a figure's wide lines and
+    // their outlines a few pixels further (drawOverlay).
+    const int margin = 4 + height / 300;
+    const int x0 = std::max(0, int(std::floor((lo.x * 0.5f + 0.5f) * float(width))) - margin);
+    const int y0 = std::max(0, int(std::floor((lo.y * 0.5f + 0.5f) * float(height))) - margin);
+    const int x1 = std::min(width, int(std::ceil((hi.x * 0.5f + 0.5f) * float(width))) + margin);
+    const int y1 = std::min(height, int(std::ceil((hi.y * 0.5f + 0.5f) * float(height))) + margin);
     region.x = std::min(x0, width);
     region.y = std::min(y0, height);
     region.width = std::max(0, x1 - region.x);
@@ -307,6 +310,7 @@ void Renderer::render(const core::SceneState& state, int width, int height, std:
         // Normals of the object's own mesh, turning with it, hidden behind it where it hides them.
         if (!mNormals) mNormals.emplace(core::normalLines(core::makeObjectMesh(mObjectParams), NORMAL_LINE_LENGTH));
         mUnlit.use();
+        mUnlit.set("colorScale", 1.0f);
         mUnlit.set("projectionMatrix", projection);
         mUnlit.set("modelViewMatrix", view * model);
         mNormals->draw();
@@ -314,6 +318,7 @@ void Renderer::render(const core::SceneState& state, int width, int height, std:
     if (state.axes) {
         // The axes stand still in the world (the viewer's frame) while the object turns.
         mUnlit.use();
+        mUnlit.set("colorScale", 1.0f);
         mUnlit.set("projectionMatrix", projection);
         mUnlit.set("modelViewMatrix", view);
         mAxes.draw();
@@ -346,13 +351,27 @@ void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
 }
 
-void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, int width, int height) {
+void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, int width, int height, float lineWidth) {
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     mUnlit.use();
-    mUnlit.set("projectionMatrix", core::projectionMatrix(width, height, state.zoom));
     mUnlit.set("modelViewMatrix", core::viewMatrix(state.eye));
-    lines.draw();
+    const glm::mat4 projection = core::projectionMatrix(width, height, state.zoom);
+    // Core profile lines are one pixel wide: a wider line is the line drawn again at every
+    // whole-pixel offset within half its width, over a black outline one pixel wider.
+    const auto pass = [&](float radius, float colorScale) {
+        mUnlit.set("colorScale", colorScale);
+        const int reach = int(std::floor(radius));
+        for (int dy = -reach; dy <= reach; ++dy)
+            for (int dx = -reach; dx <= reach; ++dx) {
+                if (float(dx * dx + dy * dy) > radius * radius + 0.01f) continue;
+                const glm::vec3 shift(2.0f * float(dx) / float(width), 2.0f * float(dy) / float(height), 0.0f);
+                mUnlit.set("projectionMatrix", glm::translate(glm::mat4(1.0f), shift) * projection);
+                lines.draw();
+            }
+    };
+    if (lineWidth > 1.0f) pass(0.5f * lineWidth + 1.0f, 0.0f);
+    pass(std::max(0.0f, 0.5f * lineWidth - 0.5f), 1.0f);
     glUseProgram(0);
     glEnable(GL_DEPTH_TEST);
 }

@@ -36,8 +36,10 @@ public:
     // high): the labels of a comparison.
     void drawImageAtTop(const core::Image& image, int framebufferHeight);
     // Lines (a core::Mesh of Primitive::Lines, uploaded by the caller) over what is drawn, in
-    // world space, seen as `state` sees, with no depth test: the window's probe and gizmos.
-    void drawOverlay(const GpuMesh& lines, const core::SceneState& state, int framebufferWidth, int framebufferHeight);
+    // world space, seen as `state` sees, with no depth test: the window's probe and gizmos, and a
+    // figure's (wider than a pixel, outlined in black).
+    void drawOverlay(const GpuMesh& lines, const core::SceneState& state, int framebufferWidth, int framebufferHeight,
+                     float lineWidth = 1.0f);
 
     // "GL_RENDERER / GL_VERSION" of the current context.
     static std::string contextDescription();

@@ -118,18 +118,28 @@ TEST_F(FigureCli, ShowVectorsDrawsTheArrowsAtThePixelAndPrintsWhatProbePrintsThe
 }
 
 TEST_F(FigureCli, GizmosDrawTheLightsInTheirColour) {
-    ASSERT_EQ(lightlab({"render", "--stage", "point", "--light-color", "1,0.5,0", "--gizmos", "-o", "g.png"}).status, 0);
-    ASSERT_EQ(lightlab({"render", "--stage", "point", "--light-color", "1,0.5,0", "-o", "p.png"}).status, 0);
+    // On grey, so that the black outline shows against the background too.
+    ASSERT_EQ(lightlab({"render", "--stage", "point", "--light-color", "1,0.5,0", "--background", "0.3,0.3,0.3", "--gizmos",
+                        "-o", "g.png"})
+                  .status,
+              0);
+    ASSERT_EQ(lightlab({"render", "--stage", "point", "--light-color", "1,0.5,0", "--background", "0.3,0.3,0.3", "-o", "p.png"})
+                  .status,
+              0);
     const Picture g = load(mDir / "g.png"), p = load(mDir / "p.png");
-    int changed = 0;
+    int coloured = 0, outline = 0;
     for (int y = 0; y < g.height; ++y)
         for (int x = 0; x < g.width; ++x)
             if (g.at(x, y) != p.at(x, y)) {
-                ++changed;
-                const auto c = g.at(x, y);  // 0.5 is 127 or 128 in 8 bits
-                EXPECT_TRUE(c[0] == 255 && std::abs(c[1] - 128) <= 1 && c[2] == 0) << x << "," << y;
+                // The light's colour (0.5 is 127 or 128 in 8 bits), or the lines' black outline.
+                const auto c = g.at(x, y);
+                const bool light = c[0] == 255 && std::abs(c[1] - 128) <= 1 && c[2] == 0, black = c[0] + c[1] + c[2] == 0;
+                EXPECT_TRUE(light || black) << x << "," << y << ": " << c[0] << "," << c[1] << "," << c[2];
+                coloured += light;
+                outline += black;
             }
-    EXPECT_GT(changed, 20);
+    EXPECT_GT(coloured, 50);
+    EXPECT_GT(outline, coloured / 2) << "the outline is a pixel wider on each side";
 }
 
 namespace {

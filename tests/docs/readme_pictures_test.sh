@@ -82,7 +82,15 @@ for line in "${lines[@]}"; do
         fail "$picture: no scene file $scene (bash scripts/make-docs.sh writes it)"
         continue
     fi
-    if ! "$bin" render --scene "$scene" -o "$work/scene-$name" >"$work/$name.scene.log" 2>&1; then
+    # The figure's lines (--show-vectors X,Y, --gizmos) draw over a scene: given with the file.
+    figure=()
+    for ((i = 2; i < n - 2; i++)); do
+        case ${words[i]} in
+            --show-vectors) figure+=("${words[i]}" "${words[i + 1]}") ;;
+            --gizmos) figure+=("${words[i]}") ;;
+        esac
+    done
+    if ! "$bin" render --scene "$scene" "${figure[@]}" -o "$work/scene-$name" >"$work/$name.scene.log" 2>&1; then
         fail "$scene: lightlab render --scene $scene failed"
         sed 's/^/  /' "$work/$name.scene.log"
         continue
