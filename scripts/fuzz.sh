@@ -96,11 +96,25 @@ fuzz() {
   echo "  $target: ${runs:-?} executions in ${secs:-$seconds} s, corpus $(find "$dir/corpus" -type f | wc -l) inputs, no failure"
 }
 
-echo "Fuzzing: replaying fuzz/corpus, then $seconds s per target"
+# One target: its replay, then its fuzzing from the inputs that pass (to find what else fails);
+# what it prints into $work/TARGET.out, its status into $work/TARGET.status.
+target() {
+  local status=0
+  { replay "$1" "fuzz/corpus/$1" || status=1
+    fuzz "$1" "fuzz/corpus/$1" "$2" || status=1; } >"$work/$1.out" 2>&1
+  echo "$status" >"$work/$1.status"
+}
+# The targets run side by side, as many at once as there are cores (each libFuzzer run is one
+# thread): every target still fuzzes for SECONDS, in less time on the clock.
+echo "Fuzzing: replaying fuzz/corpus, then $seconds s per target, $(nproc) at a time"
 for spec in "pattern 16384" "cmdline 4096" "scene 8192"; do
-  set -- $spec
-  replay "$1" "fuzz/corpus/$1" || failed=1
-  fuzz "$1" "fuzz/corpus/$1" "$2" || failed=1  # from the inputs that pass, to find what else fails
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+  target $spec &
+done
+wait
+for name in pattern cmdline scene; do
+  cat "$work/$name.out"
+  [ "$(cat "$work/$name.status" 2>/dev/null)" = 0 ] || failed=1
 done
 if [ "$failed" -ne 0 ]; then
   echo "lightlab fuzz: FAILED (logs and artifacts kept in $work)"

@@ -14,6 +14,7 @@
 #define TAU 6.28318530717959
 
 vec3 dconst(float c) { return vec3(c, 0.0, 0.0); }
+vec3 dadd(vec3 a, float c) { return vec3(a.x + c, a.yz); }  // a + c for a constant c
 vec3 dmul(vec3 a, vec3 b) { return vec3(a.x * b.x, a.x * b.yz + b.x * a.yz); }
 vec3 ddiv(vec3 a, vec3 b) { return vec3(a.x / b.x, (a.yz * b.x - a.x * b.yz) / (b.x * b.x)); }
 vec3 dabs(vec3 a) { return a.x < 0.0 ? -a : a; }
@@ -50,18 +51,15 @@ float disc(vec3 r, float radius) {
     return h > 0.0 ? (radius / h) * (radius / h) * edgeCoverage(r.x - h, w) : 0.0;
 }
 
-// a + c for a dual a and a constant c.
-vec3 dadd(vec3 a, float c) { return vec3(a.x + c, a.yz); }
-
 vec3 turnsFromNearest(vec3 t, float count, float phase) {
-    return (dfract(dadd(dadd(t * count, -phase), 0.5)) - vec3(0.5, 0.0, 0.0)) / count;
+    return dadd(dfract(dadd(dadd(t * count, -phase), 0.5)), -0.5) / count;
 }
 vec3 turnsToNearest(vec3 t, float count, float phase) { return dabs(turnsFromNearest(t, count, phase)); }
-vec3 triangleWave(vec3 x) { return dconst(1.0) - 4.0 * dabs(dfract(x) - vec3(0.5, 0.0, 0.0)); }
+vec3 triangleWave(vec3 x) { return dadd(-4.0 * dabs(dadd(dfract(x), -0.5)), 1.0); }
 
 vec3 segmentDistance(vec3 px, vec3 py, vec2 a, vec2 b) {
     vec2 ab = b - a;
-    vec3 apx = px - vec3(a.x, 0.0, 0.0), apy = py - vec3(a.y, 0.0, 0.0);
+    vec3 apx = dadd(px, -a.x), apy = dadd(py, -a.y);
     vec3 h = (apx * ab.x + apy * ab.y) / (ab.x * ab.x + ab.y * ab.y);
     h = h.x <= 0.0 ? dconst(0.0) : h.x >= 1.0 ? dconst(1.0) : h;
     return dlength(apx - h * ab.x, apy - h * ab.y);
@@ -84,37 +82,37 @@ float cellRandom(uint i, uint j, uint seed) { return float(hash(i ^ hash(j ^ has
 
 // The share of the pixel at (s, t) (duals) the motif covers; L: the egg's length along its axis.
 float motifCoverage(int kind, vec4 p, vec4 e, vec3 s, vec3 t, float rho, float L) {
-    if (kind == 1) return stroke(s - vec3(p.x, 0.0, 0.0), p.y);
-    if (kind == 2) return solid(dmax(vec3(p.z, 0.0, 0.0) - s, s - vec3(p.w, 0.0, 0.0))) * stroke(turnsFromNearest(t, p.x, 0.0), p.y);
-    if (kind == 3) return stroke(s - (vec3(p.x, 0.0, 0.0) + p.y * triangleWave(t * p.z)), p.w);
-    if (kind == 6) return stroke(s - (vec3(p.x, 0.0, 0.0) + p.y * dsin(TAU * t * p.z)), p.w);
+    if (kind == 1) return stroke(dadd(s, -p.x), p.y);
+    if (kind == 2) return solid(dmax(dadd(-s, p.z), dadd(s, -p.w))) * stroke(turnsFromNearest(t, p.x, 0.0), p.y);
+    if (kind == 3) return stroke(s - dadd(p.y * triangleWave(t * p.z), p.x), p.w);
+    if (kind == 6) return stroke(s - dadd(p.y * dsin(TAU * t * p.z), p.x), p.w);
     if (kind == 4) {
-        vec3 ds = (s - vec3(p.x, 0.0, 0.0)) * L;
+        vec3 ds = (dadd(s, -p.x)) * L;
         vec3 dt = turnsFromNearest(t, p.y, p.w) * TAU * rho;
         return disc(dlength(ds, dt), p.z);
     }
     if (kind == 5) {
         vec3 across = 2.0 * turnsToNearest(t, p.z, p.w + 0.5) * p.z;
-        vec3 along = (s - vec3(p.x, 0.0, 0.0)) / p.y;
+        vec3 along = (dadd(s, -p.x)) / p.y;
         return solid(dmax(-along, along - (dconst(1.0) - across)));
     }
     if (kind == 7) {
         vec2 cell = vec2(TAU * rho / p.z, p.y * L);
-        vec3 qx = dfract(t * p.z) * cell.x, qy = (s - vec3(p.x - 0.5 * p.y, 0.0, 0.0)) * L;
+        vec3 qx = dfract(t * p.z) * cell.x, qy = dadd(s, -(p.x - 0.5 * p.y)) * L;
         vec3 d = dconst(1e30);
         for (int k = 0; k < 14; k += 2) d = dmin(d, segmentDistance(qx, qy, MEANDER[k] * cell, MEANDER[k + 1] * cell));
         return stroke(d, p.w);
     }
     if (kind == 8 || kind == 9) {
         float phase = kind == 8 ? e.y : e.x;
-        vec3 dx = turnsFromNearest(t, p.y, phase) * TAU * rho, dy = (s - vec3(p.x, 0.0, 0.0)) * L;
+        vec3 dx = turnsFromNearest(t, p.y, phase) * TAU * rho, dy = (dadd(s, -p.x)) * L;
         vec3 r = dlength(dx, dy), a = datan(dy, dx);
         vec3 lobe = dabs(dcos(0.5 * p.w * a));
         vec3 reach = kind == 8 ? dconst(e.x) + (1.0 - e.x) * dmul(dmul(lobe, lobe), lobe) : dmax(lobe, dconst(e.y));
         return reach.x > 0.0 ? disc(ddiv(r, reach), p.z) : 0.0;
     }
     if (kind == 10) {
-        vec3 dx = dabs(turnsFromNearest(t, p.z, e.x)) * TAU * rho, dy = (s - vec3(p.x, 0.0, 0.0)) * L;
+        vec3 dx = dabs(turnsFromNearest(t, p.z, e.x)) * TAU * rho, dy = (dadd(s, -p.x)) * L;
         float along = solid(dmax(-dy, dy - dconst((p.y - p.x) * L)));
         float stem = stroke(dx, p.w);
         // Needles at 45 degrees, pointing along the branch: q is constant along each.
@@ -123,7 +121,7 @@ float motifCoverage(int kind, vec4 p, vec4 e, vec3 s, vec3 t, float rho, float L
         return along * max(stem, needle);
     }
     if (kind == 11) {
-        vec3 v = (s - vec3(p.x, 0.0, 0.0)) / (p.y - p.x);
+        vec3 v = (dadd(s, -p.x)) / (p.y - p.x);
         if (v.x >= 1.0 && footprintOf(v) == 0.0) return 0.0;  // sharp: [0, 1), as the CPU
         float inside = solid(dmax(-v, v - dconst(1.0)));
         vec3 u = dfract(t) * p.z, w = v * e.y;

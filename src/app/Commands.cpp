@@ -76,6 +76,12 @@ std::string pictureAdvice(const core::SceneState& s) {
     return "try a smaller --width and --height (now " + std::to_string(s.width) + " x " + std::to_string(s.height) + ")";
 }
 
+// Where the driver offers fewer samples a pixel than asked: what is drawn instead.
+std::string fewerSamples(int asked, int offered) {
+    return "lightlab: the driver offers at most " + std::to_string(offered) + " samples a pixel: " +
+           std::to_string(asked) + " asked (--samples), " + std::to_string(offered) + " drawn";
+}
+
 // What a figure draws over the picture (render's --show-vectors and --gizmos): the window's lines.
 struct FigureLines {
     std::optional<std::pair<int, int>> vectorsAt;  // the pixel whose surface point shows its vectors
@@ -91,8 +97,7 @@ public:
         // into a multisampled one is not GL 3.3's).
         : mFramebuffer(state.width, state.height, comparison ? 1 : state.samples) {
         if (!comparison && mFramebuffer.samples() < state.samples)
-            std::cerr << "lightlab: the driver offers at most " << mFramebuffer.samples() << " samples a pixel: --samples "
-                      << state.samples << " draws with " << mFramebuffer.samples() << std::endl;
+            std::cerr << fewerSamples(state.samples, mFramebuffer.samples()) << std::endl;
     }
     // The state's picture, as `lightlab render` writes it (the background's alpha 0 where it is
     // transparent, edge pixels multiplied by their coverage); with a figure's lines over it, and
@@ -216,7 +221,7 @@ void writeTurntable(Headless& headless, const CommandLine& c) {
     const bool terminal = isatty(fileno(stderr));
     for (int i = 0; i < c.turntable; ++i) {
         frame.rotateY = float(double(c.state.rotateY) + 360.0 * i / c.turntable);
-        core::Image image = headless.draw(frame, c.compare);
+        core::Image image = headless.draw(frame, c.compare, {std::nullopt, c.gizmos});
         if (frame.transparentBackground) core::unpremultiply(image);
         writer.add(image);
         if (terminal) std::cerr << "\rlightlab: turntable frame " << i + 1 << " of " << c.turntable << std::flush;
@@ -264,7 +269,12 @@ int runView(const CommandLine& c) {
         }
     };
     bool dirty = true;
+    int samplesSaid = 1;  // the --samples (or F7's) the driver's fewer samples were last said for
     while (!window.shouldClose()) {
+        if (state.samples > render::maxSamples() && state.samples != samplesSaid) {
+            std::cerr << fewerSamples(state.samples, render::maxSamples()) << std::endl;
+            samplesSaid = state.samples;
+        }
         int width = 0, height = 0;
         window.framebufferSize(width, height);
         if (window.takeDamage()) dirty = true;

@@ -489,6 +489,7 @@ CommandLine interpret(Command command, const Given& o) {
             throw UsageError("--show-vectors must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
                              std::to_string(s.height) + " picture" + got(*v));
         if (c.turntable) throw UsageError("--show-vectors and --turntable: the vectors are at one pixel of one picture, give one of them");
+        if (c.compare) throw UsageError("--show-vectors and --compare: the vectors are at one pixel of one scene, give one of them");
         c.vectorsAt = xy;
     }
     c.screenshotDir = o["--screenshot-dir"].value_or(".");

@@ -169,6 +169,18 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
         choices.assign(presetNames.begin(), presetNames.end());
     }
     const std::string label(name);
+    if (!p->word.empty()) {
+        // The word in place of the value (the background's "transparent"): a box of its own; the
+        // value's widget only while it is not ticked.
+        bool word = std::holds_alternative<std::string>(value);
+        const std::string box = std::string(p->word) + "##" + label;
+        if (ImGui::Checkbox(box.c_str(), &word)) {
+            const ParameterValue picked = word ? ParameterValue(std::string(p->word)) : ParameterValue(std::vector<double>(3, 0.0));
+            changed |= tryEdit(state, label, [&](core::SceneState& next) { p->set(next, picked); });
+            return;
+        }
+        if (word) return;
+    }
     if (!valueWidget(label.c_str(), p->type, choices, p->lo, p->hi, isColour(name), "the stage's", value)) {
         if (ImGui::IsItemHovered() && !p->help.empty()) ImGui::SetTooltip("%s", std::string(p->help).c_str());
         return;

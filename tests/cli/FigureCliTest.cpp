@@ -60,7 +60,9 @@ TEST_F(FigureCli, TransparentBackgroundIsClearWhereNothingIsDrawnAndEdgesKeepThe
                 ++partial;
                 // Straight alpha: a silhouette pixel half covered has the face's colour, not a
                 // colour darkened by its coverage (the green of the cube's faces is >= 127 here).
-                if (c[3] >= 64) EXPECT_GE(c[1], 110) << "edge pixel " << x << "," << y << " alpha " << c[3];
+                if (c[3] >= 64) {
+                    EXPECT_GE(c[1], 110) << "edge pixel " << x << "," << y << " alpha " << c[3];
+                }
             }
         }
     EXPECT_GT(clear, 300000);

@@ -9,6 +9,8 @@
 #include "io/Animation.h"
 #include "support/Process.h"
 
+#include "support/TempDir.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -32,27 +34,7 @@ namespace {
 
 constexpr int W = 96, H = 64, FRAMES = 6;
 
-// A fresh, empty folder per test, removed with everything in it afterwards.
-class TempDir {
-public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        mPath = fs::temp_directory_path() /
-                ("lightlab-animation-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-        fs::remove_all(mPath);
-        fs::create_directories(mPath);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(mPath, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return mPath; }
-
-private:
-    fs::path mPath;
-};
+using test::TempDir;
 
 void put(core::Image& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a) {
     std::uint8_t* p = image.pixels.data() + (std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * 4;

@@ -6,6 +6,7 @@
 #include "core/Shapes.h"
 #include "io/MeshFile.h"
 #include "support/MeshChecks.h"
+#include "support/TempDir.h"
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
@@ -34,27 +35,7 @@ namespace {
 
 constexpr MeshFormat ALL_FORMATS[] = {MeshFormat::Obj, MeshFormat::Ply, MeshFormat::Stl, MeshFormat::Glb};
 
-// A fresh, empty folder per test, removed with everything in it afterwards.
-class TempDir {
-public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        mPath = fs::temp_directory_path() /
-                ("lightlab-io-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-        fs::remove_all(mPath);
-        fs::create_directories(mPath);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(mPath, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return mPath; }
-
-private:
-    fs::path mPath;
-};
+using test::TempDir;
 
 std::vector<char> readBytes(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
