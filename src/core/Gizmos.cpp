@@ -72,7 +72,9 @@ std::vector<ProbeVector> probeVectors(const SceneState& s, const RayHit& hit) {
         const LightSource& light = s.lights[i];
         const glm::vec3 l = light.kind == LightKind::Directional ? unitOr(-light.direction, n)
                                                                   : unitOr(light.position - p, n);
-        out.push_back({s.lights.size() == 1 ? "l" : "l" + std::to_string(i), p, l, visible(light.color)});
+        std::string name("l");  // appended: GCC 12's -Wrestrict misfires on "l" + std::string
+        if (s.lights.size() > 1) name += std::to_string(i);
+        out.push_back({name, p, l, visible(light.color)});
     }
     out.push_back({"v", p, v, VIEW_ARROW});
     const glm::vec3 l = out[1].direction;  // light 0's

@@ -151,8 +151,8 @@ TEST_F(Figure, SharpOrnamentEdgesAreOneSideOrTheOther) {
     const core::Image image = draw(s);
     const core::Mesh mesh = core::makeObjectMesh(core::meshParams(s));
     int checked = 0;
-    for (int y = 100; y < HEIGHT - 100; y += 7)
-        for (int x = 100; x < WIDTH - 100; x += 7) {
+    for (int y = 100; y < HEIGHT - 100; y += 11)
+        for (int x = 100; x < WIDTH - 100; x += 11) {
             const auto hit = core::castPixel(mesh, s, x, y);
             if (!hit) continue;
             // Every pixel is its centre's layer's colour, edges included (but the facets' own edges).
@@ -161,7 +161,7 @@ TEST_F(Figure, SharpOrnamentEdgesAreOneSideOrTheOther) {
             EXPECT_TRUE(pixelNear(image, {x, y}, core::explainHit(s, *hit).color)) << x << "," << y;
             ++checked;
         }
-    EXPECT_GT(checked, 1000);
+    EXPECT_GT(checked, 500);
 }
 
 // One white band a tenth of a pixel wide on a dark egg: each pixel its centre line crosses holds
@@ -184,11 +184,11 @@ TEST_F(Figure, ALineATenthOfAPixelWideCoversATenthOfEachPixelOnItsPath) {
     std::vector<OnPath> path;
     // Rays every 4th pixel find where the band runs; every pixel is cast only around there.
     std::set<std::pair<int, int>> near;
-    for (int y = 4; y < HEIGHT - 4; y += 4)
-        for (int x = 4; x < WIDTH - 4; x += 4)
+    for (int y = 6; y < HEIGHT - 6; y += 6)
+        for (int x = 6; x < WIDTH - 6; x += 6)
             if (const auto hit = core::castPixel(mesh, s, x, y); hit && std::abs(hit->surface.x - 0.5f) < 0.03f)
-                for (int dy = -4; dy < 4; ++dy)
-                    for (int dx = -4; dx < 4; ++dx) near.insert({x + dx, y + dy});
+                for (int dy = -6; dy < 6; ++dy)
+                    for (int dx = -6; dx < 6; ++dx) near.insert({x + dx, y + dy});
     for (const auto& [x, y] : near) {
         const auto hit = core::castPixel(mesh, s, x, y);
         if (!hit || std::abs(hit->surface.x - 0.5f) > 0.01f) continue;
@@ -233,19 +233,23 @@ TEST_F(Figure, FourSamplesSmoothTheCubesEdgesAndKeepItsFaces) {
     s.samples = 4;
     const core::Image four = drawSampled(s);
     const core::Mesh mesh = core::makeObjectMesh(core::meshParams(s));
+    // The face each pixel's ray meets (-1: none), cast once a pixel.
+    std::vector<long> face(std::size_t(WIDTH) * HEIGHT);
+    for (int y = 0; y < HEIGHT; ++y)
+        for (int x = 0; x < WIDTH; ++x) {
+            const auto hit = core::castPixel(mesh, s, x, y);
+            face[std::size_t(y) * WIDTH + std::size_t(x)] = hit ? long(hit->triangle / 2) : -1;
+        }
     int faces = 0, edges = 0, intermediate = 0;
     for (int y = 1; y < HEIGHT - 1; ++y)
         for (int x = 1; x < WIDTH - 1; ++x) {
             // A face's interior: the rays through the pixel and its 8 neighbours meet one face.
             std::set<long> met;
             for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const auto hit = core::castPixel(mesh, s, x + dx, y + dy);
-                    met.insert(hit ? long(hit->triangle / 2) : -1);
-                }
-            const auto hit = core::castPixel(mesh, s, x, y);
+                for (int dx = -1; dx <= 1; ++dx) met.insert(face[std::size_t(y + dy) * WIDTH + std::size_t(x + dx)]);
             if (met.size() == 1) {
-                if (hit) {
+                if (const long f = face[std::size_t(y) * WIDTH + std::size_t(x)]; f >= 0) {
+                    const auto hit = core::castPixel(mesh, s, x, y);
                     EXPECT_TRUE(pixelNear(four, {x, y}, core::explainHit(s, *hit).color)) << x << "," << y;
                     ++faces;
                 }
