@@ -118,6 +118,7 @@ STAGES = [
     'stage=ambient', 'stage=diffuse', 'stage=ellipsoid', 'stage=pisanka',
     'stage=pisanka&pattern=hutsul&egg-preset=hen', 'stage=specular', 'stage=point', 'stage=spot', 'stage=lights',
     'stage=specular&shading=vertex&gamma=2.2', 'stage=ellipsoid&normals=smooth&two-sided=1',
+    'stage=pisanka&samples=4&ornament-edges=sharp', 'stage=diffuse&background=transparent',
 ]
 
 
