@@ -31,8 +31,9 @@ double processCpuMs() {
 }
 
 // Frames of the scene at its size (800 x 600 unless set) and samples, each resolved where it
-// is multisampled.
-void renderFrames(benchmark::State& state, const core::SceneState& scene) {
+// is multisampled; with `readBack`, each frame's picture read back too (what a figure costs
+// `lightlab render` before the PNG is written).
+void renderFrames(benchmark::State& state, const core::SceneState& scene, bool readBack = false) {
     platform::EglContext context;  // before any GL object
     render::Renderer renderer;
     const int w = scene.width, h = scene.height;
@@ -48,6 +49,7 @@ void renderFrames(benchmark::State& state, const core::SceneState& scene) {
         framebuffer.bind();
         renderer.render(s, w, h);
         framebuffer.resolve(renderer.drawnRegion());
+        if (readBack) benchmark::DoNotOptimize(render::readPixels(w, h));
         glFinish();
     }
     state.counters["samples"] = double(framebuffer.samples());
@@ -119,16 +121,20 @@ void BM_RenderFramePisanka(benchmark::State& state) {
 BENCHMARK(BM_RenderFramePisanka)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A figure: the pisanka at 1920 x 1080 with its smooth ornament, 1 sample a pixel against 8
-// (required: at most 3 times the time of 1; the driver may offer fewer, "samples" says how many).
-void BM_RenderFigurePisanka1080p(benchmark::State& state) {
+// (required: at most 3 times the time of 1; the driver may offer fewer, "samples" says how
+// many), drawn, resolved and read back (BM_RenderFramePisanka1080p: drawn and resolved only).
+core::SceneState figureScene(int samples) {
     core::SceneState s;
     s.stage = core::Stage::Pisanka;
     s.width = 1920;
     s.height = 1080;
-    s.samples = int(state.range(0));
-    renderFrames(state, s);
+    s.samples = samples;
+    return s;
 }
+void BM_RenderFigurePisanka1080p(benchmark::State& state) { renderFrames(state, figureScene(int(state.range(0))), true); }
 BENCHMARK(BM_RenderFigurePisanka1080p)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_RenderFramePisanka1080p(benchmark::State& state) { renderFrames(state, figureScene(int(state.range(0)))); }
+BENCHMARK(BM_RenderFramePisanka1080p)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The smooth ornament's cost against the sharp one, at 800 x 600.
 void BM_RenderFramePisankaSharp(benchmark::State& state) {

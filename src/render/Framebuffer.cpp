@@ -23,8 +23,19 @@ Framebuffer::Framebuffer(int width, int height, int samples)
     glBindRenderbuffer(GL_RENDERBUFFER, mDepth.id());
     if (mSamples > 1) {
         glRenderbufferStorageMultisample(GL_RENDERBUFFER, mSamples, GL_DEPTH_COMPONENT24, width, height);
+#ifdef __EMSCRIPTEN__
         glBindRenderbuffer(GL_RENDERBUFFER, mMultisampledColor.id());
         glRenderbufferStorageMultisample(GL_RENDERBUFFER, mSamples, GL_RGBA8, width, height);
+#else
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, mMultisampledTexture.id());
+        glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, mSamples, GL_RGBA8, width, height, GL_TRUE);
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+        static constexpr std::string_view RESOLVE_UNIFORMS[] = {"picture"};
+        const std::string samplesDefine = "SAMPLES " + std::to_string(mSamples);
+        const std::string_view defines[] = {samplesDefine};
+        mResolve.emplace(std::initializer_list<std::string_view>{"resolve.vert"}, std::initializer_list<std::string_view>{"resolve.frag"},
+                         RESOLVE_UNIFORMS, defines);
+#endif
     } else {
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     }
@@ -34,7 +45,11 @@ Framebuffer::Framebuffer(int width, int height, int samples)
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (mSamples > 1) {
         glBindFramebuffer(GL_FRAMEBUFFER, mMultisampled.id());
+#ifdef __EMSCRIPTEN__
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, mMultisampledColor.id());
+#else
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, mMultisampledTexture.id(), 0);
+#endif
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, mDepth.id());
         if (status == GL_FRAMEBUFFER_COMPLETE) status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     } else {
@@ -60,14 +75,35 @@ void Framebuffer::resolve(const std::optional<DrawnRegion>& drawn) const {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, mMultisampled.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, mFramebuffer.id());
         if (drawn) {
+            // The clear colour everywhere, the region then resolved over it (one whole clear
+            // costs llvmpipe less than the strips around the region, each a clear of its own).
             glDisable(GL_SCISSOR_TEST);
             glClearColor(drawn->outside.r, drawn->outside.g, drawn->outside.b, drawn->outside.a);
             glClear(GL_COLOR_BUFFER_BIT);
-            if (drawn->width > 0 && drawn->height > 0)
-                glBlitFramebuffer(drawn->x, drawn->y, drawn->x + drawn->width, drawn->y + drawn->height, drawn->x, drawn->y,
-                                  drawn->x + drawn->width, drawn->y + drawn->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        } else {
-            glBlitFramebuffer(0, 0, mWidth, mHeight, 0, 0, mWidth, mHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
+        const DrawnRegion region = drawn.value_or(DrawnRegion{0, 0, mWidth, mHeight});
+        if (region.width > 0 && region.height > 0) {
+#ifdef __EMSCRIPTEN__
+            const int x1 = region.x + region.width, y1 = region.y + region.height;
+            glBlitFramebuffer(region.x, region.y, x1, y1, region.x, region.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+#else
+            glViewport(0, 0, mWidth, mHeight);
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(region.x, region.y, region.width, region.height);
+            glDisable(GL_DEPTH_TEST);
+            glDisable(GL_CULL_FACE);
+            mResolve->use();
+            mResolve->setAt(0, 0);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, mMultisampledTexture.id());
+            glBindVertexArray(mResolveVertices.id());
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glBindVertexArray(0);
+            glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+            glUseProgram(0);
+            glDisable(GL_SCISSOR_TEST);
+            glEnable(GL_DEPTH_TEST);
+#endif
         }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id());

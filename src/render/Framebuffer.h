@@ -5,6 +5,7 @@
 // one every copy and read takes.
 #include "core/Image.h"
 #include "render/GlObject.h"
+#include "render/ShaderProgram.h"
 
 #include <array>
 #include <glm/vec4.hpp>
@@ -52,8 +53,11 @@ private:
     Renderbuffer mDepth;
     FramebufferObject mFramebuffer;
     // Where there are samples: what is drawn into (mDepth is its depth, mColor the resolved colour).
-    Renderbuffer mMultisampledColor;
+    Renderbuffer mMultisampledColor;  // the page's (WebGL 2 has no multisampled textures)
+    Texture mMultisampledTexture;     // natively: read by mResolve
     FramebufferObject mMultisampled;
+    std::optional<ShaderProgram> mResolve;
+    VertexArray mResolveVertices;  // none: resolve.vert makes its triangle from gl_VertexID
 };
 
 // The most samples a pixel the current context's framebuffers can have.
