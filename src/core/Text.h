@@ -33,6 +33,9 @@ std::size_t utf8Character(std::string_view text, std::size_t i, char32_t& code);
 
 // Whether text ends with suffix, ASCII letters compared without case (".TOML" ends with ".toml").
 bool endsWithIgnoringCase(std::string_view text, std::string_view suffix);
+// A file name's extension from its last dot on, in lower case (".glb" of "egg.GLB", and of a bare
+// ".GLB", which std::filesystem calls a stem); empty without a dot.
+std::string lowerExtension(std::string_view fileName);
 
 // The Levenshtein distance between two words.
 std::size_t editDistance(std::string_view a, std::string_view b);

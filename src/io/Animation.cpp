@@ -558,12 +558,7 @@ std::string webpError(WebPAnimEncoder* encoder) {
 }  // namespace
 
 std::optional<AnimationFormat> animationFormatFromPath(const std::filesystem::path& path) {
-    // From the last dot on, so that a bare ".gif" counts (std::filesystem calls that a stem).
-    const std::string name = path.filename().string();
-    const std::size_t dot = name.rfind('.');
-    if (dot == std::string::npos) return std::nullopt;
-    std::string extension = name.substr(dot);
-    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = core::lowerExtension(path.filename().string());
     if (extension == ".gif") return AnimationFormat::Gif;
     if (extension == ".webp") return AnimationFormat::WebP;
     return std::nullopt;
