@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 namespace lightlab::app {
@@ -475,19 +476,17 @@ CommandLine interpret(Command command, const Given& o) {
     c.gizmos = o.commandFlag("--gizmos");
     c.probeX = s.width / 2;
     c.probeY = s.height / 2;
-    if (auto v = o["--at"]) {
-        const auto xy = toPair(*v);
+    // A pixel of the picture, X,Y from its top-left corner (--at, --show-vectors).
+    const auto pixel = [&](const std::string& option, const std::string& text) {
+        const auto xy = toPair(text);
         if (!xy || xy->first < 0 || xy->first >= s.width || xy->second < 0 || xy->second >= s.height)
-            throw UsageError("--at must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
-                             std::to_string(s.height) + " picture" + got(*v));
-        c.probeX = xy->first;
-        c.probeY = xy->second;
-    }
+            throw UsageError(option + " must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
+                             std::to_string(s.height) + " picture" + got(text));
+        return *xy;
+    };
+    if (auto v = o["--at"]) std::tie(c.probeX, c.probeY) = pixel("--at", *v);
     if (auto v = o["--show-vectors"]) {
-        const auto xy = toPair(*v);
-        if (!xy || xy->first < 0 || xy->first >= s.width || xy->second < 0 || xy->second >= s.height)
-            throw UsageError("--show-vectors must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
-                             std::to_string(s.height) + " picture" + got(*v));
+        const std::pair<int, int> xy = pixel("--show-vectors", *v);
         if (c.turntable) throw UsageError("--show-vectors and --turntable: the vectors are at one pixel of one picture, give one of them");
         if (c.compare) throw UsageError("--show-vectors and --compare: the vectors are at one pixel of one scene, give one of them");
         c.vectorsAt = xy;
