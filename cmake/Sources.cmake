@@ -19,6 +19,8 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Text.cpp
   src/core/Presentation.cpp
   src/core/Species.cpp
+  src/core/Mistake.cpp
+  src/core/Check.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp
@@ -39,6 +41,7 @@ set(LIGHTLAB_APP_SOURCES
   src/app/Explain.cpp
   src/app/SceneView.cpp
   src/app/Address.cpp
+  src/app/CheckReport.cpp
 )
 foreach(list LIGHTLAB_CORE_SOURCES LIGHTLAB_IO_SOURCES LIGHTLAB_RENDER_SOURCES LIGHTLAB_APP_SOURCES)
   list(TRANSFORM ${list} PREPEND ${LIGHTLAB_ROOT}/)

@@ -20,6 +20,8 @@
 //   SHEET        one directional light and no highlight: the sheet's eq. 3 in its own order of
 //                operations, C_m * C_l * (A_l + A_d), so that its pictures keep their bits; other
 //                scenes sum C_i * (A_i + d_i) * att_i * spot_i and multiply by C_m once.
+//   LIGHT_SIGN, REFLECT_SIGN, BACK_SPECULAR (and lit.frag's NO_RENORMALIZE): a student's mistake
+//                drawn on purpose (--mistake, src/core/Mistake.h), never in a correct picture.
 #define MAX_LIGHTS 8
 
 struct Light {
@@ -42,6 +44,9 @@ uniform float Shininess;
 // v is the unit vector towards the eye and nv = dot(n, v), the same for every light.
 void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 materialColor, inout vec3 lit,
               inout vec3 shine) {
+#ifdef LIGHT_SIGN
+    l = -l;  // the mistake light-sign, on purpose: dot(n, L) instead of dot(n, -L)
+#endif
     float nl = dot(n, l);
 #ifdef TWO_SIDED
     // Two-sided: n is flipped for this light where it faces away (a multiplication by -1: exact).
@@ -70,11 +75,17 @@ void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 
 #ifdef BLINN_PHONG
         float lengthSquared = 2.0 + 2.0 * lv;
         float base = (nl + sideNV) * (lengthSquared > 0.0 ? inversesqrt(lengthSquared) : 0.0);
+#elif defined(REFLECT_SIGN)
+        float base = lv - 2.0 * nl * sideNV;  // the mistake reflect-sign: dot(reflect(l, n), v)
 #else
         float base = 2.0 * nl * sideNV - lv;
 #endif
+#ifdef BACK_SPECULAR
+        float s = pow(max(0.0, base), Shininess);  // the mistake back-specular: faces turned away too
+#else
         // No highlight on a face turned away from the light (a select, not a branch per fragment).
         float s = nl > 0.0 ? pow(max(0.0, base), Shininess) : 0.0;
+#endif
         shine += light.color * (SpecularStrength * s * weight);
     }
 #endif

@@ -47,7 +47,11 @@ void main() {
 #else
     vec3 lit, shine;
     // Interpolation shortens the normal between vertices: renormalise before the dot products.
+#ifdef NO_RENORMALIZE
+    lightSum(vPosition, vNormal, materialColor, lit, shine);  // the mistake no-renormalize, on purpose
+#else
     lightSum(vPosition, normalize(vNormal), materialColor, lit, shine);
+#endif
     vec3 color = clamp(lit + shine, 0.0, 1.0);
 #endif
 #ifdef GAMMA

@@ -1,5 +1,6 @@
 #include "app/Commands.h"
 
+#include "core/Check.h"
 #include "core/Input.h"
 #include "core/Parameters.h"
 #include "core/RayCast.h"
@@ -17,6 +18,7 @@
 #include "render/GpuMesh.h"
 #include "render/Renderer.h"
 #include "core/Gizmos.h"
+#include "app/CheckReport.h"
 #include "app/EggFigure.h"
 #include "app/Explain.h"
 #include "app/WindowFrame.h"
@@ -27,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <unistd.h>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -230,6 +233,63 @@ void writeTurntable(Headless& headless, const CommandLine& c) {
     }
     if (terminal) std::cerr << std::endl;
     writer.finish();
+}
+
+// The pictures `lightlab check` asks for (core::CheckRender): one context and renderer for every
+// screenshot, a framebuffer of the last size, and the pictures kept within a budget of memory, so
+// that a folder of submissions with one scene draws each state once.
+class CheckRenders {
+public:
+    const core::Image& operator()(const core::SceneState& state) {
+        for (const Kept& k : mKept)
+            if (k.state == state) {
+                ++mReused;
+                return k.image;
+            }
+        if (!mFramebuffer || mFramebuffer->width() != state.width || mFramebuffer->height() != state.height)
+            mFramebuffer.emplace(state.width, state.height, 1);
+        mFramebuffer->bind();
+        mRenderer.render(state, state.width, state.height);
+        mFramebuffer->resolve();
+        core::Image image = render::readPixels(state.width, state.height);
+        mBytes += image.pixels.size();
+        while (!mKept.empty() && mBytes > BUDGET) {
+            mBytes -= mKept.front().image.pixels.size();
+            mKept.pop_front();  // a deque: the references to the others stay valid
+        }
+        ++mDrawn;
+        mKept.push_back({state, std::move(image)});
+        return mKept.back().image;
+    }
+    std::size_t drawn() const { return mDrawn; }
+    std::size_t reused() const { return mReused; }
+
+private:
+    static constexpr std::size_t BUDGET = std::size_t(256) << 20;
+    struct Kept {
+        core::SceneState state;
+        core::Image image;
+    };
+    platform::EglContext mContext;  // before any GL object
+    render::Renderer mRenderer;
+    std::optional<render::Framebuffer> mFramebuffer;
+    std::deque<Kept> mKept;
+    std::size_t mBytes = 0, mDrawn = 0, mReused = 0;
+};
+
+// The differences' picture of a check, each panel named at its top.
+void labelCheckPanels(core::Image& diff, const core::CheckResult& r) {
+    const int panels = diff.width / std::max(1, r.found.width);
+    const int scale = std::max(1, r.found.height / 300);
+    const std::string mistake = "with the mistake " + std::string(core::mistakeName(r.mistake));
+    const std::vector<std::string> names =
+        panels == 4 ? std::vector<std::string>{"yours", "lightlab's", mistake, "differences from lightlab's"}
+                    : std::vector<std::string>{"yours", "lightlab's", "differences from lightlab's"};
+    for (int i = 0; i < panels && i < int(names.size()); ++i) {
+        const int x = i * r.found.width + 4 * scale, y = 4 * scale;
+        ui::drawLabel(diff, x + scale, y + scale, names[std::size_t(i)], scale, i * r.found.width, (i + 1) * r.found.width, {0, 0, 0});
+        ui::drawLabel(diff, x, y, names[std::size_t(i)], scale, i * r.found.width, (i + 1) * r.found.width, {255, 255, 255});
+    }
 }
 
 }  // namespace
@@ -461,6 +521,48 @@ int runProbe(const CommandLine& c) {
                glm::vec3(px[0], px[1], px[2]));
     std::cout << std::flush;
     return 0;
+}
+
+int runCheck(const CommandLine& c) {
+    CheckRenders renders;
+    const core::CheckRender render = [&](const core::SceneState& s) -> const core::Image& { return renders(s); };
+    core::CheckOptions options;
+    options.tolerance = c.tolerance;
+    options.fovy = c.fovy;
+    options.diffImage = !c.output.empty();
+    const bool several = c.checkFiles.size() > 1, terminal = isatty(fileno(stderr));
+    int status = 0;
+    for (std::size_t i = 0; i < c.checkFiles.size(); ++i) {
+        const std::string& file = c.checkFiles[i];
+        core::Image picture;
+        try {
+            picture = io::readPng(file);
+        } catch (const std::runtime_error& e) {
+            // A file that is not a PNG: said, and the others still checked; the exit status says 2.
+            if (c.json) std::cout << checkErrorJson(file, e.what()) << "\n";
+            std::cerr << "lightlab: check: " << core::oneLine(e.what()) << std::endl;
+            status = 2;
+            continue;
+        }
+        core::CheckResult result = core::checkPicture(picture, c.state, render, options);
+        std::string diffPath;
+        if (options.diffImage && result.diff.width > 0) {
+            std::error_code error;
+            diffPath = std::filesystem::is_directory(c.output, error)
+                           ? (std::filesystem::path(c.output) / (std::filesystem::path(file).stem().string() + "-check.png")).string()
+                           : c.output;
+            labelCheckPanels(result.diff, result);
+            io::writePng(diffPath, result.diff);
+        }
+        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, c.tolerance, diffPath))
+                  << std::flush;
+        if (result.verdict != core::Verdict::Correct && status == 0) status = 1;
+        if (several && (terminal || (i + 1) % std::max<std::size_t>(1, c.checkFiles.size() / 10) == 0 || i + 1 == c.checkFiles.size()))
+            std::cerr << (terminal ? "\r" : "") << "lightlab: checked " << i + 1 << " of " << c.checkFiles.size()
+                      << " screenshots (" << renders.drawn() << " pictures drawn, " << renders.reused() << " reused)"
+                      << (terminal && i + 1 < c.checkFiles.size() ? "" : "\n") << std::flush;
+    }
+    return status;
 }
 
 int runEggs(const CommandLine& c) {

@@ -12,6 +12,8 @@ int runView(const CommandLine& c);
 int runRender(const CommandLine& c);
 int runExport(const CommandLine& c);
 int runProbe(const CommandLine& c);
+// check: 0 every screenshot right, 1 one is not, 2 one is not a PNG.
+int runCheck(const CommandLine& c);
 int runEggs(const CommandLine& c);
 
 

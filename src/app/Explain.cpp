@@ -275,6 +275,7 @@ std::string windowTitle(const core::SceneState& s) {
     if (s.gamma != 1.0f) title += " | " + titled(s, "gamma");
     if (s.terms != core::Terms{}) title += " | " + titled(s, "terms");
     if (s.samples > 1) title += " | " + std::to_string(s.samples) + " samples";
+    if (s.mistake != core::Mistake::None) title += " | " + titled(s, "mistake");
     return title;
 }
 

@@ -62,8 +62,9 @@ constexpr const char* EGG_COLUMNS = "name, family, length, breadth, asymmetry, e
 
 // The commands an option belongs to; given to another, CLI11 leaves it over and the message says
 // where it belongs.
-enum : unsigned { VIEW = 1, RENDER = 2, EXPORT = 4, PROBE = 8, ALL = 15 };
-constexpr const char* COMMAND_NAMES[] = {"view", "render", "export", "probe"};
+enum : unsigned { VIEW = 1, RENDER = 2, EXPORT = 4, PROBE = 8, CHECK = 16, ALL = 31 };
+constexpr const char* COMMAND_NAMES[] = {"view", "render", "export", "probe", "check"};
+constexpr unsigned COMMANDS = 5;
 
 // Every option is read as text and checked after CLI11 has split the command line, so that each
 // error names its option and the range it allows in one line. The scene's parameters come from
@@ -85,8 +86,15 @@ const OptionSpec COMMAND_OPTIONS[] = {
     {"--real-size", "", "a measured egg (--egg-species, or a measured --egg-preset) at its species' average length, "
                         "in millimetres (for printing)", EXPORT},
     {"-o,--output", "FILE", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default "
-                            "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it)",
-     VIEW | RENDER | EXPORT},
+                            "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it); "
+                            "check: the differences' PNG (several screenshots: a folder, NAME-check.png in it)",
+     VIEW | RENDER | EXPORT | CHECK},
+    {"--json", "", "prints one JSON object a screenshot (file, correct, mistake, within, background, fovy, flipped, "
+                   "...) instead of the words", CHECK},
+    {"--tolerance", "N", "how far a pixel may be from lightlab's, per channel out of 255: a whole number 0..64 "
+                         "(default 3)", CHECK},
+    {"--fovy", "DEG", "the screenshot's vertical field of view in degrees, 10..120, instead of searching 30..90 "
+                      "for it", CHECK},
     {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
     {"--show-vectors", "X,Y", "draws n, l, v and r (or h) at the surface point under pixel X,Y, labelled, and prints "
                               "the probe's terms there: a figure of the equations", RENDER},
@@ -167,7 +175,7 @@ std::vector<std::string> spellings(const std::string& name) {
 // "export", "view and render", "view, render and export".
 std::string commandsOf(unsigned mask) {
     std::vector<std::string> names;
-    for (unsigned i = 0; i < 4; ++i)
+    for (unsigned i = 0; i < COMMANDS; ++i)
         if (mask & (1u << i)) names.emplace_back(COMMAND_NAMES[i]);
     std::string list;
     for (std::size_t i = 0; i < names.size(); ++i)
@@ -262,7 +270,7 @@ public:
     }
     bool has(const std::string& name) const {
         if (name == "--light") return !lights().empty();
-        if (name == "--real-size" || name == "--gizmos") return commandFlag(name);
+        if (name == "--real-size" || name == "--gizmos" || name == "--json") return commandFlag(name);
         const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
         return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
     }
@@ -307,6 +315,12 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
                 "--ornament-edges"},
                "export writes the object's shape and colours, not a picture");
         return notes;
+    }
+    if (command == Command::Check) {
+        unused({"--width", "--height"}, "check draws at the size of the screenshot's drawable area");
+        unused({"--background"}, "check takes the background from the screenshot's border");
+        unused({"--samples"}, "check compares one sample a pixel, the exact equations");
+        unused({"--mistake"}, "check tries every mistake it knows");
     }
     const core::Terms terms = s.effectiveTerms();
     const core::LightKind kind = s.lights[0].kind;
@@ -468,12 +482,15 @@ CommandLine interpret(Command command, const Given& o) {
         if (!c.turntable) c.notes.push_back("--fps changes nothing here: it is the --turntable's frame rate");
     }
     if (auto v = o["-o,--output"]) {
-        checkOutput(command, *v, "-o", c.turntable > 0);
+        if (command != Command::Check) checkOutput(command, *v, "-o", c.turntable > 0);
         c.output = *v;
-    } else if (command != Command::View) {
+    } else if (command != Command::View && command != Command::Check) {
         c.output = command == Command::Export ? "lightlab.obj" : c.turntable ? "lightlab.gif" : "lightlab.png";
     }
     c.gizmos = o.commandFlag("--gizmos");
+    c.json = o.commandFlag("--json");
+    if (auto v = o["--tolerance"]) c.tolerance = int(numberIn("--tolerance", *v, 0, 64, true));
+    if (auto v = o["--fovy"]) c.fovy = numberIn("--fovy", *v, 10, 120);
     c.probeX = s.width / 2;
     c.probeY = s.height / 2;
     // A pixel of the picture, X,Y from its top-left corner (--at, --show-vectors).
@@ -530,12 +547,37 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
         throw UsageError("unknown option " + core::quoted(name) + didYouMean(name, here) + "; see " + help);
     }
     if (!commandGiven) {
-        const std::vector<std::string> commands{"view", "render", "export", "probe", "help"};
+        const std::vector<std::string> commands{"view", "render", "export", "probe", "check", "eggs", "help"};
         throw UsageError("unknown command " + core::quoted(arg) + didYouMean(arg, commands) +
-                         "; the commands are view, render, export, probe and help");
+                         "; the commands are view, render, export, probe, check, eggs and help");
     }
     const std::string hint = std::filesystem::path(arg).has_extension() ? " (to name the file, write -o " + core::quoted(arg) + ")" : "";
     throw UsageError("unexpected argument " + core::quoted(arg) + " after " + where + hint + "; see " + help);
+}
+
+// check's screenshots (at least one, each a file) and its -o: a .png for one screenshot, a folder
+// (that exists) for several.
+void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
+    if (files.empty())
+        throw UsageError("check needs a screenshot: lightlab check SCREENSHOT.png [scene options] (see lightlab check --help)");
+    for (const std::string& file : files) {
+        std::error_code error;
+        if (std::filesystem::is_directory(file, error))
+            throw UsageError("check: " + core::quoted(file) + " is a folder: name the screenshots in it (" +
+                             core::quoted(file) + "/*.png)");
+        if (!std::filesystem::is_regular_file(file, error))
+            throw UsageError("check: there is no file " + core::quoted(file));
+    }
+    c.checkFiles = files;
+    if (c.output.empty()) return;
+    std::error_code error;
+    if (files.size() > 1 || std::filesystem::is_directory(c.output, error)) {
+        if (!std::filesystem::is_directory(c.output, error))
+            throw UsageError("-o must name a folder that exists when check has several screenshots (each NAME-check.png "
+                             "is written in it)" + got(c.output));
+        return;
+    }
+    checkOutput(Command::Render, c.output, "-o");
 }
 
 }  // namespace
@@ -544,21 +586,24 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
                  "\"Basics of the OpenGL lighting model\" (docs/lab.md).\n"
                  "With no command it opens the window; render draws headless into a PNG; export writes the "
-                 "object as OBJ, PLY, STL or glTF binary; probe explains one pixel; eggs lists the 1,400 measured "
+                 "object as OBJ, PLY, STL or glTF binary; probe explains one pixel; check compares a screenshot of your own "
+                 "program with the equations and names the mistake it shows; eggs lists the 1,400 measured "
                  "species' eggs.",
                  "lightlab"};
     app.set_version_flag("--version", "lightlab 0.1.0");
     app.allow_extras();
     RawOptions top(app, VIEW);
-    CLI::App* subcommands[4] = {
+    CLI::App* subcommands[COMMANDS] = {
         app.add_subcommand("view", "open the window (the default)"),
         app.add_subcommand("render", "draw the scene headless (EGL) into a PNG (-o)"),
         app.add_subcommand("export", "write the object to a mesh file (-o): .obj, .ply, .stl or .glb, by extension"),
         app.add_subcommand("probe", "explain one pixel (--at X,Y): the surface point, its normal and every term of the "
                                     "equations, beside the pixel lightlab renders"),
+        app.add_subcommand("check", "compare screenshots of your own program (PNG files) with lightlab's picture of the same "
+                                    "scene: right or not, and the mistake that explains it"),
     };
     std::vector<std::unique_ptr<RawOptions>> raw;
-    for (unsigned i = 0; i < 4; ++i) {
+    for (unsigned i = 0; i < COMMANDS; ++i) {
         subcommands[i]->allow_extras();
         raw.push_back(std::make_unique<RawOptions>(*subcommands[i], 1u << i));
     }
@@ -577,10 +622,15 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
     std::string topic;
-    help->add_option("command", topic, "view, render, export, probe or eggs")->type_name("COMMAND");
+    help->add_option("command", topic, "view, render, export, probe, check or eggs")->type_name("COMMAND");
     subcommands[1]->footer("Example:\n  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png");
     subcommands[2]->footer("Example:\n  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl");
     subcommands[3]->footer("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250");
+    subcommands[4]->description(subcommands[4]->get_description() + "\nUsage: lightlab check SCREENSHOT.png... [scene options, --scene FILE.toml] [--json] [-o DIFF.png]");
+    subcommands[4]->footer("Examples:\n  lightlab check mine.png --stage diffuse --rotate-x 20 --rotate-y 30 -o mine-check.png\n"
+                           "  lightlab check --json submissions/*.png --scene lab.toml > grades.jsonl\n"
+                           "Exit status: 0 every screenshot right, 1 one is not (its diagnosis printed), 2 a usage error "
+                           "(an option, or a file that is not a PNG).");
     app.footer(
         "Examples:\n"
         "  lightlab                                        the window (keys: arrows, F1/F2, 1-8, N, O, E, P, M, V, G, F3-F6, F12, Esc)\n"
@@ -588,6 +638,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         "  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png\n"
         "  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl\n"
         "  lightlab probe --stage diffuse --rotate-y 30 --at 400,250\n"
+        "  lightlab check mine.png --rotate-x 20 --rotate-y 30      is your own program's picture right?\n"
         "  lightlab help render                            the options of one command\n"
         "Exit status: 0 success, 2 a usage error (one line naming the option), 1 a runtime failure.");
     app.require_subcommand(0, 1);
@@ -622,8 +673,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             return std::nullopt;
         }
         throw UsageError("help: unknown command " + core::quoted(topic) +
-                         didYouMean(topic, {"view", "render", "export", "probe", "eggs"}) +
-                         "; the commands are view, render, export, probe and eggs");
+                         didYouMean(topic, {"view", "render", "export", "probe", "check", "eggs"}) +
+                         "; the commands are view, render, export, probe, check and eggs");
     }
     if (eggs->parsed()) {
         if (!eggs->remaining().empty()) {
@@ -657,12 +708,17 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         return c;
     }
     int index = 0;
-    for (int i = 0; i < 4; ++i)
+    for (int i = 0; i < int(COMMANDS); ++i)
         if (subcommands[i]->parsed()) index = i;
     const Command command = Command(index);
     const bool commandGiven = subcommands[index]->parsed();
-    if (commandGiven && !subcommands[index]->remaining().empty())
-        leftOver(subcommands[index]->remaining().front(), command, true);
+    // check's screenshots: its arguments that are no option.
+    std::vector<std::string> files;
+    if (commandGiven)
+        for (const std::string& arg : subcommands[index]->remaining()) {
+            if (command == Command::Check && !arg.empty() && arg[0] != '-') files.push_back(arg);
+            else leftOver(arg, command, true);
+        }
     if (!app.remaining().empty()) leftOver(app.remaining().front(), command, false);
     // Options given before the command belong to the window; those the command lacks are refused.
     if (commandGiven)
@@ -671,7 +727,10 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                 if (spec.name == name && !(spec.commands & (1u << index)))
                     throw UsageError(spellings(spec.name).back() + " is not an option of " + COMMAND_NAMES[index] +
                                      ": it is for " + commandsOf(spec.commands));
-    return commandGiven ? interpret(command, Given(*raw[std::size_t(index)], &top)) : interpret(command, Given(top, nullptr));
+    CommandLine c =
+        commandGiven ? interpret(command, Given(*raw[std::size_t(index)], &top)) : interpret(command, Given(top, nullptr));
+    if (command == Command::Check) checkFiles(c, files);
+    return c;
 }
 
 }  // namespace lightlab::app

@@ -12,7 +12,7 @@
 
 namespace lightlab::app {
 
-enum class Command { View, Render, Export, Probe, Eggs };
+enum class Command { View, Render, Export, Probe, Check, Eggs };
 
 struct CommandLine {
     Command command = Command::View;
@@ -32,6 +32,12 @@ struct CommandLine {
     bool gizmos = false;
     int turntable = 0;
     double fps = 24.0;
+    // check: the screenshots, --json, the tolerance per channel (out of 255), the field of view
+    // when it is not to be searched; `output` the differences' picture (one screenshot) or folder.
+    std::vector<std::string> checkFiles;
+    bool json = false;
+    int tolerance = 3;
+    std::optional<double> fovy;
     // eggs: the rows whose names, family or order contain this (any case; empty: all), sorted by
     // a column, as a table or CSV.
     std::string eggsSearch, eggsSort = "name", eggsFormat = "table";

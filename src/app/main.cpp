@@ -1,5 +1,5 @@
 // lightlab: the window (default), `render` (headless PNG), `export` (mesh files), `probe` (one pixel explained),
-// `eggs` (the measured species' eggs).
+// `check` (a screenshot of one's own program against the equations), `eggs` (the measured species' eggs).
 // Exit status: 0 success, 2 usage error (one line naming the option), 1 runtime failure (one line
 // saying what failed and what to do). No exception leaves main.
 #include "app/Commands.h"
@@ -38,6 +38,7 @@ int run(int argc, char** argv) {
             case Command::Render: return runRender(*commandLine);
             case Command::Export: return runExport(*commandLine);
             case Command::Probe: return runProbe(*commandLine);
+            case Command::Check: return runCheck(*commandLine);
             case Command::Eggs: return runEggs(*commandLine);
         }
     } catch (const std::bad_alloc&) {

@@ -293,6 +293,14 @@ const Parameter PARAMETERS[] = {
      .help = "C_out = C_f^(1/G); 2.2 approximates a display's sRGB curve", .title = "gamma",
      .set = [](SceneState& s, const Value& v) { s.gamma = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.gamma); }},
+    {.name = "mistake", .type = T::Choice, .valueName = "NAME", .choices = MISTAKE_NAMES, .defaultText = "none",
+     .help = "draws a student's mistake on purpose, the ones lightlab check names (README: Checking a screenshot)",
+     .title = "mistake",
+     .set = [](SceneState& s, const Value& v) { s.mistake = Mistake(indexOf(MISTAKE_NAMES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (s.mistake == Mistake::None) return std::nullopt;
+         return std::string(MISTAKE_NAMES[std::size_t(s.mistake)]);
+     }},
     {.name = "terms", .type = T::List, .valueName = "LIST", .choices = TERM_CHOICES,
      .defaultText = "ambient,diffuse,specular", .help = "the terms the sum keeps", .title = "terms",
      .set =

@@ -5,6 +5,7 @@
 #include "core/LightModel.h"
 #include "core/Lighting.h"
 #include "core/Mesh.h"
+#include "core/Mistake.h"
 #include "core/Ornament.h"
 #include "core/Revolution.h"
 
@@ -84,6 +85,7 @@ struct SceneState {
     glm::vec3 background{0.0f};              // the clear colour
     bool transparentBackground = false;      // cleared to alpha 0 instead (the picture's PNG has alpha)
     int samples = 1;                         // multisampling: 1, 2, 4 or 8 (1: the exact pixels)
+    Mistake mistake = Mistake::None;         // a student's mistake drawn on purpose (core/Mistake.h)
 
     // The light the sheet's stages are lit by: directional, white, straight down, A_l 0.5.
     static LightSource sheetLight();

@@ -60,4 +60,22 @@ void writePng(const std::filesystem::path& path, const core::Image& image, bool 
     });
 }
 
+core::Image readPng(const std::filesystem::path& path) {
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    const std::string name = core::quoted(path.string());
+    if (!png_image_begin_read_from_file(&png, path.string().c_str()))
+        throw std::runtime_error("cannot read " + name + " as a PNG: " + png.message);
+    if (png.width > png_uint_32(MAX_READ_SIZE) || png.height > png_uint_32(MAX_READ_SIZE) || png.width == 0 || png.height == 0) {
+        png_image_free(&png);
+        throw std::runtime_error(name + " is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+                                 " pixels: at most " + std::to_string(MAX_READ_SIZE) + " a side are read");
+    }
+    png.format = PNG_FORMAT_RGBA;
+    core::Image image(int(png.width), int(png.height));
+    if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr))
+        throw std::runtime_error("cannot read " + name + " as a PNG: " + png.message);
+    return image;
+}
+
 }  // namespace lightlab::io

@@ -15,4 +15,10 @@ std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha = false
 // Atomic (io/AtomicFile.h); throws std::runtime_error naming the file on failure.
 void writePng(const std::filesystem::path& path, const core::Image& image, bool alpha = false);
 
+// Reads a PNG of any kind (grey, palette, 16 bits, with or without alpha) as 8-bit RGBA, composited
+// over nothing (alpha kept). Throws std::runtime_error naming the file and what is wrong.
+core::Image readPng(const std::filesystem::path& path);
+// A picture at most this many pixels a side is read (a larger one is refused before decoding).
+constexpr int MAX_READ_SIZE = 16384;
+
 }  // namespace lightlab::io

@@ -90,7 +90,7 @@ ProgramLight programLight(const core::LightSource& light) {
     }
     return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
 }
-constexpr std::uint32_t KEY_FLAGS = 7, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
+constexpr std::uint32_t KEY_FLAGS = 11, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
@@ -156,9 +156,15 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state) {
     const bool blinn = specular && state.specularModel == core::SpecularModel::BlinnPhong;
     const bool sheet = directional && !specular && count == 1;
     const bool smoothOrnament = state.ornament() && state.ornamentEdges == core::OrnamentEdges::Smooth;
+    // A mistake's own arithmetic (core::MistakenView), where it can show: the reflected vector's
+    // sign and the back faces' highlight only with a Phong highlight.
+    const core::MistakenView mistaken = core::mistakenView(state);
+    const bool phong = specular && !blinn;
     return ProgramKey(state.gamma != 1.0f) | ProgramKey(state.shading == core::Shading::Vertex) << 1 |
            ProgramKey(specular) << 2 | ProgramKey(blinn) << 3 | ProgramKey(state.twoSided) << 4 |
-           ProgramKey(sheet) << 5 | ProgramKey(smoothOrnament) << 6 | ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
+           ProgramKey(sheet) << 5 | ProgramKey(smoothOrnament) << 6 | ProgramKey(mistaken.lightSign) << 7 |
+           ProgramKey(mistaken.noRenormalize) << 8 | ProgramKey(phong && mistaken.reflectSign) << 9 |
+           ProgramKey(specular && mistaken.backSpecular) << 10 | ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
 namespace {
@@ -166,8 +172,9 @@ namespace {
 // TWO_SIDED, SHEET, and LIGHTS as "LIGHT_POINT(0) LIGHT_SPOT(1) ..."; ORNAMENT with the
 // pattern's ornamentColor() appended.
 ShaderProgram litVariant(std::uint32_t key, std::string_view ornamentSource) {
-    constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA", "GOURAUD", "SPECULAR", "BLINN_PHONG", "TWO_SIDED", "SHEET",
-                                                   "SMOOTH_ORNAMENT"};
+    constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA",          "GOURAUD",      "SPECULAR",     "BLINN_PHONG",
+                                                   "TWO_SIDED",      "SHEET",        "SMOOTH_ORNAMENT", "LIGHT_SIGN",
+                                                   "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR"};
     std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
@@ -222,7 +229,7 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
         p.setAt(lightUniform(i, AXIS), u.axis);
         p.setAt(lightUniform(i, SPOT), u.spot);
     }
-    p.setAt(EYE, state.eye);
+    p.setAt(EYE, core::mistakenView(state).eye);
     p.setAt(DIFFUSE_WEIGHT, terms.diffuse ? 1.0f : 0.0f);
     p.setAt(SPECULAR_STRENGTH, terms.specular ? state.specular : 0.0f);
     p.setAt(SHININESS, state.shininess);
@@ -232,7 +239,7 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
 DrawnRegion Renderer::screenRegion(const core::SceneState& state, int width, int height,
                                    std::span<const glm::vec3> alsoDrawn) const {
     const glm::mat4 toClip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye);
-    const glm::mat4 objectToClip = toClip * core::modelMatrix(state);
+    const glm::mat4 objectToClip = toClip * core::mistakenView(state).model;
     glm::vec2 lo(1e30f), hi(-1e30f);
     bool behind = false;
     const auto add = [&](const glm::mat4& m, glm::vec3 p) {
@@ -271,7 +278,10 @@ DrawnRegion Renderer::screenRegion(const core::SceneState& state, int width, int
     return region;
 }
 
-void Renderer::render(const core::SceneState& state, int width, int height, std::span<const glm::vec3> alsoDrawn) {
+void Renderer::render(const core::SceneState& given, int width, int height, std::span<const glm::vec3> alsoDrawn) {
+    // A mistake drawn on purpose changes parts of the state and the lighting's matrices.
+    const core::SceneState state = given.mistake == core::Mistake::None ? given : core::mistakenState(given);
+    const core::MistakenView mistaken = core::mistakenView(state);
     prepareObject(state);
 
     glViewport(0, 0, width, height);
@@ -293,7 +303,7 @@ void Renderer::render(const core::SceneState& state, int width, int height, std:
 
     const glm::mat4 projection = core::projectionMatrix(width, height, state.zoom);
     const glm::mat4 view = core::viewMatrix(state.eye);
-    const glm::mat4 model = core::modelMatrix(state);
+    const glm::mat4 model = mistaken.model;
 
     const core::Ornament* ornament = state.ornament();
     const ShaderProgram& lit =
@@ -301,8 +311,8 @@ void Renderer::render(const core::SceneState& state, int width, int height, std:
     lit.use();
     lit.setAt(PROJECTION, projection);
     lit.setAt(MODEL_VIEW, view * model);
-    lit.setAt(NORMAL_MATRIX, core::normalMatrix(model));
-    lit.setAt(MODEL, model);
+    lit.setAt(NORMAL_MATRIX, mistaken.normalMatrix);
+    lit.setAt(MODEL, mistaken.lightingModel);
     setLighting(lit, state);
     mObject->draw();
 

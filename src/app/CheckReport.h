@@ -1,0 +1,19 @@
+#pragma once
+// What `lightlab check` says of one screenshot: a few lines for a student, or one JSON object for
+// a teacher's grading script (--json).
+#include "core/Check.h"
+
+#include <string>
+
+namespace lightlab::app {
+
+// The lines for a student; `diffPath` the differences' picture written, or empty.
+std::string checkReport(const std::string& file, const core::CheckResult& r, int tolerance, const std::string& diffPath);
+// One line of JSON: file, correct, verdict, mistake, variant, also_fits, within, mean_error,
+// mistake_within, mistake_mean_error, pixels, background, fovy, flipped, size, area, shift,
+// outline, scene, message, diff.
+std::string checkJson(const std::string& file, const core::CheckResult& r, const std::string& diffPath);
+// The same for a screenshot that could not be read.
+std::string checkErrorJson(const std::string& file, const std::string& error);
+
+}  // namespace lightlab::app

@@ -1,0 +1,510 @@
+#include "core/Check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
+#include <unordered_map>
+
+namespace lightlab::core {
+
+namespace {
+
+constexpr int BACKGROUND_TOLERANCE = 8;  // a pixel of the background: each channel within this of its colour
+constexpr int DRAWN_TOLERANCE = 10;      // drawn: a channel farther than this from the background
+constexpr double BACKGROUND_ROW_SHARE = 0.3;  // rows and columns of the drawable area: this much background
+constexpr double BORDER_SHARE = 0.5;     // the area's border: this much one colour, or there is no background
+constexpr double SCENE_OUTLINE = 0.9;    // below this outline agreement the picture is not of the scene
+constexpr double TIE = 0.5;              // mean errors closer than this (out of 255) or 10 % explain equally well
+constexpr double EXPLAINED_SHARE = 0.9;  // a mistake explains a picture where this share of its pixels fits
+
+using Rgb = std::array<std::uint8_t, 3>;
+using Mask = std::vector<std::uint8_t>;
+
+int channelDifference(const std::uint8_t* a, const Rgb& b) {
+    return std::max({std::abs(int(a[0]) - int(b[0])), std::abs(int(a[1]) - int(b[1])), std::abs(int(a[2]) - int(b[2]))});
+}
+int channelDifference(const std::uint8_t* a, const std::uint8_t* b) {
+    return std::max({std::abs(int(a[0]) - int(b[0])), std::abs(int(a[1]) - int(b[1])), std::abs(int(a[2]) - int(b[2]))});
+}
+
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+struct Area {
+    int x = 0, y = 0, width = 0, height = 0;
+    Rgb background{};
+};
+
+// The drawable area: the rows and columns with at least BACKGROUND_ROW_SHARE of the most common
+// colour (a window's title bar and frame have little of it), from the first to the last; its
+// background the mean of its border pixels of that colour.
+std::optional<Area> findArea(const Image& p, std::string& why) {
+    std::vector<std::uint32_t> histogram(1u << 15);
+    const std::size_t count = std::size_t(p.width) * std::size_t(p.height);
+    const auto bin = [&](std::size_t i) {
+        const std::uint8_t* c = &p.pixels[i * 4];
+        return (unsigned(c[0]) >> 3) << 10 | (unsigned(c[1]) >> 3) << 5 | (unsigned(c[2]) >> 3);
+    };
+    for (std::size_t i = 0; i < count; ++i) ++histogram[bin(i)];
+    const unsigned mode = unsigned(std::max_element(histogram.begin(), histogram.end()) - histogram.begin());
+    std::array<double, 3> sum{};
+    for (std::size_t i = 0; i < count; ++i)
+        if (bin(i) == mode)
+            for (int c = 0; c < 3; ++c) sum[std::size_t(c)] += p.pixels[i * 4 + std::size_t(c)];
+    Rgb seed{};
+    for (int c = 0; c < 3; ++c) seed[std::size_t(c)] = std::uint8_t(std::lround(sum[std::size_t(c)] / histogram[mode]));
+    const auto isBackground = [&](int x, int y) {
+        return channelDifference(&p.pixels[(std::size_t(y) * std::size_t(p.width) + std::size_t(x)) * 4], seed) <=
+               BACKGROUND_TOLERANCE;
+    };
+    int top = -1, bottom = -1;
+    for (int y = 0; y < p.height; ++y) {
+        int n = 0;
+        for (int x = 0; x < p.width; ++x) n += isBackground(x, y);
+        if (n >= BACKGROUND_ROW_SHARE * p.width) {
+            if (top < 0) top = y;
+            bottom = y;
+        }
+    }
+    int left = -1, right = -1;
+    for (int x = 0; top >= 0 && x < p.width; ++x) {
+        int n = 0;
+        for (int y = top; y <= bottom; ++y) n += isBackground(x, y);
+        if (n >= BACKGROUND_ROW_SHARE * (bottom - top + 1)) {
+            if (left < 0) left = x;
+            right = x;
+        }
+    }
+    const auto share = [](double part) { return std::to_string(int(std::lround(part * 100))) + "%"; };
+    if (top < 0 || left < 0 || bottom - top + 1 < MIN_SIZE || right - left + 1 < MIN_SIZE ||
+        double(bottom - top + 1) * double(right - left + 1) < 0.2 * double(count)) {
+        why = "no background: no colour fills the rows and columns around a drawing (the commonest covers " +
+              share(double(histogram[mode]) / double(count)) + " of the picture)";
+        return std::nullopt;
+    }
+    Area a{left, top, right - left + 1, bottom - top + 1, seed};
+    std::size_t border = 0, matching = 0;
+    std::array<double, 3> mean{};
+    const auto visit = [&](int x, int y) {
+        ++border;
+        if (!isBackground(x, y)) return;
+        ++matching;
+        for (int c = 0; c < 3; ++c) mean[std::size_t(c)] += p.pixels[(std::size_t(y) * std::size_t(p.width) + std::size_t(x)) * 4 + std::size_t(c)];
+    };
+    for (int x = left; x <= right; ++x) visit(x, top), visit(x, bottom);
+    for (int y = top + 1; y < bottom; ++y) visit(left, y), visit(right, y);
+    if (double(matching) < BORDER_SHARE * double(border)) {
+        why = "no background: the border of the picture has no one colour (the commonest covers " +
+              share(double(matching) / double(border)) + " of it)";
+        return std::nullopt;
+    }
+    for (int c = 0; c < 3; ++c) a.background[std::size_t(c)] = std::uint8_t(std::lround(mean[std::size_t(c)] / double(matching)));
+    return a;
+}
+
+// The area of the picture, rows turned over where `flip`, moved by (dx, dy): pixel (x, y) is the
+// picture's (x + dx, y + dy), the background outside it. RGB, 3 bytes a pixel.
+std::vector<std::uint8_t> aligned(const Image& p, const Area& a, bool flip, int dx, int dy) {
+    std::vector<std::uint8_t> out(std::size_t(a.width) * std::size_t(a.height) * 3);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const int sx = x + dx, sy0 = y + dy;
+            const std::size_t o = (std::size_t(y) * std::size_t(a.width) + std::size_t(x)) * 3;
+            if (sx < 0 || sx >= a.width || sy0 < 0 || sy0 >= a.height) {
+                std::copy(a.background.begin(), a.background.end(), out.begin() + std::ptrdiff_t(o));
+                continue;
+            }
+            const int sy = flip ? a.height - 1 - sy0 : sy0;
+            const std::uint8_t* c = &p.pixels[(std::size_t(a.y + sy) * std::size_t(p.width) + std::size_t(a.x + sx)) * 4];
+            std::copy(c, c + 3, out.begin() + std::ptrdiff_t(o));
+        }
+    return out;
+}
+
+// What is drawn (not the background) in an RGB picture.
+Mask drawnMask(const std::vector<std::uint8_t>& rgb, const Rgb& background) {
+    Mask m(rgb.size() / 3);
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = channelDifference(&rgb[i * 3], background) > DRAWN_TOLERANCE;
+    return m;
+}
+
+// What a reference (RGBA over a transparent background) draws that shows against the background.
+Mask drawnMask(const Image& reference, const Rgb& background) {
+    Mask m(std::size_t(reference.width) * std::size_t(reference.height));
+    for (std::size_t i = 0; i < m.size(); ++i)
+        m[i] = reference.pixels[i * 4 + 3] > 0 && channelDifference(&reference.pixels[i * 4], background) > DRAWN_TOLERANCE;
+    return m;
+}
+
+// Pixels all of whose 8 neighbours (and itself) are in the mask; or any of them (grow).
+Mask morph(const Mask& m, int width, int height, bool grow) {
+    Mask out(m.size());
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            bool all = true, any = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    const bool in = nx >= 0 && ny >= 0 && nx < width && ny < height &&
+                                    m[std::size_t(ny) * std::size_t(width) + std::size_t(nx)];
+                    all = all && in;
+                    any = any || in;
+                }
+            out[std::size_t(y) * std::size_t(width) + std::size_t(x)] = grow ? any : all;
+        }
+    return out;
+}
+
+// Intersection over union of the student's drawing and the reference's, leaving out a band of a
+// pixel either side of the reference's outline (where edge pixels may go either way).
+double outlineAgreement(const Mask& student, const Mask& reference, int width, int height) {
+    const Mask inner = morph(reference, width, height, false), outer = morph(reference, width, height, true);
+    std::size_t both = 0, either = 0;
+    for (std::size_t i = 0; i < student.size(); ++i) {
+        if (outer[i] && !inner[i]) continue;
+        both += student[i] && reference[i];
+        either += student[i] || reference[i];
+    }
+    return either ? double(both) / double(either) : 0.0;
+}
+
+// One explanation tried: a mistake (or none) and the state that draws it; `group` the outline it
+// has (the correct one's, or a mistake's that turns the object otherwise).
+struct Hypothesis {
+    Mistake mistake = Mistake::None;
+    std::string variant;
+    SceneState state;
+    int group = 0;
+};
+
+constexpr Mistake SHADING_MISTAKES[] = {Mistake::NormalMatrix,  Mistake::LightSign,    Mistake::EyeSpace,
+                                        Mistake::NoRenormalize, Mistake::AbsMax,       Mistake::NoAmbient,
+                                        Mistake::AmbientOnly,   Mistake::InwardNormals, Mistake::Gamma,
+                                        Mistake::ReflectSign,   Mistake::BackSpecular, Mistake::EyeOrigin};
+
+std::vector<Hypothesis> hypotheses(const SceneState& base) {
+    std::vector<Hypothesis> out{{Mistake::None, "", base, 0}};
+    for (Mistake m : SHADING_MISTAKES) {
+        SceneState s = base;
+        s.mistake = m;
+        out.push_back({m, "", s, 0});
+    }
+    // Those that turn the object otherwise, where they do here.
+    const glm::mat4 model = modelMatrix(base);
+    const auto differs = [&](const glm::mat4& other) {
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (std::abs(other[c][r] - model[c][r]) > 1e-4f) return true;
+        return false;
+    };
+    int group = 1;
+    for (Mistake m : {Mistake::Radians, Mistake::RotationOrder}) {
+        SceneState s = base;
+        s.mistake = m;
+        if (differs(mistakenView(s).model)) out.push_back({m, "", s, group++});
+    }
+    SceneState twice = base;
+    std::tie(twice.rotateX, twice.rotateY) = radiansTwice(base);
+    if (differs(modelMatrix(twice))) out.push_back({Mistake::Radians, "converted twice", twice, group++});
+    return out;
+}
+
+// The fit of a reference picture (RGBA over transparent) to the aligned student's picture over
+// `pixels` (the reference's own object pixels, and those the student drew where it has nothing).
+Fit fitOf(const std::vector<std::uint8_t>& student, const Image& reference, const Mask& pixels, const Rgb& background,
+          int tolerance) {
+    Fit f;
+    std::uint64_t error = 0;
+    std::size_t within = 0;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        if (!pixels[i]) continue;
+        const std::uint8_t* r = &reference.pixels[i * 4];
+        const int e = r[3] > 0 ? channelDifference(&student[i * 3], r) : channelDifference(&student[i * 3], background);
+        error += std::uint64_t(e);
+        within += e <= tolerance;
+        ++f.pixels;
+    }
+    if (f.pixels) {
+        f.within = double(within) / double(f.pixels);
+        f.meanError = double(error) / double(f.pixels);
+    }
+    return f;
+}
+
+bool explainsAsWell(const Fit& a, const Fit& best) {
+    return a.meanError <= best.meanError + std::max(TIE, 0.1 * best.meanError);
+}
+
+// The picture over the background: RGB.
+void composite(const Image& reference, const Rgb& background, std::uint8_t* out, std::size_t i) {
+    const std::uint8_t* r = &reference.pixels[i * 4];
+    for (int c = 0; c < 3; ++c) out[c] = r[3] > 0 ? r[c] : background[std::size_t(c)];
+}
+
+}  // namespace
+
+float zoomForFovy(double fovy) {
+    if (fovy == 45.0) return 1.0f;
+    return float(std::tan(radians(22.5)) / std::tan(radians(fovy) / 2.0));
+}
+
+double fovyOfZoom(float zoom) {
+    if (zoom == 1.0f) return 45.0;
+    return degrees(2.0 * std::atan(std::tan(radians(22.5)) / double(zoom)));
+}
+
+CheckResult checkPicture(const Image& picture, const SceneState& scene, const CheckRender& render, const CheckOptions& options) {
+    CheckResult result;
+    result.found.pictureWidth = picture.width;
+    result.found.pictureHeight = picture.height;
+    const auto area = findArea(picture, result.reason);
+    if (!area) return result;
+    Found& found = result.found;
+    found.x = area->x;
+    found.y = area->y;
+    found.width = area->width;
+    found.height = area->height;
+    found.background = area->background;
+    const int width = area->width, height = area->height;
+    const std::size_t pixelCount = std::size_t(width) * std::size_t(height);
+    const Rgb& background = area->background;
+
+    SceneState base = scene;
+    base.width = width;
+    base.height = height;
+    base.transparentBackground = true;
+    base.background = glm::vec3(background[0], background[1], background[2]) / 255.0f;
+    base.samples = 1;
+    base.mistake = Mistake::None;
+    std::vector<Hypothesis> tried = hypotheses(base);
+    const auto at = [&](SceneState s, double fovy) {
+        s.zoom = zoomForFovy(fovy);
+        return s;
+    };
+
+    // The outline: every hypothesis drawn at the widest field of view; a narrower one is that
+    // picture scaled about its centre by tan(45) / tan(fovy / 2), so the search samples it.
+    const std::vector<std::uint8_t> upright = aligned(picture, *area, false, 0, 0);
+    const std::vector<std::uint8_t> turned = aligned(picture, *area, true, 0, 0);
+    const Mask drawnUpright = drawnMask(upright, background), drawnTurned = drawnMask(turned, background);
+    std::vector<double> fovys;
+    if (options.fovy) {
+        fovys.push_back(*options.fovy);
+    } else {
+        for (double f = MIN_FOVY; f <= MAX_FOVY; f += 1.0) fovys.push_back(f);
+        const double own = fovyOfZoom(scene.zoom);
+        if (own < MIN_FOVY || own > MAX_FOVY) fovys.push_back(own);
+    }
+    const double widest = std::max(MAX_FOVY, *std::max_element(fovys.begin(), fovys.end()));
+    const int step = std::max(1, std::min(width, height) / 120);
+    std::vector<std::size_t> samples;
+    for (int y = step / 2; y < height; y += step)
+        for (int x = step / 2; x < width; x += step) samples.push_back(std::size_t(y) * std::size_t(width) + std::size_t(x));
+    // For each field of view, the widest picture's pixel under each sample.
+    std::vector<std::vector<std::uint32_t>> lookup(fovys.size());
+    for (std::size_t f = 0; f < fovys.size(); ++f) {
+        const double k = std::tan(radians(widest) / 2.0) / std::tan(radians(fovys[f]) / 2.0);
+        for (std::size_t s : samples) {
+            const double nx = ((double(s % std::size_t(width)) + 0.5) / width * 2.0 - 1.0) / k;
+            const double ny = ((double(s / std::size_t(width)) + 0.5) / height * 2.0 - 1.0) / k;
+            const int x = std::clamp(int(std::floor((nx + 1.0) * 0.5 * width)), 0, width - 1);
+            const int y = std::clamp(int(std::floor((ny + 1.0) * 0.5 * height)), 0, height - 1);
+            lookup[f].push_back(std::uint32_t(std::size_t(y) * std::size_t(width) + std::size_t(x)));
+        }
+    }
+    struct Outline {
+        double agreement = -1.0;
+        std::size_t fovy = 0;
+        bool flipped = false;
+    };
+    std::vector<Outline> bestOfGroup;
+    std::size_t bestHypothesis = 0;
+    double bestAgreement = -1.0;
+    for (std::size_t h = 0; h < tried.size(); ++h) {
+        const Mask reference = drawnMask(render(at(tried[h].state, widest)), background);
+        const std::size_t group = std::size_t(tried[h].group);
+        if (bestOfGroup.size() <= group) bestOfGroup.resize(group + 1);
+        for (std::size_t f = 0; f < fovys.size(); ++f)
+            for (bool flip : {false, true}) {
+                const Mask& student = flip ? drawnTurned : drawnUpright;
+                std::size_t both = 0, either = 0;
+                for (std::size_t i = 0; i < samples.size(); ++i) {
+                    const bool r = reference[lookup[f][i]], s = student[samples[i]];
+                    both += r && s;
+                    either += r || s;
+                }
+                const double agreement = either ? double(both) / double(either) : 0.0;
+                if (agreement > bestOfGroup[group].agreement) bestOfGroup[group] = {agreement, f, flip};
+                if (agreement > bestAgreement) {
+                    bestAgreement = agreement;
+                    bestHypothesis = h;
+                }
+            }
+    }
+    // The best outline's field of view refined on whole pictures, then the shift.
+    const Hypothesis& outlined = tried[bestHypothesis];
+    Outline& winner = bestOfGroup[std::size_t(outlined.group)];
+    found.flipped = winner.flipped;
+    const Mask& student = found.flipped ? drawnTurned : drawnUpright;
+    std::vector<double> fovyOfGroup(bestOfGroup.size());
+    for (std::size_t g = 0; g < bestOfGroup.size(); ++g) fovyOfGroup[g] = fovys[bestOfGroup[g].fovy];
+    double fovy = fovys[winner.fovy];
+    if (!options.fovy) {
+        std::vector<double> near;
+        for (double d = -1.0; d <= 1.0; d += 0.25) near.push_back(std::clamp(fovy + d, MIN_FOVY, MAX_FOVY));
+        if (std::abs(fovy - 45.0) <= 1.5) near.push_back(45.0);
+        double best = -1.0;
+        for (double f : near) {
+            const double agreement = outlineAgreement(student, drawnMask(render(at(outlined.state, f)), background), width, height);
+            if (agreement > best + 1e-9 || (agreement >= best - 1e-9 && f == 45.0)) {
+                best = agreement;
+                fovy = f;
+            }
+        }
+    }
+    fovyOfGroup[std::size_t(outlined.group)] = fovy;
+    found.fovy = fovy;
+    {
+        const Mask reference = drawnMask(render(at(outlined.state, fovy)), background);
+        const Mask inner = morph(reference, width, height, false), outer = morph(reference, width, height, true);
+        double best = -1.0;
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx) {
+                std::size_t both = 0, either = 0;
+                for (int y = 0; y < height; ++y)
+                    for (int x = 0; x < width; ++x) {
+                        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                        if (outer[i] && !inner[i]) continue;
+                        const int sx = x + dx, sy = y + dy;
+                        const bool s = sx >= 0 && sy >= 0 && sx < width && sy < height &&
+                                       student[std::size_t(sy) * std::size_t(width) + std::size_t(sx)];
+                        both += s && reference[i];
+                        either += s || reference[i];
+                    }
+                const double agreement = either ? double(both) / double(either) : 0.0;
+                // The smaller shift where two agree as well.
+                if (agreement > best + 1e-9 ||
+                    (agreement >= best - 1e-9 && std::abs(dx) + std::abs(dy) < std::abs(found.shiftX) + std::abs(found.shiftY))) {
+                    best = agreement;
+                    found.shiftX = dx;
+                    found.shiftY = dy;
+                }
+            }
+        found.outline = best;
+    }
+    const std::vector<std::uint8_t> student3 = aligned(picture, *area, found.flipped, found.shiftX, found.shiftY);
+    const Mask studentDrawn = drawnMask(student3, background);
+    if (found.outline < SCENE_OUTLINE) {
+        result.reason = "its outline agrees with the scene's in " + std::to_string(int(std::lround(found.outline * 100))) +
+                        "% at best (a picture of the scene agrees in more than " +
+                        std::to_string(int(std::lround(SCENE_OUTLINE * 100))) +
+                        "%): is it this stage, object and rotation, and does it draw the axes as the scene says?";
+        return result;
+    }
+
+    // Each hypothesis's fit over its object's pixels (its outline and the axes left out) and the
+    // pixels the student drew where it draws nothing.
+    struct Group {
+        Mask pixels;
+    };
+    std::vector<std::optional<Group>> groups(bestOfGroup.size());
+    const auto pixelsOf = [&](const Hypothesis& h) -> const Mask& {
+        std::optional<Group>& g = groups[std::size_t(h.group)];
+        if (g) return g->pixels;
+        SceneState bare = at(h.state, fovyOfGroup[std::size_t(h.group)]);
+        bare.mistake = Mistake::None;
+        bare.axes = false;
+        Mask object(pixelCount), drawnAll(pixelCount);
+        {
+            const Image& plain = render(bare);
+            for (std::size_t i = 0; i < pixelCount; ++i) object[i] = plain.pixels[i * 4 + 3] > 0;
+        }
+        if (scene.axes) {
+            bare.axes = true;
+            const Image withAxes = render(bare);
+            SceneState again = bare;
+            again.axes = false;
+            const Image& plain = render(again);
+            for (std::size_t i = 0; i < pixelCount; ++i) {
+                drawnAll[i] = withAxes.pixels[i * 4 + 3] > 0;
+                if (channelDifference(&withAxes.pixels[i * 4], &plain.pixels[i * 4]) > 0) object[i] = 0;  // an axis over it
+            }
+        } else {
+            drawnAll = object;
+        }
+        Mask pixels = morph(object, width, height, false);
+        const Mask near = morph(drawnAll, width, height, true);
+        for (std::size_t i = 0; i < pixelCount; ++i) pixels[i] = pixels[i] || (studentDrawn[i] && !near[i]);
+        g = Group{std::move(pixels)};
+        return g->pixels;
+    };
+    std::vector<Fit> fits(tried.size());
+    Image correctPicture, mistakePicture;
+    for (std::size_t h = 0; h < tried.size(); ++h) {
+        const Mask& pixels = pixelsOf(tried[h]);
+        const Image& drawn = render(at(tried[h].state, fovyOfGroup[std::size_t(tried[h].group)]));
+        fits[h] = fitOf(student3, drawn, pixels, background, options.tolerance);
+        if (h == 0 && options.diffImage) correctPicture = drawn;
+    }
+    if (std::getenv("LIGHTLAB_CHECK_DEBUG"))
+        for (std::size_t h = 0; h < tried.size(); ++h)
+            std::fprintf(stderr, "check: %-15s %-16s within %.4f mean %.3f pixels %zu fovy %.2f\n",
+                         std::string(mistakeName(tried[h].mistake)).c_str(), tried[h].variant.c_str(), fits[h].within,
+                         fits[h].meanError, fits[h].pixels, fovyOfGroup[std::size_t(tried[h].group)]);
+    result.correct = fits[0];
+    std::size_t best = 0;
+    for (std::size_t h = 1; h < tried.size(); ++h)
+        if (fits[h].meanError < fits[best].meanError) best = h;
+    const bool correctAsGood = explainsAsWell(fits[0], fits[best]);
+    if (!correctAsGood) {
+        result.mistake = tried[best].mistake;
+        result.variant = tried[best].variant;
+        result.mistakeFit = fits[best];
+        for (std::size_t h = 1; h < tried.size(); ++h)
+            if (h != best && tried[h].mistake != tried[best].mistake && explainsAsWell(fits[h], fits[best]) &&
+                std::find(result.alsoFits.begin(), result.alsoFits.end(), tried[h].mistake) == result.alsoFits.end())
+                result.alsoFits.push_back(tried[h].mistake);
+        const bool explained = fits[best].within >= EXPLAINED_SHARE || fits[best].meanError < 0.25 * fits[0].meanError;
+        result.verdict = explained ? Verdict::Mistake : Verdict::Unexplained;
+        if (options.diffImage)
+            mistakePicture = render(at(tried[best].state, fovyOfGroup[std::size_t(tried[best].group)]));
+    } else {
+        result.verdict = fits[0].within >= CORRECT_SHARE ? Verdict::Correct : Verdict::Unexplained;
+    }
+
+    if (options.diffImage) {
+        // Yours | lightlab's | (the mistake's |) where yours differs from lightlab's, in red.
+        const int panels = mistakePicture.width ? 4 : 3;
+        result.diff = Image(width * panels, height);
+        const Mask& pixels = pixelsOf(tried[0]);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                const auto out = [&](int panel) {
+                    return &result.diff.pixels[(std::size_t(y) * std::size_t(width * panels) + std::size_t(panel * width + x)) * 4];
+                };
+                std::copy(&student3[i * 3], &student3[i * 3] + 3, out(0));
+                composite(correctPicture, background, out(1), i);
+                if (panels == 4) composite(mistakePicture, background, out(2), i);
+                std::uint8_t reference[3];
+                composite(correctPicture, background, reference, i);
+                const int e = channelDifference(&student3[i * 3], reference);
+                std::uint8_t* d = out(panels - 1);
+                const int grey = (int(student3[i * 3]) + int(student3[i * 3 + 1]) + int(student3[i * 3 + 2])) / 9;
+                if (pixels[i] && e > options.tolerance) {
+                    d[0] = std::uint8_t(std::min(255, 128 + 2 * e));
+                    d[1] = d[2] = std::uint8_t(grey / 2);
+                } else {
+                    d[0] = d[1] = d[2] = std::uint8_t(grey);
+                }
+                for (int panel = 0; panel < panels; ++panel) out(panel)[3] = 255;
+            }
+    }
+    return result;
+}
+
+}  // namespace lightlab::core

@@ -1,0 +1,74 @@
+#pragma once
+// `lightlab check`: a student's screenshot against lightlab's picture of the same state, and the
+// mistake (core/Mistake.h) that explains it best. GL-free: the pictures come from a function the
+// caller gives (the headless renderer, whose renders it may keep for the next screenshot).
+//
+// What the student's program may do differently without a mistake is found, not assumed: the
+// drawable area in a whole window's screenshot and the background (from the area's border), the
+// size and aspect (the area's), the vertical field of view (searched by fitting the object's
+// outline: changing it scales the whole picture about its centre), a picture upside down, and a
+// shift of a pixel or two.
+#include "core/Image.h"
+#include "core/Mistake.h"
+#include "core/SceneState.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightlab::core {
+
+// The state's picture at its size, over a transparent background (alpha 0 where nothing is
+// drawn), one sample a pixel, its mistake drawn; the reference stays valid until the next call.
+using CheckRender = std::function<const Image&(const SceneState&)>;
+
+constexpr double MIN_FOVY = 30.0, MAX_FOVY = 90.0;  // the field-of-view search, degrees
+constexpr double CORRECT_SHARE = 0.95;  // a right picture: this share of the object's pixels within tolerance
+
+struct CheckOptions {
+    int tolerance = 3;            // per channel, out of 255
+    std::optional<double> fovy;   // given: not searched
+    bool diffImage = false;       // make CheckResult::diff
+};
+
+// How well a picture fits the student's over the object's pixels (those of the reference's
+// object not on its outline, and those the student drew where the reference has nothing).
+struct Fit {
+    double within = 0.0;     // the share within tolerance
+    double meanError = 0.0;  // the mean of the largest channel's difference, out of 255
+    std::size_t pixels = 0;
+};
+
+struct Found {
+    int pictureWidth = 0, pictureHeight = 0;  // the screenshot's
+    int x = 0, y = 0, width = 0, height = 0;  // the drawable area in the picture (width 0: none found)
+    std::array<std::uint8_t, 3> background{0, 0, 0};
+    double fovy = 45.0;
+    bool flipped = false;            // rows bottom to top (a glReadPixels written without the flip)
+    int shiftX = 0, shiftY = 0;      // the student's picture is the reference moved by this (pixels, right and down)
+    double outline = 0.0;            // how well the outlines agree: intersection over union
+};
+
+enum class Verdict { Correct, Mistake, Unexplained, NotTheScene };
+
+struct CheckResult {
+    Verdict verdict = Verdict::NotTheScene;
+    std::string reason;              // NotTheScene: why
+    Found found;
+    Fit correct;                     // the correct picture's fit
+    Mistake mistake = Mistake::None; // Mistake: the best; Unexplained: the closest, if any fits better than correct
+    std::string variant;             // "converted twice" for radians the other way
+    Fit mistakeFit;
+    std::vector<Mistake> alsoFits;   // other mistakes that give the same picture here
+    Image diff;                      // the student's area | lightlab's | (the mistake's |) the differences
+};
+
+CheckResult checkPicture(const Image& picture, const SceneState& scene, const CheckRender& render,
+                         const CheckOptions& options = {});
+
+// The zoom that gives a vertical field of view (degrees); exactly 1 at 45.
+float zoomForFovy(double fovy);
+double fovyOfZoom(float zoom);
+
+}  // namespace lightlab::core

@@ -1,0 +1,140 @@
+#include "core/Mistake.h"
+
+#include "core/SceneState.h"
+
+#include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
+
+namespace lightlab::core {
+
+namespace {
+
+constexpr MistakeText TEXTS[MISTAKES] = {
+    {"no mistake", "", ""},
+    {"the normals are not turned with the object: the vertex shader passes the normal attribute on as it is, so "
+     "each face is lit as if the cube had not turned",
+     "sheet 1.2, eq. 5: normalMatrix = transpose(inverse(mTransform)), and in the vertex shader vNormal = normalMatrix "
+     "* normal",
+     "set the normalMatrix uniform from mTransform each frame and multiply the normal by it in the vertex shader"},
+    {"the light's direction has the wrong sign: dot(n, L) instead of dot(n, -L), so the faces turned away from the "
+     "light are lit and those facing it are dark",
+     "sheet 1.2, eq. 3: A_d = max(0, dot(normalize(n), -L)); L = LightDirection is where the light travels, -L points "
+     "to the light",
+     "write dot(normalize(vNormal), -LightDirection)"},
+    {"the lighting is done in eye space while the light stays in world space: the light turns with the camera",
+     "sheet 1.2: normalMatrix = transpose(inverse(mTransform)) is built from mTransform alone (the model), not from "
+     "the model-view, so that n and LightDirection are both in world space",
+     "build the normal matrix from mTransform, not from view * mTransform (or turn LightDirection into eye space "
+     "as well)"},
+    {"the interpolated normal is not normalised again in the fragment shader: between the vertices it is shorter "
+     "than 1, so the surface is darker there (a pattern of the mesh's faces shows)",
+     "sheet 1.2, eq. 3: A_d = max(0, dot(normalize(n), -L)): normalize(n) in the fragment shader",
+     "write normalize(vNormal) in the fragment shader, not vNormal"},
+    {"abs where max was meant, or the reverse: with abs a face turned away from the light is lit as brightly as "
+     "one facing it; with max it is dark",
+     "sheet 1.2, eq. 3 writes |A_d|, the shader max(0, A_d): one-sided max is lightlab's default (--two-sided for "
+     "|A_d|)",
+     "use max(0.0, dot(...)) (or, if you meant |A_d|, check with --two-sided)"},
+    {"the ambient term is left out: what the light does not reach is black",
+     "sheet 1.1, eq. 1-2 and 1.2, eq. 3: C_f = C_m * C_l * (A_l + A_d), with A_l = LightAmbient inside the bracket",
+     "add LightAmbient to A_d (and check that the LightAmbient uniform is set)"},
+    {"only the ambient term is drawn: every face has the same colour, as if the diffuse term were 0",
+     "sheet 1.2, eq. 3: C_f = C_m * C_l * (A_l + A_d), A_d = max(0, dot(normalize(n), -L))",
+     "add A_d (and check that the normal attribute, location 2, and LightDirection reach the shader)"},
+    {"the normals point into the object: the cross product is taken the wrong way round, so faces are lit from "
+     "inside",
+     "sheet 1.3-1.4, eq. 7-10: U = A - B, V = B - C, N = U x V, for the vertices in counter-clockwise order seen from "
+     "outside",
+     "swap the operands of the cross product (V x U is -N), or take the vertices in the other order"},
+    {"the angles are in the wrong unit: degrees given where radians are expected (or converted to radians twice), "
+     "so the object is turned by another angle",
+     "sheet 1.1: mTransform = rotate(I, rot_x, X) * rotate(.., rot_y, Y); glm::rotate takes radians",
+     "pass glm::radians(rot_x) to glm::rotate, converting once"},
+    {"the two rotations are multiplied the other way round",
+     "sheet 1.1: mTransform = rotate(I, rot_x, X) * rotate(.., rot_y, Y), the rotation about X on the left",
+     "write rotate(rotate(I, rot_x, X), rot_y, Y): X first, then Y, as the sheet does"},
+    {"a gamma correction is applied where none is meant (or the scene's is left out): the colours are lighter (or "
+     "darker) than the equations give",
+     "the conventions (docs/lab.md): the output colour is written clamped, without gamma correction, unless the scene "
+     "asks for one (--gamma)",
+     "remove the pow(color, 1/2.2) or GL_FRAMEBUFFER_SRGB (or apply the scene's --gamma)"},
+    {"the reflected vector has the wrong sign: reflect(l, n) instead of reflect(-l, n), so the highlight is where "
+     "the light would not mirror to the eye",
+     "LIGHTING.md, terms of one light: r = 2 dot(n, l) n - l, that is reflect(-l, n): reflect takes the incoming "
+     "direction",
+     "write reflect(-l, n) (l points to the light; reflect wants the light's direction of travel)"},
+    {"a highlight is drawn on faces turned away from the light",
+     "LIGHTING.md, terms of one light: the specular term only where dot(n, l) > 0",
+     "add the specular term only where dot(n, l) > 0"},
+    {"the eye is taken at the origin of world space: v = normalize(-p) instead of normalize(e - p), so the highlight "
+     "moves",
+     "LIGHTING.md: v = normalize(e - p), e the camera's position (5, 5, 5) in world space; (0, 0, 0) is the eye only "
+     "in eye space",
+     "pass the camera's world position as a uniform and use it for v"},
+};
+
+glm::mat4 rotation(float x, float y, bool yFirst) {
+    const glm::mat4 rx = glm::rotate(glm::mat4(1.0f), x, glm::vec3(1, 0, 0));
+    const glm::mat4 ry = glm::rotate(glm::mat4(1.0f), y, glm::vec3(0, 1, 0));
+    return yFirst ? ry * rx : rx * ry;
+}
+
+}  // namespace
+
+std::string_view mistakeName(Mistake m) { return MISTAKE_NAMES[std::size_t(m)]; }
+
+std::optional<Mistake> parseMistake(std::string_view name) {
+    const auto at = std::find(MISTAKE_NAMES.begin(), MISTAKE_NAMES.end(), name);
+    if (at == MISTAKE_NAMES.end()) return std::nullopt;
+    return Mistake(at - MISTAKE_NAMES.begin());
+}
+
+const MistakeText& mistakeText(Mistake m) { return TEXTS[std::size_t(m)]; }
+
+SceneState mistakenState(const SceneState& s) {
+    SceneState out = s;
+    switch (s.mistake) {
+        case Mistake::AbsMax: out.twoSided = !s.twoSided; break;
+        case Mistake::NoAmbient: out.terms.ambient = false; break;
+        case Mistake::AmbientOnly: out.terms = Terms{true, false, false}; break;
+        case Mistake::Gamma: out.gamma = s.gamma == 1.0f ? MISTAKEN_GAMMA : 1.0f; break;
+        default: break;
+    }
+    return out;
+}
+
+MistakenView mistakenView(const SceneState& s) {
+    MistakenView v;
+    v.model = modelMatrix(s);
+    if (s.mistake == Mistake::Radians) v.model = rotation(s.rotateX, s.rotateY, false);
+    if (s.mistake == Mistake::RotationOrder) v.model = rotation(glm::radians(s.rotateX), glm::radians(s.rotateY), true);
+    v.lightingModel = v.model;
+    v.normalMatrix = normalMatrix(v.model);
+    v.eye = s.eye;
+    switch (s.mistake) {
+        case Mistake::NormalMatrix: v.normalMatrix = glm::mat3(1.0f); break;
+        case Mistake::InwardNormals: v.normalMatrix = -v.normalMatrix; break;
+        case Mistake::EyeSpace: {
+            const glm::mat4 view = viewMatrix(s.eye);
+            v.lightingModel = view * v.model;
+            v.normalMatrix = glm::mat3(view) * v.normalMatrix;
+            v.eye = glm::vec3(0.0f);
+            break;
+        }
+        case Mistake::EyeOrigin: v.eye = glm::vec3(0.0f); break;
+        case Mistake::LightSign: v.lightSign = true; break;
+        case Mistake::NoRenormalize: v.noRenormalize = true; break;
+        case Mistake::ReflectSign: v.reflectSign = true; break;
+        case Mistake::BackSpecular: v.backSpecular = true; break;
+        default: break;
+    }
+    return v;
+}
+
+std::pair<float, float> radiansTwice(const SceneState& s) {
+    constexpr double toRadians = std::numbers::pi / 180.0;
+    return {float(double(s.rotateX) * toRadians), float(double(s.rotateY) * toRadians)};
+}
+
+}  // namespace lightlab::core
