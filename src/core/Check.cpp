@@ -18,7 +18,7 @@ constexpr int DRAWN_TOLERANCE = 10;      // drawn: a channel farther than this f
 constexpr double BACKGROUND_ROW_SHARE = 0.3;  // rows and columns of the drawable area: this much background
 constexpr double BORDER_SHARE = 0.5;     // the area's border: this much one colour, or there is no background
 constexpr double SCENE_OUTLINE = 0.9;    // below this outline agreement the picture is not of the scene
-constexpr double TIE = 0.5;              // mean errors closer than this (out of 255) or 10 % explain equally well
+constexpr double TIE = 0.05;             // mean errors closer than this (out of 255) or 5 % explain equally well
 constexpr double EXPLAINED_SHARE = 0.9;  // a mistake explains a picture where this share of its pixels fits
 
 using Rgb = std::array<std::uint8_t, 3>;
@@ -159,16 +159,25 @@ Mask morph(const Mask& m, int width, int height, bool grow) {
     return out;
 }
 
-// Intersection over union of the student's drawing and the reference's, leaving out a band of a
-// pixel either side of the reference's outline (where edge pixels may go either way).
-double outlineAgreement(const Mask& student, const Mask& reference, int width, int height) {
-    const Mask inner = morph(reference, width, height, false), outer = morph(reference, width, height, true);
+// Intersection over union of the student's drawing, moved by (dx, dy), and the reference's; with
+// `band`, leaving out a band of a pixel either side of the reference's outline (where edge pixels
+// may go either way: whether it is a picture of the scene at all). Without it every pixel counts
+// (the field of view and the shift, to the pixel).
+double outlineAgreement(const Mask& student, const Mask& reference, int width, int height, bool band, int dx = 0,
+                        int dy = 0) {
+    Mask inner, outer;
+    if (band) inner = morph(reference, width, height, false), outer = morph(reference, width, height, true);
     std::size_t both = 0, either = 0;
-    for (std::size_t i = 0; i < student.size(); ++i) {
-        if (outer[i] && !inner[i]) continue;
-        both += student[i] && reference[i];
-        either += student[i] || reference[i];
-    }
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+            if (band && outer[i] && !inner[i]) continue;
+            const int sx = x + dx, sy = y + dy;
+            const bool s = sx >= 0 && sy >= 0 && sx < width && sy < height &&
+                           student[std::size_t(sy) * std::size_t(width) + std::size_t(sx)];
+            both += s && reference[i];
+            either += s || reference[i];
+        }
     return either ? double(both) / double(either) : 0.0;
 }
 
@@ -235,8 +244,11 @@ Fit fitOf(const std::vector<std::uint8_t>& student, const Image& reference, cons
     return f;
 }
 
+// Whether `a` explains the picture as well as `best` does: its mean error no more than a twentieth
+// (or 0.05/255) larger, its share within tolerance no more than 0.2 % smaller. Two explanations
+// that draw the same picture here tie exactly, whatever noise the screenshot has.
 bool explainsAsWell(const Fit& a, const Fit& best) {
-    return a.meanError <= best.meanError + std::max(TIE, 0.1 * best.meanError);
+    return a.meanError <= best.meanError + std::max(TIE, 0.05 * best.meanError) && a.within >= best.within - 0.002;
 }
 
 // The picture over the background: RGB.
@@ -353,39 +365,37 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
     std::vector<double> fovyOfGroup(bestOfGroup.size());
     for (std::size_t g = 0; g < bestOfGroup.size(); ++g) fovyOfGroup[g] = fovys[bestOfGroup[g].fovy];
     double fovy = fovys[winner.fovy];
-    if (!options.fovy) {
-        std::vector<double> near;
-        for (double d = -1.0; d <= 1.0; d += 0.25) near.push_back(std::clamp(fovy + d, MIN_FOVY, MAX_FOVY));
-        if (std::abs(fovy - 45.0) <= 1.5) near.push_back(45.0);
+    const auto refine = [&](int dx, int dy) {
+        // Quarter degrees about the coarse search's best, then twice the field of view whose
+        // drawing covers as many pixels as the student's (the area scales with 1 / tan^2(fovy / 2)),
+        // each kept where the outlines agree better; lightlab's 45 where it agrees as well.
         double best = -1.0;
-        for (double f : near) {
-            const double agreement = outlineAgreement(student, drawnMask(render(at(outlined.state, f)), background), width, height);
-            if (agreement > best + 1e-9 || (agreement >= best - 1e-9 && f == 45.0)) {
+        std::size_t bestDrawn = 0;
+        const auto attempt = [&](double f) {
+            f = std::clamp(f, std::min(MIN_FOVY, fovys.front()), widest);
+            const Mask reference = drawnMask(render(at(outlined.state, f)), background);
+            const double agreement = outlineAgreement(student, reference, width, height, false, dx, dy);
+            if (std::getenv("LIGHTLAB_CHECK_DEBUG")) std::fprintf(stderr, "check: fovy %.3f outline %.5f\n", f, agreement);
+            if (agreement > best + 1e-9 || (agreement >= best - 1e-4 && f == 45.0)) {
                 best = agreement;
                 fovy = f;
+                bestDrawn = std::size_t(std::count(reference.begin(), reference.end(), std::uint8_t(1)));
             }
-        }
-    }
-    fovyOfGroup[std::size_t(outlined.group)] = fovy;
-    found.fovy = fovy;
+        };
+        const double coarse = fovy;
+        for (double d = -1.0; d <= 1.0; d += 0.25) attempt(coarse + d);
+        const double studentDrawn = double(std::count(student.begin(), student.end(), std::uint8_t(1)));
+        for (int i = 0; i < 2 && bestDrawn > 0; ++i)
+            attempt(degrees(2.0 * std::atan(std::tan(radians(fovy) / 2.0) * std::sqrt(double(bestDrawn) / studentDrawn))));
+        if (std::abs(fovy - 45.0) <= 0.5) attempt(45.0);
+    };
+    if (!options.fovy) refine(0, 0);
     {
         const Mask reference = drawnMask(render(at(outlined.state, fovy)), background);
-        const Mask inner = morph(reference, width, height, false), outer = morph(reference, width, height, true);
         double best = -1.0;
         for (int dy = -2; dy <= 2; ++dy)
             for (int dx = -2; dx <= 2; ++dx) {
-                std::size_t both = 0, either = 0;
-                for (int y = 0; y < height; ++y)
-                    for (int x = 0; x < width; ++x) {
-                        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
-                        if (outer[i] && !inner[i]) continue;
-                        const int sx = x + dx, sy = y + dy;
-                        const bool s = sx >= 0 && sy >= 0 && sx < width && sy < height &&
-                                       student[std::size_t(sy) * std::size_t(width) + std::size_t(sx)];
-                        both += s && reference[i];
-                        either += s || reference[i];
-                    }
-                const double agreement = either ? double(both) / double(either) : 0.0;
+                const double agreement = outlineAgreement(student, reference, width, height, false, dx, dy);
                 // The smaller shift where two agree as well.
                 if (agreement > best + 1e-9 ||
                     (agreement >= best - 1e-9 && std::abs(dx) + std::abs(dy) < std::abs(found.shiftX) + std::abs(found.shiftY))) {
@@ -394,8 +404,12 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
                     found.shiftY = dy;
                 }
             }
-        found.outline = best;
     }
+    if (!options.fovy && (found.shiftX || found.shiftY)) refine(found.shiftX, found.shiftY);  // again, where it is moved
+    found.outline = outlineAgreement(student, drawnMask(render(at(outlined.state, fovy)), background), width, height, true,
+                                     found.shiftX, found.shiftY);
+    fovyOfGroup[std::size_t(outlined.group)] = fovy;
+    found.fovy = fovy;
     const std::vector<std::uint8_t> student3 = aligned(picture, *area, found.flipped, found.shiftX, found.shiftY);
     const Mask studentDrawn = drawnMask(student3, background);
     if (found.outline < SCENE_OUTLINE) {
