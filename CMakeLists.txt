@@ -88,6 +88,7 @@ target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_rend
 # ---- app --------------------------------------------------------------------------------------
 add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES}
   src/app/Commands.cpp
+  src/app/CheckRenders.cpp
   src/app/WindowFrame.cpp
   src/app/EggFigure.cpp
 )

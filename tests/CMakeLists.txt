@@ -51,7 +51,7 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 # The command line, through the real binary; files read back by independent libraries
 # (stb_image for PNG, tinyobjloader for OBJ).
 add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp cli/ProbeCliTest.cpp cli/SceneCliTest.cpp
-               cli/CompareCliTest.cpp cli/EggsCliTest.cpp cli/FigureCliTest.cpp)
+               cli/CompareCliTest.cpp cli/EggsCliTest.cpp cli/FigureCliTest.cpp cli/CheckCliTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)

@@ -18,6 +18,7 @@
 #include "render/GpuMesh.h"
 #include "render/Renderer.h"
 #include "core/Gizmos.h"
+#include "app/CheckRenders.h"
 #include "app/CheckReport.h"
 #include "app/EggFigure.h"
 #include "app/Explain.h"
@@ -29,7 +30,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <unistd.h>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -234,48 +234,6 @@ void writeTurntable(Headless& headless, const CommandLine& c) {
     if (terminal) std::cerr << std::endl;
     writer.finish();
 }
-
-// The pictures `lightlab check` asks for (core::CheckRender): one context and renderer for every
-// screenshot, a framebuffer of the last size, and the pictures kept within a budget of memory, so
-// that a folder of submissions with one scene draws each state once.
-class CheckRenders {
-public:
-    const core::Image& operator()(const core::SceneState& state) {
-        for (const Kept& k : mKept)
-            if (k.state == state) {
-                ++mReused;
-                return k.image;
-            }
-        if (!mFramebuffer || mFramebuffer->width() != state.width || mFramebuffer->height() != state.height)
-            mFramebuffer.emplace(state.width, state.height, 1);
-        mFramebuffer->bind();
-        mRenderer.render(state, state.width, state.height);
-        mFramebuffer->resolve();
-        core::Image image = render::readPixels(state.width, state.height);
-        mBytes += image.pixels.size();
-        while (!mKept.empty() && mBytes > BUDGET) {
-            mBytes -= mKept.front().image.pixels.size();
-            mKept.pop_front();  // a deque: the references to the others stay valid
-        }
-        ++mDrawn;
-        mKept.push_back({state, std::move(image)});
-        return mKept.back().image;
-    }
-    std::size_t drawn() const { return mDrawn; }
-    std::size_t reused() const { return mReused; }
-
-private:
-    static constexpr std::size_t BUDGET = std::size_t(256) << 20;
-    struct Kept {
-        core::SceneState state;
-        core::Image image;
-    };
-    platform::EglContext mContext;  // before any GL object
-    render::Renderer mRenderer;
-    std::optional<render::Framebuffer> mFramebuffer;
-    std::deque<Kept> mKept;
-    std::size_t mBytes = 0, mDrawn = 0, mReused = 0;
-};
 
 // The differences' picture of a check, each panel named at its top.
 void labelCheckPanels(core::Image& diff, const core::CheckResult& r) {
@@ -525,7 +483,7 @@ int runProbe(const CommandLine& c) {
 
 int runCheck(const CommandLine& c) {
     CheckRenders renders;
-    const core::CheckRender render = [&](const core::SceneState& s) -> const core::Image& { return renders(s); };
+    const core::CheckRender render = renders.function();
     core::CheckOptions options;
     options.tolerance = c.tolerance;
     options.fovy = c.fovy;
