@@ -93,6 +93,31 @@ montage -label '%t' "$out"/.gallery/edges-*.png -tile 2x -geometry +4+4 -backgro
 echo "A turntable for slides: 36 frames, 10 degrees each, as a GIF"
 "$bin" render --stage pisanka --pattern hutsul --zoom 2.2 --rotate-x 12 --no-axes --samples 4 --width 320 --height 240 \
   --turntable 36 --fps 12 -o "$out/turntable.gif" 2>/dev/null | sed 's/^/  /'
+echo "Mistakes: each mistake lightlab check names, drawn with --mistake, beside the correct picture"
+diffuse=(--rotate-x 35 --rotate-y 40 --zoom 1.3 --width 320 --height 240)
+specular=(--stage specular --shininess 8 --rotate-x 15 --rotate-y 25 --zoom 1.3 --width 320 --height 240)
+shot ".gallery/mistake-00-right" "${diffuse[@]}"
+for m in normal-matrix light-sign eye-space abs-max no-ambient ambient-only inward-normals radians rotation-order gamma; do
+  shot ".gallery/mistake-10-$m" "${diffuse[@]}" --mistake "$m"
+done
+shot ".gallery/mistake-20-right-smooth" --stage ellipsoid --normals smooth --slices 6 --ambient 0.2 "${diffuse[@]}"
+shot ".gallery/mistake-21-no-renormalize" --stage ellipsoid --normals smooth --slices 6 --ambient 0.2 "${diffuse[@]}" --mistake no-renormalize
+shot ".gallery/mistake-30-right-specular" "${specular[@]}"
+for m in reflect-sign eye-origin; do shot ".gallery/mistake-31-$m" "${specular[@]}" --mistake "$m"; done
+shot ".gallery/mistake-32-back-specular" "${specular[@]}" --light-dir 0.8,0.1,0.7 --shininess 2 --mistake back-specular
+labels=()
+for f in "$out"/.gallery/mistake-*.png; do
+  base=$(basename "$f" .png)
+  name=${base#mistake-??-}
+  case $name in right) name="right (diffuse)" ;; right-smooth) name="right (smooth normals)" ;;
+                right-specular) name="right (specular)" ;; esac
+  labels+=(-label "$name" "$f")
+done
+montage "${labels[@]}" -tile 4x -geometry +4+4 -background black -fill white "$out/gallery-mistakes.png"
+echo "A check: a screenshot with a mistake, and the differences' picture lightlab check writes"
+"$bin" render --rotate-x 35 --rotate-y 40 --width 400 --height 300 --background 0.2,0.3,0.3 --mistake normal-matrix \
+  -o "$work/mine.png" >/dev/null
+"$bin" check "$work/mine.png" --rotate-x 35 --rotate-y 40 -o "$out/gallery-check.png" >/dev/null || true
 rm -rf "$out/.gallery"
 echo "  wrote $out/gallery-pisanki.png, $out/gallery-eggs.png, $out/gallery-real-eggs.png, $out/gallery-edges.png," \
-  "$out/turntable.gif and $out/egg-morphospace.png"
+  "$out/gallery-mistakes.png, $out/gallery-check.png, $out/turntable.gif and $out/egg-morphospace.png"

@@ -84,3 +84,14 @@ gtest_discover_tests(lightlab_io_tests PROPERTIES LABELS io)
 add_test(NAME docs.readme_pictures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_pictures_test.sh $<TARGET_FILE:lightlab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.readme_pictures PROPERTIES LABELS docs TIMEOUT 300 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
+
+# The second renderer the check's tests use (tests/cli/independent_cube.py, numpy ray casting,
+# written without lightlab's code) agrees with `lightlab render` on the cube, correct and with
+# each mistake of --mistake, within 1/255 inside the faces.
+add_test(NAME cli.independent_renderer_agrees
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/independent_cube_selftest.py $<TARGET_FILE:lightlab>)
+add_test(NAME cli.independent_renderer_agrees_with_mistakes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/independent_cube_selftest.py $<TARGET_FILE:lightlab>
+                 --mistakes --states 26)
+set_tests_properties(cli.independent_renderer_agrees cli.independent_renderer_agrees_with_mistakes
+                     PROPERTIES LABELS cli ENVIRONMENT "${LIGHTLAB_GL_ENV}")

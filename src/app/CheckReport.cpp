@@ -10,6 +10,10 @@ namespace lightlab::app {
 
 namespace {
 
+// Below this, an unexplained picture's outline is worth a word: a picture of the scene as the
+// options give it agrees in nearly every pixel.
+constexpr double OUTLINE_OF_THE_SCENE = 0.97;
+
 std::string percent(double share) {
     char text[32];
     std::snprintf(text, sizeof text, "%.1f%%", share * 100.0);
@@ -124,6 +128,9 @@ std::string checkReport(const std::string& file, const core::CheckResult& r, int
             else
                 out << "  no known mistake explains it better than the correct picture: see where it differs"
                     << (diffPath.empty() ? " with -o DIFF.png" : "") << ".\n";
+            if (r.found.outline < OUTLINE_OF_THE_SCENE)
+                out << "  its outline agrees with the scene's in only " << percent(r.found.outline)
+                    << ": are the stage, object and rotation those your program draws?\n";
             break;
     }
     out << foundLine(r, r.found.pictureWidth, r.found.pictureHeight);

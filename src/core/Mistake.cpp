@@ -97,7 +97,7 @@ SceneState mistakenState(const SceneState& s) {
     switch (s.mistake) {
         case Mistake::AbsMax: out.twoSided = !s.twoSided; break;
         case Mistake::NoAmbient: out.terms.ambient = false; break;
-        case Mistake::AmbientOnly: out.terms = Terms{true, false, false}; break;
+        case Mistake::AmbientOnly: out.terms = Terms{s.terms.ambient, false, false}; break;
         case Mistake::Gamma: out.gamma = s.gamma == 1.0f ? MISTAKEN_GAMMA : 1.0f; break;
         default: break;
     }

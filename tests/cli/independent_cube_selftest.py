@@ -32,8 +32,14 @@ MIN_AGREE = 0.99
 MIN_AGREE_INTERIOR = 0.999
 
 
-def random_state(rng, i):
-    """One correct state: (lightlab's options, the renderer's options), both as argv lists."""
+# The mistakes both draw (no-renormalize changes nothing on the flat cube; radians-twice is the
+# renderer's own, lightlab's check draws it without a --mistake).
+MISTAKES = ["normal-matrix", "light-sign", "eye-space", "abs-max", "no-ambient", "ambient-only", "inward-normals",
+            "radians", "rotation-order", "gamma", "reflect-sign", "back-specular", "eye-origin"]
+
+
+def random_state(rng, i, mistake=None):
+    """One state, correct or with `mistake`: (lightlab's options, the renderer's options), both as argv lists."""
     if i == 0:
         s = dict(width=800, height=600, rx=0.0, ry=0.0, ambient=0.5, lc=(1, 1, 1),
                  ld=(0, -1, 0), oc=(0, 1, 0), ks=0.0, alpha=32.0, two_sided=False, terms=None,
@@ -76,6 +82,9 @@ def random_state(rng, i):
         common.append("--two-sided")
     if s["terms"]:
         common.append(f"--terms={s['terms']}")
+    if mistake:
+        common.append(f"--mistake={mistake}")
+        s["mistake"] = mistake
     lightlab = ["render", "--object", "cube", "--no-axes", f"--zoom={s['zoom']!r}"] + common
     mine = common + [f"--fovy={fovy!r}"]
     return s, lightlab, mine
@@ -114,8 +123,9 @@ def run_lightlab(exe, args, out, background):
     return read_rgb(out)
 
 
-def check_state(exe, i, rng, tmp):
-    s, ll_args, my_args = random_state(rng, i)
+def check_state(exe, i, rng, tmp, mistakes=False):
+    mistake = MISTAKES[(i - 1) % len(MISTAKES)] if mistakes and i > 0 else None
+    s, ll_args, my_args = random_state(rng, i, mistake)
     black = run_lightlab(exe, ll_args, os.path.join(tmp, f"ll{i}-black.png"), "0,0,0")
     white = run_lightlab(exe, ll_args, os.path.join(tmp, f"ll{i}-white.png"), "1,1,1")
     ll_mask = np.all(black == white, axis=-1)
@@ -169,6 +179,8 @@ def main():
                     help="how many random states after the defaults (default 12)")
     ap.add_argument("--seed", type=int, default=20240531, help="the random seed")
     ap.add_argument("--keep", metavar="DIR", help="keep the pictures in DIR")
+    ap.add_argument("--mistakes", action="store_true",
+                    help="each random state drawn with a mistake (--mistake) by both, in turn")
     a = ap.parse_args()
     if not os.access(a.lightlab, os.X_OK):
         ap.error(f"{a.lightlab} is not an executable")
@@ -180,11 +192,12 @@ def main():
         if a.keep:
             os.makedirs(tmp, exist_ok=True)
         for i in range(a.states + 1):
-            s, failures, fig = check_state(a.lightlab, i, rng, tmp)
+            s, failures, fig = check_state(a.lightlab, i, rng, tmp, a.mistakes)
             desc = (f"{s['width']}x{s['height']} rot {s['rx']},{s['ry']} zoom {s['zoom']} "
                     f"ks {s['ks']} alpha {s['alpha']:g} gamma {s['gamma']}"
                     f"{' two-sided' if s['two_sided'] else ''}"
-                    f"{' terms ' + s['terms'] if s['terms'] else ''}")
+                    f"{' terms ' + s['terms'] if s['terms'] else ''}"
+                    f"{' mistake ' + s['mistake'] if s.get('mistake') else ''}")
             if fig:
                 worst = min(worst, fig["agree"])
                 worst_int = min(worst_int, fig["agree_interior"])

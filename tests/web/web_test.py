@@ -119,6 +119,8 @@ STAGES = [
     'stage=pisanka&pattern=hutsul&egg-preset=hen', 'stage=specular', 'stage=point', 'stage=spot', 'stage=lights',
     'stage=specular&shading=vertex&gamma=2.2', 'stage=ellipsoid&normals=smooth&two-sided=1',
     'stage=pisanka&samples=4&ornament-edges=sharp', 'stage=diffuse&background=transparent',
+    'stage=diffuse&mistake=eye-space', 'stage=ellipsoid&normals=smooth&slices=6&mistake=no-renormalize',
+    'stage=specular&shininess=4&mistake=reflect-sign', 'stage=specular&mistake=radians',
 ]
 
 
@@ -187,7 +189,7 @@ def bad_inputs(browser, native):
         cases = json.load(f)
     browser.open('width=320&height=240')
     not_parameters = {'--scene', '--save-scene', '--scene-out', '--panel', '--ui-scale', '-o', '--at', '--scale',
-                      '--turntable', '--fps', '--show-vectors'}
+                      '--turntable', '--fps', '--show-vectors', '--json', '--fovy', '--tolerance'}
     tried = wrong = 0
     for case in cases:
         args = case['args']
