@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -279,8 +280,11 @@ DrawnRegion Renderer::screenRegion(const core::SceneState& state, int width, int
 }
 
 void Renderer::render(const core::SceneState& given, int width, int height, std::span<const glm::vec3> alsoDrawn) {
-    // A mistake drawn on purpose changes parts of the state and the lighting's matrices.
-    const core::SceneState state = given.mistake == core::Mistake::None ? given : core::mistakenState(given);
+    // A mistake drawn on purpose changes parts of the state and the lighting's matrices (the copy
+    // only then: a frame allocates nothing).
+    std::optional<core::SceneState> withMistake;
+    if (given.mistake != core::Mistake::None) withMistake = core::mistakenState(given);
+    const core::SceneState& state = withMistake ? *withMistake : given;
     const core::MistakenView mistaken = core::mistakenView(state);
     prepareObject(state);
 
