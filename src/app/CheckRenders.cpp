@@ -2,9 +2,18 @@
 
 namespace lightlab::app {
 
+namespace {
+// What tells the pictures of one check apart, compared before the whole state (whose lights,
+// pattern and names cost more to compare).
+bool sameView(const core::SceneState& a, const core::SceneState& b) {
+    return a.zoom == b.zoom && a.mistake == b.mistake && a.axes == b.axes && a.rotateX == b.rotateX &&
+           a.rotateY == b.rotateY && a.width == b.width && a.height == b.height;
+}
+}  // namespace
+
 const core::Image& CheckRenders::operator()(const core::SceneState& state) {
     for (const Kept& k : mKept)
-        if (k.state == state) {
+        if (sameView(k.state, state) && k.state == state) {
             ++mReused;
             return k.image;
         }

@@ -140,23 +140,20 @@ Mask drawnMask(const Image& reference, const Rgb& background) {
     return m;
 }
 
-// Pixels all of whose 8 neighbours (and itself) are in the mask; or any of them (grow).
+// Pixels all of whose 8 neighbours (and itself) are in the mask; or any of them (grow). Outside
+// the picture counts as not in it. Separable: along the rows, then along the columns.
 Mask morph(const Mask& m, int width, int height, bool grow) {
-    Mask out(m.size());
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            bool all = true, any = false;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int nx = x + dx, ny = y + dy;
-                    const bool in = nx >= 0 && ny >= 0 && nx < width && ny < height &&
-                                    m[std::size_t(ny) * std::size_t(width) + std::size_t(nx)];
-                    all = all && in;
-                    any = any || in;
-                }
-            out[std::size_t(y) * std::size_t(width) + std::size_t(x)] = grow ? any : all;
-        }
-    return out;
+    const auto pass = [&](const Mask& in, int step, int count, int lines, int lineStep) {
+        Mask out(in.size());
+        for (int line = 0; line < lines; ++line)
+            for (int k = 0; k < count; ++k) {
+                const std::size_t i = std::size_t(line) * std::size_t(lineStep) + std::size_t(k) * std::size_t(step);
+                const bool before = k > 0 && in[i - std::size_t(step)], after = k + 1 < count && in[i + std::size_t(step)];
+                out[i] = grow ? (before || in[i] || after) : (before && in[i] && after);
+            }
+        return out;
+    };
+    return pass(pass(m, 1, width, height, width), width, height, width, 1);
 }
 
 // Intersection over union of the student's drawing, moved by (dx, dy), and the reference's; with
@@ -336,10 +333,13 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
     std::vector<Outline> bestOfGroup;
     std::size_t bestHypothesis = 0;
     double bestAgreement = -1.0;
+    std::vector<Mask> searched;  // masks already searched: many hypotheses draw the same outline
     for (std::size_t h = 0; h < tried.size(); ++h) {
-        const Mask reference = drawnMask(render(at(tried[h].state, widest)), background);
+        Mask reference = drawnMask(render(at(tried[h].state, widest)), background);
         const std::size_t group = std::size_t(tried[h].group);
         if (bestOfGroup.size() <= group) bestOfGroup.resize(group + 1);
+        if (tried[h].group == 0 && std::find(searched.begin(), searched.end(), reference) != searched.end()) continue;
+        if (tried[h].group == 0) searched.push_back(reference);
         for (std::size_t f = 0; f < fovys.size(); ++f)
             for (bool flip : {false, true}) {
                 const Mask& student = flip ? drawnTurned : drawnUpright;
