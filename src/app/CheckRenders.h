@@ -15,7 +15,7 @@ namespace lightlab::app {
 class CheckRenders {
 public:
     // The state's picture at its size, one sample a pixel (the caller sets the transparent
-    // background); valid until this many more pictures have been kept that it is evicted.
+    // background); valid until it is evicted, at least until the next call.
     const core::Image& operator()(const core::SceneState& state);
     core::CheckRender function() {
         return [this](const core::SceneState& s) -> const core::Image& { return (*this)(s); };

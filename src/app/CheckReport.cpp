@@ -46,8 +46,9 @@ std::string mistakeLabel(const core::CheckResult& r) {
 }
 
 // What was found beside lightlab's conventions, in one line.
-std::string foundLine(const core::CheckResult& r, int pictureWidth, int pictureHeight) {
+std::string foundLine(const core::CheckResult& r) {
     const core::Found& f = r.found;
+    const int pictureWidth = f.pictureWidth, pictureHeight = f.pictureHeight;
     std::string line = "  found: ";
     if (f.x == 0 && f.y == 0 && f.width == pictureWidth && f.height == pictureHeight)
         line += "the drawing fills the picture, " + std::to_string(f.width) + " x " + std::to_string(f.height);
@@ -56,7 +57,7 @@ std::string foundLine(const core::CheckResult& r, int pictureWidth, int pictureH
                 std::to_string(f.x) + ", " + std::to_string(f.y) + ") of the " + std::to_string(pictureWidth) + " x " +
                 std::to_string(pictureHeight) + " picture";
     line += "; background " + colour(f.background) + "; field of view " + fixed(f.fovy, 2) + " degrees" +
-            (f.fovy == 45.0 ? " (lightlab's)" : "") + (f.flipped ? "; upside down (a glReadPixels without the flip)" : "");
+            (f.fovy == 45.0 ? " (lightlab's)" : f.fovy == f.sceneFovy ? " (the scene's --zoom)" : "") + (f.flipped ? "; upside down (a glReadPixels without the flip)" : "");
     if (f.shiftX || f.shiftY) line += "; moved by " + std::to_string(f.shiftX) + ", " + std::to_string(f.shiftY) + " pixels";
     return line + "\n";
 }
@@ -91,7 +92,8 @@ std::string jsonNumber(double v, int digits) {
 
 }  // namespace
 
-std::string checkReport(const std::string& file, const core::CheckResult& r, int tolerance, const std::string& diffPath) {
+std::string checkReport(const std::string& file, const core::CheckResult& r, int tolerance, const std::string& diffPath,
+                        bool wantedDiff) {
     std::ostringstream out;
     const std::string name = core::escaped(file);
     const std::string within = percent(r.correct.within) + " of the object's " + thousands(r.correct.pixels) +
@@ -100,6 +102,7 @@ std::string checkReport(const std::string& file, const core::CheckResult& r, int
     switch (r.verdict) {
         case core::Verdict::NotTheScene:
             out << name << ": not a picture of this scene: " << r.reason << "\n";
+            if (wantedDiff) out << "  no differences' picture: there is nothing of the scene to compare\n";
             return out.str();
         case core::Verdict::Correct:
             out << name << ": right. " << within << ".\n";
@@ -133,7 +136,7 @@ std::string checkReport(const std::string& file, const core::CheckResult& r, int
                     << ": are the stage, object and rotation those your program draws?\n";
             break;
     }
-    out << foundLine(r, r.found.pictureWidth, r.found.pictureHeight);
+    out << foundLine(r);
     if (!diffPath.empty()) out << "  differences: " << core::escaped(diffPath) << " (yours | lightlab's"
                                << (r.diff.width == 4 * r.found.width ? " | the mistake's" : "") << " | differences in red)\n";
     return out.str();
@@ -176,8 +179,13 @@ std::string checkJson(const std::string& file, const core::CheckResult& r, const
 }
 
 std::string checkErrorJson(const std::string& file, const std::string& error) {
-    return "{\"file\":" + jsonString(file) + ",\"correct\":false,\"verdict\":\"error\",\"mistake\":null,\"within\":null," +
-           "\"background\":null,\"fovy\":null,\"flipped\":null,\"error\":" + jsonString(error) + "}";
+    // The keys of every other line, each null (so that a script reads every line the same way).
+    return "{\"file\":" + jsonString(file) +
+           ",\"correct\":false,\"verdict\":\"error\",\"mistake\":null,\"variant\":null,\"also_fits\":[],"
+           "\"within\":null,\"mean_error\":null,\"closest\":null,\"mistake_within\":null,\"mistake_mean_error\":null,"
+           "\"pixels\":0,\"background\":null,\"size\":null,\"area\":null,\"fovy\":null,\"flipped\":null,\"shift\":null,"
+           "\"outline\":null,\"scene\":false,\"message\":" +
+           jsonString(error) + ",\"diff\":null}";
 }
 
 }  // namespace lightlab::app

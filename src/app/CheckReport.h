@@ -7,13 +7,15 @@
 
 namespace lightlab::app {
 
-// The lines for a student; `diffPath` the differences' picture written, or empty.
-std::string checkReport(const std::string& file, const core::CheckResult& r, int tolerance, const std::string& diffPath);
+// The lines for a student; `diffPath` the differences' picture written, or empty (`wantedDiff`:
+// one was asked for, -o).
+std::string checkReport(const std::string& file, const core::CheckResult& r, int tolerance, const std::string& diffPath,
+                        bool wantedDiff = false);
 // One line of JSON: file, correct, verdict, mistake, variant, also_fits, within, mean_error,
 // mistake_within, mistake_mean_error, pixels, background, fovy, flipped, size, area, shift,
 // outline, scene, message, diff.
 std::string checkJson(const std::string& file, const core::CheckResult& r, const std::string& diffPath);
-// The same for a screenshot that could not be read.
+// The same keys for a screenshot that could not be read (verdict "error", the reason in message).
 std::string checkErrorJson(const std::string& file, const std::string& error);
 
 }  // namespace lightlab::app

@@ -38,6 +38,7 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <set>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -490,6 +491,7 @@ int runCheck(const CommandLine& c) {
     options.diffImage = !c.output.empty();
     const bool several = c.checkFiles.size() > 1, terminal = isatty(fileno(stderr));
     int status = 0;
+    std::set<std::string> written;  // the differences' pictures: a.png and other/a.png get a-check.png, a-check-2.png
     for (std::size_t i = 0; i < c.checkFiles.size(); ++i) {
         const std::string& file = c.checkFiles[i];
         core::Image picture;
@@ -506,13 +508,17 @@ int runCheck(const CommandLine& c) {
         std::string diffPath;
         if (options.diffImage && result.diff.width > 0) {
             std::error_code error;
-            diffPath = std::filesystem::is_directory(c.output, error)
-                           ? (std::filesystem::path(c.output) / (std::filesystem::path(file).stem().string() + "-check.png")).string()
-                           : c.output;
+            diffPath = c.output;
+            if (std::filesystem::is_directory(c.output, error)) {
+                const std::string stem = std::filesystem::path(file).stem().string() + "-check";
+                for (int n = 1; n == 1 || written.count(diffPath); ++n)
+                    diffPath = (std::filesystem::path(c.output) / (stem + (n > 1 ? "-" + std::to_string(n) : "") + ".png")).string();
+                written.insert(diffPath);
+            }
             labelCheckPanels(result.diff, result);
             io::writePng(diffPath, result.diff);
         }
-        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, c.tolerance, diffPath))
+        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, c.tolerance, diffPath, options.diffImage))
                   << std::flush;
         if (result.verdict != core::Verdict::Correct && status == 0) status = 1;
         if (several && (terminal || (i + 1) % std::max<std::size_t>(1, c.checkFiles.size() / 10) == 0 || i + 1 == c.checkFiles.size()))

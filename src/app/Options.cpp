@@ -626,8 +626,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     subcommands[1]->footer("Example:\n  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png");
     subcommands[2]->footer("Example:\n  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl");
     subcommands[3]->footer("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250");
-    subcommands[4]->description(subcommands[4]->get_description() + "\nUsage: lightlab check SCREENSHOT.png... [scene options, --scene FILE.toml] [--json] [-o DIFF.png]");
-    subcommands[4]->footer("Examples:\n  lightlab check mine.png --stage diffuse --rotate-x 20 --rotate-y 30 -o mine-check.png\n"
+    subcommands[4]->footer("The screenshots are named after the command: lightlab check SCREENSHOT.png... [scene options, "
+                           "--scene FILE.toml] [--json] [-o DIFF.png]\nExamples:\n  lightlab check mine.png --stage diffuse --rotate-x 20 --rotate-y 30 -o mine-check.png\n"
                            "  lightlab check --json submissions/*.png --scene lab.toml > grades.jsonl\n"
                            "Exit status: 0 every screenshot right, 1 one is not (its diagnosis printed), 2 a usage error "
                            "(an option, or a file that is not a PNG).");

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 #include <unordered_map>
@@ -43,6 +41,11 @@ struct Area {
 // colour (a window's title bar and frame have little of it), from the first to the last; its
 // background the mean of its border pixels of that colour.
 std::optional<Area> findArea(const Image& p, std::string& why) {
+    if (p.width < MIN_SIZE || p.height < MIN_SIZE) {
+        why = "the picture is " + std::to_string(p.width) + " x " + std::to_string(p.height) + " pixels: a screenshot of at least " +
+              std::to_string(MIN_SIZE) + " x " + std::to_string(MIN_SIZE) + " is checked";
+        return std::nullopt;
+    }
     std::vector<std::uint32_t> histogram(1u << 15);
     const std::size_t count = std::size_t(p.width) * std::size_t(p.height);
     const auto bin = [&](std::size_t i) {
@@ -300,15 +303,30 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
     const std::vector<std::uint8_t> upright = aligned(picture, *area, false, 0, 0);
     const std::vector<std::uint8_t> turned = aligned(picture, *area, true, 0, 0);
     const Mask drawnUpright = drawnMask(upright, background), drawnTurned = drawnMask(turned, background);
+    // The scene's own field of view (45 degrees, or --zoom's) is tried exactly as well, and
+    // preferred where it agrees as well as another.
+    const double own = fovyOfZoom(scene.zoom);
+    found.sceneFovy = own;
     std::vector<double> fovys;
     if (options.fovy) {
         fovys.push_back(*options.fovy);
     } else {
         for (double f = MIN_FOVY; f <= MAX_FOVY; f += 1.0) fovys.push_back(f);
-        const double own = fovyOfZoom(scene.zoom);
-        if (own < MIN_FOVY || own > MAX_FOVY) fovys.push_back(own);
+        if (std::find(fovys.begin(), fovys.end(), own) == fovys.end()) fovys.push_back(own);
     }
+    const double narrowest = *std::min_element(fovys.begin(), fovys.end());
     const double widest = std::max(MAX_FOVY, *std::max_element(fovys.begin(), fovys.end()));
+    // The widest picture is drawn larger where the screenshot is small, so that the narrowest
+    // field of view still samples whole pixels of it.
+    int scale = std::clamp(480 / std::min(width, height), 1, 8);
+    while (scale > 1 && std::max(width, height) * scale > MAX_SIZE) --scale;
+    const int wideWidth = width * scale, wideHeight = height * scale;
+    const auto wide = [&](SceneState s) {
+        s.width = wideWidth;
+        s.height = wideHeight;
+        s.zoom = zoomForFovy(widest);
+        return s;
+    };
     const int step = std::max(1, std::min(width, height) / 120);
     std::vector<std::size_t> samples;
     for (int y = step / 2; y < height; y += step)
@@ -320,9 +338,9 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
         for (std::size_t s : samples) {
             const double nx = ((double(s % std::size_t(width)) + 0.5) / width * 2.0 - 1.0) / k;
             const double ny = ((double(s / std::size_t(width)) + 0.5) / height * 2.0 - 1.0) / k;
-            const int x = std::clamp(int(std::floor((nx + 1.0) * 0.5 * width)), 0, width - 1);
-            const int y = std::clamp(int(std::floor((ny + 1.0) * 0.5 * height)), 0, height - 1);
-            lookup[f].push_back(std::uint32_t(std::size_t(y) * std::size_t(width) + std::size_t(x)));
+            const int x = std::clamp(int(std::floor((nx + 1.0) * 0.5 * wideWidth)), 0, wideWidth - 1);
+            const int y = std::clamp(int(std::floor((ny + 1.0) * 0.5 * wideHeight)), 0, wideHeight - 1);
+            lookup[f].push_back(std::uint32_t(std::size_t(y) * std::size_t(wideWidth) + std::size_t(x)));
         }
     }
     struct Outline {
@@ -335,7 +353,7 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
     double bestAgreement = -1.0;
     std::vector<Mask> searched;  // masks already searched: many hypotheses draw the same outline
     for (std::size_t h = 0; h < tried.size(); ++h) {
-        Mask reference = drawnMask(render(at(tried[h].state, widest)), background);
+        Mask reference = drawnMask(render(wide(tried[h].state)), background);
         const std::size_t group = std::size_t(tried[h].group);
         if (bestOfGroup.size() <= group) bestOfGroup.resize(group + 1);
         if (tried[h].group == 0 && std::find(searched.begin(), searched.end(), reference) != searched.end()) continue;
@@ -368,15 +386,15 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
     const auto refine = [&](int dx, int dy) {
         // Quarter degrees about the coarse search's best, then twice the field of view whose
         // drawing covers as many pixels as the student's (the area scales with 1 / tan^2(fovy / 2)),
-        // each kept where the outlines agree better; lightlab's 45 where it agrees as well.
+        // each kept where the outlines agree better; the scene's own and lightlab's 45 where they
+        // agree as well.
         double best = -1.0;
         std::size_t bestDrawn = 0;
         const auto attempt = [&](double f) {
-            f = std::clamp(f, std::min(MIN_FOVY, fovys.front()), widest);
+            f = std::clamp(f, narrowest, widest);
             const Mask reference = drawnMask(render(at(outlined.state, f)), background);
             const double agreement = outlineAgreement(student, reference, width, height, false, dx, dy);
-            if (std::getenv("LIGHTLAB_CHECK_DEBUG")) std::fprintf(stderr, "check: fovy %.3f outline %.5f\n", f, agreement);
-            if (agreement > best + 1e-9 || (agreement >= best - 1e-4 && f == 45.0)) {
+            if (agreement > best + 1e-9 || (agreement >= best - 1e-4 && (f == own || f == 45.0))) {
                 best = agreement;
                 fovy = f;
                 bestDrawn = std::size_t(std::count(reference.begin(), reference.end(), std::uint8_t(1)));
@@ -385,8 +403,9 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
         const double coarse = fovy;
         for (double d = -1.0; d <= 1.0; d += 0.25) attempt(coarse + d);
         const double studentDrawn = double(std::count(student.begin(), student.end(), std::uint8_t(1)));
-        for (int i = 0; i < 2 && bestDrawn > 0; ++i)
+        for (int i = 0; i < 2 && bestDrawn > 0 && studentDrawn > 0; ++i)
             attempt(degrees(2.0 * std::atan(std::tan(radians(fovy) / 2.0) * std::sqrt(double(bestDrawn) / studentDrawn))));
+        attempt(own);
         if (std::abs(fovy - 45.0) <= 0.5) attempt(45.0);
     };
     if (!options.fovy) refine(0, 0);
@@ -422,15 +441,12 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
 
     // Each hypothesis's fit over its object's pixels (its outline and the axes left out) and the
     // pixels the student drew where it draws nothing.
-    struct Group {
-        Mask pixels;
-    };
-    std::vector<std::optional<Group>> groups(bestOfGroup.size());
+    std::vector<std::optional<Mask>> groups(bestOfGroup.size());
     const auto pixelsOf = [&](const Hypothesis& h) -> const Mask& {
-        std::optional<Group>& g = groups[std::size_t(h.group)];
-        if (g) return g->pixels;
+        std::optional<Mask>& g = groups[std::size_t(h.group)];
+        if (g) return *g;
+        // The group's outline (a mistake that turns the object kept: no other changes what is drawn).
         SceneState bare = at(h.state, fovyOfGroup[std::size_t(h.group)]);
-        bare.mistake = Mistake::None;
         bare.axes = false;
         Mask object(pixelCount), drawnAll(pixelCount);
         {
@@ -453,8 +469,8 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
         Mask pixels = morph(object, width, height, false);
         const Mask near = morph(drawnAll, width, height, true);
         for (std::size_t i = 0; i < pixelCount; ++i) pixels[i] = pixels[i] || (studentDrawn[i] && !near[i]);
-        g = Group{std::move(pixels)};
-        return g->pixels;
+        g = std::move(pixels);
+        return *g;
     };
     std::vector<Fit> fits(tried.size());
     Image correctPicture, mistakePicture;
@@ -464,11 +480,6 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
         fits[h] = fitOf(student3, drawn, pixels, background, options.tolerance);
         if (h == 0 && options.diffImage) correctPicture = drawn;
     }
-    if (std::getenv("LIGHTLAB_CHECK_DEBUG"))
-        for (std::size_t h = 0; h < tried.size(); ++h)
-            std::fprintf(stderr, "check: %-15s %-16s within %.4f mean %.3f pixels %zu fovy %.2f\n",
-                         std::string(mistakeName(tried[h].mistake)).c_str(), tried[h].variant.c_str(), fits[h].within,
-                         fits[h].meanError, fits[h].pixels, fovyOfGroup[std::size_t(tried[h].group)]);
     result.correct = fits[0];
     std::size_t best = 0;
     for (std::size_t h = 1; h < tried.size(); ++h)

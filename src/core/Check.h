@@ -45,6 +45,7 @@ struct Found {
     int x = 0, y = 0, width = 0, height = 0;  // the drawable area in the picture (width 0: none found)
     std::array<std::uint8_t, 3> background{0, 0, 0};
     double fovy = 45.0;
+    double sceneFovy = 45.0;         // the scene's own (45 degrees, or --zoom's)
     bool flipped = false;            // rows bottom to top (a glReadPixels written without the flip)
     int shiftX = 0, shiftY = 0;      // the student's picture is the reference moved by this (pixels, right and down)
     double outline = 0.0;            // how well the outlines agree: intersection over union

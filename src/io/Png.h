@@ -19,6 +19,6 @@ void writePng(const std::filesystem::path& path, const core::Image& image, bool 
 // over nothing (alpha kept). Throws std::runtime_error naming the file and what is wrong.
 core::Image readPng(const std::filesystem::path& path);
 // A picture at most this many pixels a side is read (a larger one is refused before decoding).
-constexpr int MAX_READ_SIZE = 16384;
+constexpr int MAX_READ_SIZE = 8192;  // core::MAX_SIZE: the largest picture lightlab draws
 
 }  // namespace lightlab::io

@@ -385,3 +385,38 @@ TEST_F(CheckCli, WordsJsonTheDifferencesPictureAndTheExitStatus) {
     EXPECT_NE(r.out.find("\"verdict\":\"error\""), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"file\":\"right.png\",\"correct\":true"), std::string::npos) << "the others still checked";
 }
+
+TEST_F(CheckCli, CloseUpsTinyPicturesAndScreenshotsOfOneNameInTwoFolders) {
+    // A close-up at the scene's own --zoom (a field of view below the search's 30 degrees).
+    const Args closeUp{"--stage", "pisanka", "--pattern", "hutsul", "--zoom", "2.4", "--rotate-y", "20"};
+    Args render1 = closeUp;
+    ASSERT_TRUE(render(render1, "close.png"));
+    render1.insert(render1.end(), {"--mistake", "light-sign"});
+    ASSERT_TRUE(render(render1, "close-wrong.png"));
+    Args args{"close.png", "close-wrong.png"};
+    args.insert(args.end(), closeUp.begin(), closeUp.end());
+    auto j = check(args);
+    ASSERT_EQ(j.size(), 2u);
+    EXPECT_TRUE(j[0]["correct"]) << j[0].dump();
+    EXPECT_NEAR(j[0]["fovy"].get<double>(), 2 * std::atan(std::tan(22.5 * M_PI / 180) / 2.4) * 180 / M_PI, 1e-3);
+    EXPECT_TRUE(names(j[1], "light-sign")) << j[1].dump();
+    // A picture of 20 x 20 is checked; one of 10 x 10 is said to be too small.
+    ASSERT_TRUE(render({"--width", "20", "--height", "20"}, "tiny.png"));
+    save(mDir / "tinier.png", Picture{10, 10, std::vector<unsigned char>(300, 0)});
+    j = check({"tiny.png", "tinier.png"});
+    ASSERT_EQ(j.size(), 2u);
+    EXPECT_TRUE(j[0]["correct"]) << j[0].dump();
+    EXPECT_EQ(j[1]["verdict"], "not-the-scene");
+    EXPECT_NE(j[1]["message"].get<std::string>().find("at least 16 x 16"), std::string::npos) << j[1].dump();
+    // Two screenshots called the same in two folders: two differences' pictures.
+    std::filesystem::create_directories(mDir / "a");
+    std::filesystem::create_directories(mDir / "b");
+    std::filesystem::create_directories(mDir / "out");
+    std::filesystem::copy_file(mDir / "tiny.png", mDir / "a" / "mine.png");
+    std::filesystem::copy_file(mDir / "tiny.png", mDir / "b" / "mine.png");
+    j = check({"a/mine.png", "b/mine.png", "-o", "out"});
+    ASSERT_EQ(j.size(), 2u);
+    EXPECT_NE(j[0]["diff"], j[1]["diff"]);
+    EXPECT_TRUE(std::filesystem::exists(mDir / "out" / "mine-check.png"));
+    EXPECT_TRUE(std::filesystem::exists(mDir / "out" / "mine-check-2.png"));
+}
