@@ -62,6 +62,10 @@ std::string equationText(const SceneState& s) {
                                        << (terms.specular ? "specular" : "");
     if (s.shading == Shading::Vertex) out << "\nper vertex (Gouraud): the corners' C_f interpolated";
     if (s.gamma != 1.0f) out << "\nC_out = C_f^(1 / " << s.gamma << ")";
+    // A mistake drawn on purpose: the equations above are the right ones, the picture is not.
+    if (s.mistake != Mistake::None)
+        out << "\ndrawn with the mistake " << mistakeName(s.mistake) << " (not the equations above): "
+            << mistakeText(s.mistake).what;
     return out.str();
 }
 

@@ -3,6 +3,7 @@
 #include "core/Check.h"
 #include "core/Mistake.h"
 #include "core/Parameters.h"
+#include "core/Presentation.h"
 #include "core/SceneState.h"
 
 #include <cmath>
@@ -125,4 +126,13 @@ TEST(Check, APictureWithoutABackgroundIsNotOfTheSceneAndNothingIsDrawn) {
     EXPECT_NE(r.reason.find("no background"), std::string::npos) << r.reason;
     EXPECT_EQ(renders, 0);
     EXPECT_EQ(r.found.pictureWidth, 64);
+}
+
+TEST(Mistake, ThePanelsEquationsSayAMistakeIsDrawn) {
+    SceneState s;
+    EXPECT_EQ(equationText(s).find("mistake"), std::string::npos);
+    s.mistake = Mistake::LightSign;
+    EXPECT_NE(equationText(s).find("drawn with the mistake light-sign (not the equations above): the light's direction"),
+              std::string::npos)
+        << equationText(s);
 }
