@@ -420,3 +420,21 @@ TEST_F(CheckCli, CloseUpsTinyPicturesAndScreenshotsOfOneNameInTwoFolders) {
     EXPECT_TRUE(std::filesystem::exists(mDir / "out" / "mine-check.png"));
     EXPECT_TRUE(std::filesystem::exists(mDir / "out" / "mine-check-2.png"));
 }
+
+TEST_F(CheckCli, AFolderOfSubmissionsWithOneSceneFile) {
+    // The teacher's scene file, and three students' screenshots of it: right, with a mistake, and
+    // one of another scene.
+    ASSERT_EQ(lightlab({"render", "--stage", "specular", "--rotate-x", "15", "--rotate-y", "25", "--shininess", "8",
+                        "--save-scene", "lab.toml", "-o", "anna.png"}).status, 0);
+    ASSERT_TRUE(render({"--scene", "lab.toml", "--mistake", "eye-origin"}, "bartek.png"));
+    ASSERT_TRUE(render({"--stage", "pisanka"}, "celina.png"));
+    int status = 0;
+    const auto j = check({"anna.png", "bartek.png", "celina.png", "--scene", "lab.toml"}, &status);
+    EXPECT_EQ(status, 1);
+    ASSERT_EQ(j.size(), 3u);
+    EXPECT_TRUE(j[0]["correct"]) << j[0].dump();
+    EXPECT_TRUE(names(j[1], "eye-origin")) << j[1].dump();
+    EXPECT_EQ(j[2]["verdict"], "not-the-scene") << j[2].dump();
+    // Every line has the same keys.
+    for (const auto& one : j) EXPECT_EQ(one.size(), j[0].size()) << one.dump();
+}
