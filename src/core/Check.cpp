@@ -18,6 +18,7 @@ constexpr double BORDER_SHARE = 0.5;     // the area's border: this much one col
 constexpr double SCENE_OUTLINE = 0.9;    // below this outline agreement the picture is not of the scene
 constexpr double TIE = 0.05;             // mean errors closer than this (out of 255) or 5 % explain equally well
 constexpr double EXPLAINED_SHARE = 0.9;  // a mistake explains a picture where this share of its pixels fits
+constexpr int BACKGROUND_CANDIDATES = 3;  // the commonest colours tried as the background
 
 using Rgb = std::array<std::uint8_t, 3>;
 using Mask = std::vector<std::uint8_t>;
@@ -37,10 +38,11 @@ struct Area {
     Rgb background{};
 };
 
-// The drawable area: the rows and columns with at least BACKGROUND_ROW_SHARE of the most common
-// colour (a window's title bar and frame have little of it), from the first to the last; its
-// background the mean of its border pixels of that colour.
-std::optional<Area> findArea(const Image& p, std::string& why) {
+// The drawable area: the rows and columns with at least BACKGROUND_ROW_SHARE of a common colour
+// (a window's title bar and frame have little of it), from the first to the last; its background
+// the mean of its border pixels of that colour. The colour is the `rank`-th most common (0: the
+// commonest; the next ones for a screenshot whose desktop or frame covers more than the window).
+std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     if (p.width < MIN_SIZE || p.height < MIN_SIZE) {
         why = "the picture is " + std::to_string(p.width) + " x " + std::to_string(p.height) + " pixels: a screenshot of at least " +
               std::to_string(MIN_SIZE) + " x " + std::to_string(MIN_SIZE) + " is checked";
@@ -53,7 +55,25 @@ std::optional<Area> findArea(const Image& p, std::string& why) {
         return (unsigned(c[0]) >> 3) << 10 | (unsigned(c[1]) >> 3) << 5 | (unsigned(c[2]) >> 3);
     };
     for (std::size_t i = 0; i < count; ++i) ++histogram[bin(i)];
-    const unsigned mode = unsigned(std::max_element(histogram.begin(), histogram.end()) - histogram.begin());
+    // The commonest bin, then the commonest of those not near it (noise spreads one colour over
+    // neighbouring bins), and so on.
+    std::vector<std::uint32_t> unpicked = histogram;
+    unsigned mode = 0;
+    for (int r = 0; r <= rank; ++r) {
+        mode = unsigned(std::max_element(unpicked.begin(), unpicked.end()) - unpicked.begin());
+        if (unpicked[mode] == 0) {
+            why = "no background: no colour fills the rows and columns around a drawing";
+            return std::nullopt;
+        }
+        const int mr = int(mode >> 10), mg = int(mode >> 5 & 31), mb = int(mode & 31);
+        for (int dr = -2; dr <= 2; ++dr)
+            for (int dg = -2; dg <= 2; ++dg)
+                for (int db = -2; db <= 2; ++db) {
+                    const int r2 = mr + dr, g2 = mg + dg, b2 = mb + db;
+                    if (r2 >= 0 && g2 >= 0 && b2 >= 0 && r2 < 32 && g2 < 32 && b2 < 32)
+                        unpicked[std::size_t(r2 << 10 | g2 << 5 | b2)] = 0;
+                }
+    }
     std::array<double, 3> sum{};
     for (std::size_t i = 0; i < count; ++i)
         if (bin(i) == mode)
@@ -269,21 +289,23 @@ double fovyOfZoom(float zoom) {
     return degrees(2.0 * std::atan(std::tan(radians(22.5)) / double(zoom)));
 }
 
-CheckResult checkPicture(const Image& picture, const SceneState& scene, const CheckRender& render, const CheckOptions& options) {
+namespace {
+
+// The check of one drawable area of the picture (checkPicture: which area).
+CheckResult checkArea(const Image& picture, const Area& area, const SceneState& scene, const CheckRender& render,
+                      const CheckOptions& options) {
     CheckResult result;
     result.found.pictureWidth = picture.width;
     result.found.pictureHeight = picture.height;
-    const auto area = findArea(picture, result.reason);
-    if (!area) return result;
     Found& found = result.found;
-    found.x = area->x;
-    found.y = area->y;
-    found.width = area->width;
-    found.height = area->height;
-    found.background = area->background;
-    const int width = area->width, height = area->height;
+    found.x = area.x;
+    found.y = area.y;
+    found.width = area.width;
+    found.height = area.height;
+    found.background = area.background;
+    const int width = area.width, height = area.height;
     const std::size_t pixelCount = std::size_t(width) * std::size_t(height);
-    const Rgb& background = area->background;
+    const Rgb& background = area.background;
 
     SceneState base = scene;
     base.width = width;
@@ -299,9 +321,9 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
     };
 
     // The outline: every hypothesis drawn at the widest field of view; a narrower one is that
-    // picture scaled about its centre by tan(45) / tan(fovy / 2), so the search samples it.
-    const std::vector<std::uint8_t> upright = aligned(picture, *area, false, 0, 0);
-    const std::vector<std::uint8_t> turned = aligned(picture, *area, true, 0, 0);
+    // picture scaled about its centre by tan(widest / 2) / tan(fovy / 2), so the search samples it.
+    const std::vector<std::uint8_t> upright = aligned(picture, area, false, 0, 0);
+    const std::vector<std::uint8_t> turned = aligned(picture, area, true, 0, 0);
     const Mask drawnUpright = drawnMask(upright, background), drawnTurned = drawnMask(turned, background);
     // The scene's own field of view (45 degrees, or --zoom's) is tried exactly as well, and
     // preferred where it agrees as well as another.
@@ -429,7 +451,7 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
                                      found.shiftX, found.shiftY);
     fovyOfGroup[std::size_t(outlined.group)] = fovy;
     found.fovy = fovy;
-    const std::vector<std::uint8_t> student3 = aligned(picture, *area, found.flipped, found.shiftX, found.shiftY);
+    const std::vector<std::uint8_t> student3 = aligned(picture, area, found.flipped, found.shiftX, found.shiftY);
     const Mask studentDrawn = drawnMask(student3, background);
     if (found.outline < SCENE_OUTLINE) {
         result.reason = "its outline agrees with the scene's in " + std::to_string(int(std::lround(found.outline * 100))) +
@@ -530,6 +552,30 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
             }
     }
     return result;
+}
+
+}  // namespace
+
+CheckResult checkPicture(const Image& picture, const SceneState& scene, const CheckRender& render, const CheckOptions& options) {
+    // The commonest colour's area first; where that is no picture of the scene (a desktop or a
+    // frame around the window covers more than the window's background), the next colours'.
+    CheckResult best;
+    for (int rank = 0; rank < BACKGROUND_CANDIDATES; ++rank) {
+        std::string why;
+        const std::optional<Area> area = findArea(picture, why, rank);
+        if (!area) {
+            if (rank == 0) {
+                best.found.pictureWidth = picture.width;
+                best.found.pictureHeight = picture.height;
+                best.reason = why;
+            }
+            continue;
+        }
+        CheckResult r = checkArea(picture, *area, scene, render, options);
+        if (r.verdict != Verdict::NotTheScene) return r;
+        if (best.found.width == 0 || r.found.outline > best.found.outline) best = std::move(r);
+    }
+    return best;
 }
 
 }  // namespace lightlab::core

@@ -326,10 +326,22 @@ TEST_F(CheckCli, AWholeWindowsScreenshotAndOneUpsideDownAreFound) {
     }
     save(mDir / "window.png", window);
     save(mDir / "flipped.png", flipped);
-    Args args{"window.png", "flipped.png"};
+    // A screenshot of the whole desktop (black, larger than the window) with the window on it.
+    Args teal = wrong;
+    teal.insert(teal.end(), {"--background", "0.2,0.3,0.3"});
+    ASSERT_TRUE(render(teal, "teal.png"));
+    const Picture t = load(mDir / "teal.png");
+    Picture desktop{1400, 1000, std::vector<unsigned char>(1400 * 1000 * 3, 0)};
+    for (int y = 0; y < t.height; ++y)
+        std::copy_n(&t.rgb[std::size_t(y) * std::size_t(t.width) * 3], t.width * 3,
+                    &desktop.rgb[(std::size_t(y + 130) * 1400 + 204) * 3]);
+    save(mDir / "desktop.png", desktop);
+    Args args{"window.png", "flipped.png", "desktop.png"};
     args.insert(args.end(), scene.begin(), scene.end());
     const auto j = check(args);
-    ASSERT_EQ(j.size(), 2u);
+    ASSERT_EQ(j.size(), 3u);
+    EXPECT_EQ(j[2]["area"], nlohmann::json::parse("[204,130,640,480]")) << j[2].dump();
+    EXPECT_TRUE(names(j[2], "light-sign")) << j[2].dump();
     EXPECT_EQ(j[0]["area"], nlohmann::json::parse("[4,30,640,480]")) << j[0].dump();
     EXPECT_TRUE(names(j[0], "light-sign")) << j[0].dump();
     EXPECT_EQ(j[0]["flipped"], false);
