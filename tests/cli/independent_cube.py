@@ -263,24 +263,16 @@ def _integer(lo, hi):
 
 
 def _triple(lo=None, hi=None, nonzero=False):
+    number = _number(lo, hi, name=f"each in [{lo}, {hi}]")
+
     def parse(text):
         parts = text.split(",")
         if len(parts) != 3:
             raise argparse.ArgumentTypeError(f"'{text}' is not three comma-separated numbers")
-        xs = []
-        for part in parts:
-            try:
-                x = float(part)
-            except ValueError:
-                raise argparse.ArgumentTypeError(f"'{part}' in '{text}' is not a number")
-            if not math.isfinite(x):
-                raise argparse.ArgumentTypeError(f"'{part}' in '{text}' is not a finite number")
-            if (lo is not None and x < lo) or (hi is not None and x > hi):
-                raise argparse.ArgumentTypeError(f"{part} in '{text}' is out of range [{lo}, {hi}]")
-            xs.append(x)
+        xs = tuple(number(part) for part in parts)
         if nonzero and not any(xs):
             raise argparse.ArgumentTypeError(f"'{text}': the three numbers are all zero")
-        return tuple(xs)
+        return xs
     return parse
 
 
