@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
-#include <unordered_map>
 
 namespace lightlab::core {
 
@@ -23,12 +21,11 @@ constexpr int BACKGROUND_CANDIDATES = 3;  // the commonest colours tried as the 
 using Rgb = std::array<std::uint8_t, 3>;
 using Mask = std::vector<std::uint8_t>;
 
-int channelDifference(const std::uint8_t* a, const Rgb& b) {
-    return std::max({std::abs(int(a[0]) - int(b[0])), std::abs(int(a[1]) - int(b[1])), std::abs(int(a[2]) - int(b[2]))});
-}
+// The largest of the three channels' differences.
 int channelDifference(const std::uint8_t* a, const std::uint8_t* b) {
     return std::max({std::abs(int(a[0]) - int(b[0])), std::abs(int(a[1]) - int(b[1])), std::abs(int(a[2]) - int(b[2]))});
 }
+int channelDifference(const std::uint8_t* a, const Rgb& b) { return channelDifference(a, b.data()); }
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
@@ -405,6 +402,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     std::vector<double> fovyOfGroup(bestOfGroup.size());
     for (std::size_t g = 0; g < bestOfGroup.size(); ++g) fovyOfGroup[g] = fovys[bestOfGroup[g].fovy];
     double fovy = fovys[winner.fovy];
+    Mask reference;  // the outline drawn at `fovy`
     const auto refine = [&](int dx, int dy) {
         // Quarter degrees about the coarse search's best, then twice the field of view whose
         // drawing covers as many pixels as the student's (the area scales with 1 / tan^2(fovy / 2)),
@@ -414,12 +412,13 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         std::size_t bestDrawn = 0;
         const auto attempt = [&](double f) {
             f = std::clamp(f, narrowest, widest);
-            const Mask reference = drawnMask(render(at(outlined.state, f)), background);
-            const double agreement = outlineAgreement(student, reference, width, height, false, dx, dy);
+            Mask drawn = drawnMask(render(at(outlined.state, f)), background);
+            const double agreement = outlineAgreement(student, drawn, width, height, false, dx, dy);
             if (agreement > best + 1e-9 || (agreement >= best - 1e-4 && (f == own || f == 45.0))) {
                 best = agreement;
                 fovy = f;
-                bestDrawn = std::size_t(std::count(reference.begin(), reference.end(), std::uint8_t(1)));
+                bestDrawn = std::size_t(std::count(drawn.begin(), drawn.end(), std::uint8_t(1)));
+                reference = std::move(drawn);
             }
         };
         const double coarse = fovy;
@@ -430,9 +429,9 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         attempt(own);
         if (std::abs(fovy - 45.0) <= 0.5) attempt(45.0);
     };
-    if (!options.fovy) refine(0, 0);
+    if (options.fovy) reference = drawnMask(render(at(outlined.state, fovy)), background);
+    else refine(0, 0);
     {
-        const Mask reference = drawnMask(render(at(outlined.state, fovy)), background);
         double best = -1.0;
         for (int dy = -2; dy <= 2; ++dy)
             for (int dx = -2; dx <= 2; ++dx) {
@@ -447,8 +446,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
             }
     }
     if (!options.fovy && (found.shiftX || found.shiftY)) refine(found.shiftX, found.shiftY);  // again, where it is moved
-    found.outline = outlineAgreement(student, drawnMask(render(at(outlined.state, fovy)), background), width, height, true,
-                                     found.shiftX, found.shiftY);
+    found.outline = outlineAgreement(student, reference, width, height, true, found.shiftX, found.shiftY);
     fovyOfGroup[std::size_t(outlined.group)] = fovy;
     found.fovy = fovy;
     const std::vector<std::uint8_t> student3 = aligned(picture, area, found.flipped, found.shiftX, found.shiftY);
