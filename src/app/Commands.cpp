@@ -216,23 +216,38 @@ void writeTextFile(const std::string& path, const std::string& text) {
     });
 }
 
+// A progress line on stderr for work of `total` steps: overwritten at each step on a terminal,
+// else written `reports` times (and at the last step), so that a log is not flooded.
+class ProgressLine {
+public:
+    ProgressLine(std::size_t total, std::size_t reports)
+        : mTotal(total), mEvery(std::max<std::size_t>(1, total / reports)), mTerminal(isatty(fileno(stderr))) {}
+    // After step `done` (1 to total): "lightlab: " and the text.
+    void report(std::size_t done, const std::string& text) const {
+        const bool last = done == mTotal;
+        if (mTerminal) std::cerr << "\rlightlab: " << text << (last ? "\n" : "") << std::flush;
+        else if (done % mEvery == 0 || last) std::cerr << "lightlab: " << text << std::endl;
+    }
+
+private:
+    std::size_t mTotal, mEvery;
+    bool mTerminal;
+};
+
 // --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
 // `render --rotate-y` gives at its angle, into a GIF or WebP; a progress line on stderr.
 void writeTurntable(Headless& headless, const CommandLine& c) {
     core::SceneState frame = c.state;
     const io::AnimationFormat format = *io::animationFormatFromPath(c.output);  // checked with the options
     io::AnimationWriter writer(c.output, format, frame.width, frame.height, c.fps, frame.transparentBackground);
-    const bool terminal = isatty(fileno(stderr));
+    const ProgressLine progress(std::size_t(c.turntable), 4);
     for (int i = 0; i < c.turntable; ++i) {
         frame.rotateY = float(double(c.state.rotateY) + 360.0 * i / c.turntable);
         core::Image image = headless.draw(frame, c.compare, {std::nullopt, c.gizmos});
         if (frame.transparentBackground) core::unpremultiply(image);
         writer.add(image);
-        if (terminal) std::cerr << "\rlightlab: turntable frame " << i + 1 << " of " << c.turntable << std::flush;
-        else if ((i + 1) % std::max(1, c.turntable / 4) == 0 || i + 1 == c.turntable)
-            std::cerr << "lightlab: turntable frame " << i + 1 << " of " << c.turntable << std::endl;
+        progress.report(std::size_t(i + 1), "turntable frame " + std::to_string(i + 1) + " of " + std::to_string(c.turntable));
     }
-    if (terminal) std::cerr << std::endl;
     writer.finish();
 }
 
@@ -489,7 +504,8 @@ int runCheck(const CommandLine& c) {
     options.tolerance = c.tolerance;
     options.fovy = c.fovy;
     options.diffImage = !c.output.empty();
-    const bool several = c.checkFiles.size() > 1, terminal = isatty(fileno(stderr));
+    const bool several = c.checkFiles.size() > 1;
+    const ProgressLine progress(c.checkFiles.size(), 10);
     int status = 0;
     std::set<std::string> written;  // the differences' pictures: a.png and other/a.png get a-check.png, a-check-2.png
     for (std::size_t i = 0; i < c.checkFiles.size(); ++i) {
@@ -521,10 +537,10 @@ int runCheck(const CommandLine& c) {
         std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, c.tolerance, diffPath, options.diffImage))
                   << std::flush;
         if (result.verdict != core::Verdict::Correct && status == 0) status = 1;
-        if (several && (terminal || (i + 1) % std::max<std::size_t>(1, c.checkFiles.size() / 10) == 0 || i + 1 == c.checkFiles.size()))
-            std::cerr << (terminal ? "\r" : "") << "lightlab: checked " << i + 1 << " of " << c.checkFiles.size()
-                      << " screenshots (" << renders.drawn() << " pictures drawn, " << renders.reused() << " reused)"
-                      << (terminal && i + 1 < c.checkFiles.size() ? "" : "\n") << std::flush;
+        if (several)
+            progress.report(i + 1, "checked " + std::to_string(i + 1) + " of " + std::to_string(c.checkFiles.size()) +
+                                       " screenshots (" + std::to_string(renders.drawn()) + " pictures drawn, " +
+                                       std::to_string(renders.reused()) + " reused)");
     }
     return status;
 }
