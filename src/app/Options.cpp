@@ -270,7 +270,10 @@ public:
     }
     bool has(const std::string& name) const {
         if (name == "--light") return !lights().empty();
-        if (name == "--real-size" || name == "--gizmos" || name == "--json") return commandFlag(name);
+        // A command's flag (an option of the table without a value: --real-size, --gizmos, --json).
+        const bool flagOfACommand = std::any_of(std::begin(COMMAND_OPTIONS), std::end(COMMAND_OPTIONS),
+                                                [&](const OptionSpec& spec) { return spec.name == name && spec.value.empty(); });
+        if (flagOfACommand) return commandFlag(name);
         const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
         return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
     }
