@@ -74,10 +74,10 @@ constexpr MistakeText TEXTS[MISTAKES] = {
      "pass the camera's world position as a uniform and use it for v"},
 };
 
-glm::mat4 rotation(float x, float y, bool yFirst) {
-    const glm::mat4 rx = glm::rotate(glm::mat4(1.0f), x, glm::vec3(1, 0, 0));
+// rotation-order's rotate(I, y, Y) * rotate(.., x, X), radians.
+glm::mat4 rotationYThenX(float x, float y) {
     const glm::mat4 ry = glm::rotate(glm::mat4(1.0f), y, glm::vec3(0, 1, 0));
-    return yFirst ? ry * rx : rx * ry;
+    return glm::rotate(ry, x, glm::vec3(1, 0, 0));
 }
 
 }  // namespace
@@ -107,8 +107,8 @@ SceneState mistakenState(const SceneState& s) {
 MistakenView mistakenView(const SceneState& s) {
     MistakenView v;
     v.model = modelMatrix(s);
-    if (s.mistake == Mistake::Radians) v.model = rotation(s.rotateX, s.rotateY, false);
-    if (s.mistake == Mistake::RotationOrder) v.model = rotation(glm::radians(s.rotateX), glm::radians(s.rotateY), true);
+    if (s.mistake == Mistake::Radians) v.model = rotationMatrix(s.rotateX, s.rotateY);
+    if (s.mistake == Mistake::RotationOrder) v.model = rotationYThenX(glm::radians(s.rotateX), glm::radians(s.rotateY));
     v.lightingModel = v.model;
     v.normalMatrix = normalMatrix(v.model);
     v.eye = s.eye;

@@ -196,11 +196,13 @@ glm::mat4 viewMatrix(glm::vec3 eye) {
     return glm::lookAt(eye, glm::vec3(0), onY ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0));
 }
 
-glm::mat4 modelMatrix(const SceneState& s) {
+glm::mat4 rotationMatrix(float xRadians, float yRadians) {
     // The identity is glm::mat4(1); the sheet's glm::mat4(4) would scale by 4 (its error 1).
-    const glm::mat4 rx = glm::rotate(glm::mat4(1.0f), glm::radians(s.rotateX), glm::vec3(1, 0, 0));
-    return glm::rotate(rx, glm::radians(s.rotateY), glm::vec3(0, 1, 0));
+    const glm::mat4 rx = glm::rotate(glm::mat4(1.0f), xRadians, glm::vec3(1, 0, 0));
+    return glm::rotate(rx, yRadians, glm::vec3(0, 1, 0));
 }
+
+glm::mat4 modelMatrix(const SceneState& s) { return rotationMatrix(glm::radians(s.rotateX), glm::radians(s.rotateY)); }
 
 glm::mat3 normalMatrix(const glm::mat4& model) { return glm::transpose(glm::inverse(glm::mat3(model))); }
 

@@ -116,6 +116,9 @@ glm::mat4 projectionMatrix(int width, int height, float zoom = 1.0f);
 // The camera at `eye` looking at the origin, up (0, 1, 0); (0, 0, -1) where the eye lies on the Y axis.
 glm::mat4 viewMatrix(glm::vec3 eye = {5, 5, 5});
 glm::mat4 modelMatrix(const SceneState& s);
+// The sheet's rotate(I, x, X) * rotate(.., y, Y), angles in radians (modelMatrix's, and the radians
+// mistake's with the degrees taken as radians).
+glm::mat4 rotationMatrix(float xRadians, float yRadians);
 glm::mat3 normalMatrix(const glm::mat4& model);
 
 // What decides the object's mesh: equal parameters give equal meshes, so the renderer rebuilds
