@@ -217,7 +217,7 @@ const ShaderProgram& Renderer::ornamentProgram(ProgramKey key, const core::Ornam
     return *o.program;
 }
 
-void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state) {
+void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state, glm::vec3 eye) {
     const core::Terms terms = state.effectiveTerms();
     // In the state's order, as the reference sums (and as programKey wrote the kinds).
     const std::size_t count = std::min(state.lights.size(), std::size_t(core::MAX_LIGHTS));
@@ -230,7 +230,7 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
         p.setAt(lightUniform(i, AXIS), u.axis);
         p.setAt(lightUniform(i, SPOT), u.spot);
     }
-    p.setAt(EYE, core::mistakenView(state).eye);
+    p.setAt(EYE, eye);
     p.setAt(DIFFUSE_WEIGHT, terms.diffuse ? 1.0f : 0.0f);
     p.setAt(SPECULAR_STRENGTH, terms.specular ? state.specular : 0.0f);
     p.setAt(SHININESS, state.shininess);
@@ -317,7 +317,7 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     lit.setAt(MODEL_VIEW, view * model);
     lit.setAt(NORMAL_MATRIX, mistaken.normalMatrix);
     lit.setAt(MODEL, mistaken.lightingModel);
-    setLighting(lit, state);
+    setLighting(lit, state, mistaken.eye);
     mObject->draw();
 
     if (state.showNormals) {

@@ -67,8 +67,9 @@ private:
     // The lit program of this ornament and key, built when the ornament (or the egg's length)
     // changes.
     const ShaderProgram& ornamentProgram(ProgramKey key, const core::Ornament& ornament, double length);
-    // Every uniform of a lit program from the state.
-    static void setLighting(const ShaderProgram& program, const core::SceneState& state);
+    // Every uniform of a lit program from the state, `eye` in the space the lighting is done in
+    // (core::MistakenView's).
+    static void setLighting(const ShaderProgram& program, const core::SceneState& state, glm::vec3 eye);
 
     std::map<ProgramKey, ShaderProgram> mLit;  // looked up per frame: no allocation
     std::map<ProgramKey, OrnamentProgram> mLitOrnament;
