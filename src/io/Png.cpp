@@ -1,5 +1,6 @@
 #include "io/Png.h"
 
+#include "core/SceneState.h"
 #include "core/Text.h"
 #include "io/AtomicFile.h"
 
@@ -66,10 +67,10 @@ core::Image readPng(const std::filesystem::path& path) {
     const std::string name = core::quoted(path.string());
     if (!png_image_begin_read_from_file(&png, path.string().c_str()))
         throw std::runtime_error("cannot read " + name + " as a PNG: " + png.message);
-    if (png.width > png_uint_32(MAX_READ_SIZE) || png.height > png_uint_32(MAX_READ_SIZE) || png.width == 0 || png.height == 0) {
+    if (png.width > png_uint_32(core::MAX_SIZE) || png.height > png_uint_32(core::MAX_SIZE) || png.width == 0 || png.height == 0) {
         png_image_free(&png);
         throw std::runtime_error(name + " is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
-                                 " pixels: at most " + std::to_string(MAX_READ_SIZE) + " a side are read");
+                                 " pixels: at most " + std::to_string(core::MAX_SIZE) + " a side are read");
     }
     png.format = PNG_FORMAT_RGBA;
     core::Image image(int(png.width), int(png.height));

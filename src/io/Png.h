@@ -16,9 +16,9 @@ std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha = false
 void writePng(const std::filesystem::path& path, const core::Image& image, bool alpha = false);
 
 // Reads a PNG of any kind (grey, palette, 16 bits, with or without alpha) as 8-bit RGBA, composited
-// over nothing (alpha kept). Throws std::runtime_error naming the file and what is wrong.
+// over nothing (alpha kept), at most core::MAX_SIZE pixels a side (the largest picture lightlab
+// draws; a larger one is refused before decoding). Throws std::runtime_error naming the file and
+// what is wrong.
 core::Image readPng(const std::filesystem::path& path);
-// A picture at most this many pixels a side is read (a larger one is refused before decoding).
-constexpr int MAX_READ_SIZE = 8192;  // core::MAX_SIZE: the largest picture lightlab draws
 
 }  // namespace lightlab::io
