@@ -24,6 +24,7 @@ set(LIGHTLAB_CORE_SOURCES
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp
+  src/io/InputFile.cpp
   src/io/MeshFormat.cpp
   src/io/PatternFile.cpp
   src/io/Toml.cpp
@@ -38,6 +39,7 @@ set(LIGHTLAB_RENDER_SOURCES
 )
 set(LIGHTLAB_APP_SOURCES
   src/app/Options.cpp
+  src/app/Outputs.cpp
   src/app/Explain.cpp
   src/app/SceneView.cpp
   src/app/Address.cpp

@@ -43,19 +43,7 @@ const char* reply(std::string text) {
     return page.reply.c_str();
 }
 
-std::string json(std::string_view text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') out += '\\', out += c;
-        else if (c == '\n') out += "\\n";
-        else if (static_cast<unsigned char>(c) < 0x20) {
-            char hex[8];
-            std::snprintf(hex, sizeof hex, "\\u%04x", unsigned(c));
-            out += hex;
-        } else out += c;
-    }
-    return out + "\"";
-}
+std::string json(std::string_view text) { return core::jsonString(text, false); }
 
 // KeyboardEvent.code to the window's keys (the same keys as GLFW's on a US layout).
 std::optional<core::Key> translate(std::string_view code, bool shift, bool ctrl) {

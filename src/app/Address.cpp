@@ -1,10 +1,13 @@
 #include "app/Address.h"
 
 #include "app/Options.h"
+#include "core/LightModel.h"
 #include "core/Parameters.h"
 #include "io/PatternFile.h"
 
+#include <algorithm>
 #include <cctype>
+#include <map>
 
 namespace lightlab::app {
 namespace {
@@ -71,9 +74,63 @@ std::vector<std::string> queryArguments(const QueryItem& item) {
     return {"--" + item.name, item.value};
 }
 
+namespace {
+
+// Why an item that is no parameter of a picture is refused, or nothing for a parameter. The
+// command line's own message for an unknown name (its "did you mean"), from a parse of that item
+// alone: at most a few such parses, so that an address of a million unknown items stays quick.
+std::string notAParameter(const QueryItem& item, std::size_t& unknownParsed) {
+    if (item.name == "light" || core::findParameter(item.name)) return "";
+    static const std::vector<std::string> commandOptions{"scene", "save-scene", "scene-out", "output", "o", "json",
+                                                         "tolerance", "fovy", "show-vectors", "gizmos", "turntable", "fps",
+                                                         "at", "screenshot-dir", "compare", "panel", "ui-scale", "scale",
+                                                         "real-size", "help", "h", "version"};
+    if (std::find(commandOptions.begin(), commandOptions.end(), item.name) != commandOptions.end())
+        return core::quoted(item.name) + " is an option of the command line, not a parameter of the picture: an address "
+               "holds the scene's parameters (stage, rotate-x, light, ...)";
+    if (unknownParsed++ < 8) {
+        try {
+            parsed({item});
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+    }
+    return "unknown parameter " + core::quoted(item.name) + ": an address holds the scene's parameters (lightlab render --help)";
+}
+
+}  // namespace
+
 LoadedQuery loadQuery(std::string_view query) {
     LoadedQuery out;
-    std::vector<QueryItem> refused;
+    // The items to try: a parameter once, its last item (the last of a repeated one counts, as on
+    // the command line), the lights each in turn. So each parse below reads a bounded number of
+    // items, and the whole address is read in time linear in its length.
+    std::vector<QueryItem> items;
+    std::vector<std::size_t> places;        // each item's place in the address, for the errors' order
+    std::map<std::string, std::size_t> at;  // a parameter's place in items
+    std::vector<std::pair<std::size_t, std::pair<std::string, std::string>>> errors;
+    std::size_t unknownParsed = 0, lights = 0, place = 0;
+    for (QueryItem& item : parseQuery(query)) {
+        ++place;
+        std::string why = notAParameter(item, unknownParsed);
+        const core::Parameter* p = core::findParameter(item.name);
+        if (why.empty() && p && p->type == core::ParameterType::Flag && item.value != "1" && item.value != "0")
+            why = item.name + " takes 1 or 0 in an address (" + item.name + "=1)" + ", got " + core::quoted(item.value);
+        if (why.empty() && item.name == "light" && ++lights > std::size_t(core::MAX_LIGHTS))
+            why = "--light is given " + std::to_string(lights) + " times: a scene has at most " +
+                  std::to_string(core::MAX_LIGHTS) + " lights";
+        if (!why.empty()) {
+            errors.push_back({place, {item.name, std::move(why)}});
+        } else if (item.name == "light" || !at.count(item.name)) {
+            at[item.name] = items.size();
+            items.push_back(std::move(item));
+            places.push_back(place);
+        } else {
+            items[at[item.name]].value = std::move(item.value);
+            places[at[item.name]] = place;
+        }
+    }
+    std::vector<std::size_t> refused;  // in items
     std::vector<std::string> messages;
     auto tryItem = [&](const QueryItem& item) {
         std::vector<QueryItem> with = out.accepted;
@@ -87,14 +144,16 @@ LoadedQuery loadQuery(std::string_view query) {
         }
     };
     out.state = parsed({});
-    for (const QueryItem& item : parseQuery(query)) {
-        std::string message = tryItem(item);
-        if (!message.empty()) refused.push_back(item), messages.push_back(std::move(message));
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        std::string message = tryItem(items[i]);
+        if (!message.empty()) refused.push_back(i), messages.push_back(std::move(message));
     }
     for (std::size_t i = 0; i < refused.size(); ++i) {  // one that needed a later one (a position)
-        std::string message = tryItem(refused[i]);
-        if (!message.empty()) out.errors.emplace_back(refused[i].name, std::move(messages[i]));
+        const QueryItem& item = items[refused[i]];
+        if (!tryItem(item).empty()) errors.push_back({places[refused[i]], {item.name, std::move(messages[i])}});
     }
+    std::stable_sort(errors.begin(), errors.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [where, error] : errors) out.errors.push_back(std::move(error));
     return out;
 }
 

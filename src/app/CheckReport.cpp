@@ -62,23 +62,6 @@ std::string foundLine(const core::CheckResult& r) {
     return line + "\n";
 }
 
-std::string jsonString(const std::string& text) {
-    std::string out = "\"";
-    for (unsigned char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += char(c);
-        } else if (c < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", c);
-            out += escape;
-        } else {
-            out += char(c);
-        }
-    }
-    return out + "\"";
-}
-
 std::string jsonNumber(double v, int digits) {
     if (!std::isfinite(v)) return "null";
     std::string text = fixed(v, digits);
@@ -148,16 +131,16 @@ std::string checkJson(const std::string& file, const core::CheckResult& r, const
     const bool found = scene || r.found.width > 0;
     const core::Found& f = r.found;
     std::ostringstream out;
-    out << "{\"file\":" << jsonString(file) << ",\"correct\":" << (r.verdict == core::Verdict::Correct ? "true" : "false")
+    out << "{\"file\":" << core::jsonString(file, true) << ",\"correct\":" << (r.verdict == core::Verdict::Correct ? "true" : "false")
         << ",\"verdict\":\"" << VERDICTS[int(r.verdict)] << "\",\"mistake\":"
-        << (r.verdict == core::Verdict::Mistake ? jsonString(std::string(core::mistakeName(r.mistake))) : "null")
-        << ",\"variant\":" << (r.verdict == core::Verdict::Mistake && !r.variant.empty() ? jsonString(r.variant) : "null")
+        << (r.verdict == core::Verdict::Mistake ? core::jsonString(core::mistakeName(r.mistake), false) : "null")
+        << ",\"variant\":" << (r.verdict == core::Verdict::Mistake && !r.variant.empty() ? core::jsonString(r.variant, false) : "null")
         << ",\"also_fits\":[";
     for (std::size_t i = 0; r.verdict == core::Verdict::Mistake && i < r.alsoFits.size(); ++i)
-        out << (i ? "," : "") << jsonString(std::string(core::mistakeName(r.alsoFits[i])));
+        out << (i ? "," : "") << core::jsonString(core::mistakeName(r.alsoFits[i]), false);
     out << "],\"within\":" << (scene ? jsonNumber(r.correct.within, 4) : "null")
         << ",\"mean_error\":" << (scene ? jsonNumber(r.correct.meanError, 2) : "null") << ",\"closest\":"
-        << (scene && r.mistake != core::Mistake::None ? jsonString(std::string(core::mistakeName(r.mistake))) : "null")
+        << (scene && r.mistake != core::Mistake::None ? core::jsonString(core::mistakeName(r.mistake), false) : "null")
         << ",\"mistake_within\":" << (scene && r.mistake != core::Mistake::None ? jsonNumber(r.mistakeFit.within, 4) : "null")
         << ",\"mistake_mean_error\":"
         << (scene && r.mistake != core::Mistake::None ? jsonNumber(r.mistakeFit.meanError, 2) : "null")
@@ -173,19 +156,19 @@ std::string checkJson(const std::string& file, const core::CheckResult& r, const
             << f.shiftX << "," << f.shiftY << "],\"outline\":" << jsonNumber(f.outline, 4);
     else
         out << ",\"fovy\":null,\"flipped\":null,\"shift\":null,\"outline\":null";
-    out << ",\"scene\":" << (scene ? "true" : "false") << ",\"message\":" << jsonString(r.reason)
-        << ",\"diff\":" << (diffPath.empty() ? "null" : jsonString(diffPath)) << "}";
+    out << ",\"scene\":" << (scene ? "true" : "false") << ",\"message\":" << core::jsonString(r.reason, false)
+        << ",\"diff\":" << (diffPath.empty() ? "null" : core::jsonString(diffPath, true)) << "}";
     return out.str();
 }
 
 std::string checkErrorJson(const std::string& file, const std::string& error) {
     // The keys of every other line, each null (so that a script reads every line the same way).
-    return "{\"file\":" + jsonString(file) +
+    return "{\"file\":" + core::jsonString(file, true) +
            ",\"correct\":false,\"verdict\":\"error\",\"mistake\":null,\"variant\":null,\"also_fits\":[],"
            "\"within\":null,\"mean_error\":null,\"closest\":null,\"mistake_within\":null,\"mistake_mean_error\":null,"
            "\"pixels\":0,\"background\":null,\"size\":null,\"area\":null,\"fovy\":null,\"flipped\":null,\"shift\":null,"
            "\"outline\":null,\"scene\":false,\"message\":" +
-           jsonString(error) + ",\"diff\":null}";
+           core::jsonString(error, false) + ",\"diff\":null}";
 }
 
 }  // namespace lightlab::app

@@ -20,6 +20,7 @@
 #include "core/Gizmos.h"
 #include "app/CheckRenders.h"
 #include "app/CheckReport.h"
+#include "app/Outputs.h"
 #include "app/EggFigure.h"
 #include "app/Explain.h"
 #include "app/WindowFrame.h"
@@ -507,7 +508,7 @@ int runCheck(const CommandLine& c) {
     const bool several = c.checkFiles.size() > 1;
     const ProgressLine progress(c.checkFiles.size(), 10);
     int status = 0;
-    std::set<std::string> written;  // the differences' pictures: a.png and other/a.png get a-check.png, a-check-2.png
+    const std::vector<std::string> diffPaths = differencePaths(c.checkFiles, c.output);
     for (std::size_t i = 0; i < c.checkFiles.size(); ++i) {
         const std::string& file = c.checkFiles[i];
         core::Image picture;
@@ -523,14 +524,7 @@ int runCheck(const CommandLine& c) {
         core::CheckResult result = core::checkPicture(picture, c.state, render, options);
         std::string diffPath;
         if (options.diffImage && result.diff.width > 0) {
-            std::error_code error;
-            diffPath = c.output;
-            if (std::filesystem::is_directory(c.output, error)) {
-                const std::string stem = std::filesystem::path(file).stem().string() + "-check";
-                for (int n = 1; n == 1 || written.count(diffPath); ++n)
-                    diffPath = (std::filesystem::path(c.output) / (stem + (n > 1 ? "-" + std::to_string(n) : "") + ".png")).string();
-                written.insert(diffPath);
-            }
+            diffPath = diffPaths[i];
             labelCheckPanels(result.diff, result);
             io::writePng(diffPath, result.diff);
         }

@@ -1,5 +1,7 @@
 #include "app/Options.h"
 
+#include "app/Outputs.h"
+
 #include "core/EggPresets.h"
 #include "core/Parameters.h"
 #include "core/Text.h"
@@ -444,6 +446,7 @@ CommandLine interpret(Command command, const Given& o) {
     c.command = command;
     core::SceneInput input;
     c.state = interpretScene(o, c.notes, input);
+    c.sceneFile = o["--scene"].value_or("");
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (o.commandFlag("--real-size")) {
@@ -558,19 +561,11 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
     throw UsageError("unexpected argument " + core::quoted(arg) + " after " + where + hint + "; see " + help);
 }
 
-// check's screenshots (at least one, each a file) and its -o: a .png for one screenshot, a folder
-// (that exists) for several.
+// check's screenshots (at least one; each that is no picture is said when it is read, and the
+// others still checked) and its -o: a .png for one screenshot, a folder (that exists) for several.
 void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
     if (files.empty())
         throw UsageError("check needs a screenshot: lightlab check SCREENSHOT.png [scene options] (see lightlab check --help)");
-    for (const std::string& file : files) {
-        std::error_code error;
-        if (std::filesystem::is_directory(file, error))
-            throw UsageError("check: " + core::quoted(file) + " is a folder: name the screenshots in it (" +
-                             core::quoted(file) + "/*.png)");
-        if (!std::filesystem::is_regular_file(file, error))
-            throw UsageError("check: there is no file " + core::quoted(file));
-    }
     c.checkFiles = files;
     if (c.output.empty()) return;
     std::error_code error;
@@ -733,6 +728,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CommandLine c =
         commandGiven ? interpret(command, Given(*raw[std::size_t(index)], &top)) : interpret(command, Given(top, nullptr));
     if (command == Command::Check) checkFiles(c, files);
+    refuseOutputsOverInputs(c);
     return c;
 }
 

@@ -17,6 +17,7 @@ enum class Command { View, Render, Export, Probe, Check, Eggs };
 struct CommandLine {
     Command command = Command::View;
     core::SceneState state;
+    std::string sceneFile;      // --scene, if given: a file read
     std::string output;         // -o: the PNG (render), the mesh file (export), F12's file (view)
     std::string screenshotDir;  // view: where F12 saves when -o is not given
     double scale = 1.0;         // export: positions times this

@@ -87,6 +87,16 @@ std::string oneLine(std::string_view message, std::size_t limit) {
     return line;
 }
 
+std::string jsonString(std::string_view text, bool name) {
+    const std::string safe = escape(text, std::string_view::npos, name);
+    std::string out = "\"";
+    for (const char c : safe) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;  // escape() left no control character
+    }
+    return out + "\"";
+}
+
 bool endsWithIgnoringCase(std::string_view text, std::string_view suffix) {
     if (text.size() < suffix.size()) return false;
     return std::equal(suffix.begin(), suffix.end(), text.end() - std::ptrdiff_t(suffix.size()), [](char a, char b) {

@@ -27,6 +27,12 @@ std::string quoted(std::string_view text);
 // that may echo input raw.
 std::string oneLine(std::string_view message, std::size_t limit = MESSAGE_LIMIT);
 
+// `text` as a JSON string, escaped as the messages escape it (control characters, C1 codes and
+// bytes that are not UTF-8 as in escaped(), so the JSON is always valid UTF-8) and then with
+// JSON's own escapes. `name`: a file's name, whose backslashes are escaped as quoted() escapes
+// them; otherwise a message, whose values were escaped already. Never cut.
+std::string jsonString(std::string_view text, bool name);
+
 // The length of the UTF-8 character at text[i] (1 to 4) with its code point, or 0 where the bytes
 // there are not valid UTF-8 (overlong forms, surrogates and cut sequences included).
 std::size_t utf8Character(std::string_view text, std::size_t i, char32_t& code);

@@ -3,13 +3,9 @@
 #include "core/Parameters.h"
 #include "core/Text.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace lightlab::io {
 namespace {
@@ -59,62 +55,68 @@ void scanToml(std::string_view text, Visit visit) {
     }
 }
 
+// How deep the text nests: tables in table headers and dotted keys (a.b.c = 1 is three levels),
+// arrays and inline tables. toml++ recurses once a level and would run out of stack on a deep
+// enough file (35,000 levels in 70 kB; 3,000 under a 256 kB stack), so the depth is measured on
+// the text before toml++ reads it.
+class Nesting {
+public:
+    // The depth after this character of code.
+    std::size_t step(char ch) {
+        switch (ch) {
+        case '\n':
+            if (mOpen.empty()) mKey = true, mDots = 0;  // a new line at the top starts a key or a header
+            break;
+        case '.':
+            if (mKey) ++mDots;  // a dotted key (in a value, a number's point)
+            break;
+        case '=':
+            mKey = false;  // the value of the key so far
+            break;
+        case '[':
+        case '{':
+            mOpen.push_back({ch, mDots});  // a header's bracket, an array or an inline table
+            if (ch == '{') mKey = true;
+            break;
+        case ',':
+            if (!mOpen.empty() && mOpen.back().bracket == '{') mKey = true, mDots = mOpen.back().dots;  // the next key
+            break;
+        case ']':
+        case '}':
+            if (!mOpen.empty()) mDots = mOpen.back().dots, mOpen.pop_back();
+            if (ch == '}') mKey = false;
+            break;
+        default:
+            break;
+        }
+        return mOpen.size() + mDots;
+    }
 
-std::string kindOfFile(mode_t mode) {
-    if (S_ISDIR(mode)) return "a folder";
-    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-    if (S_ISSOCK(mode)) return "a socket";
-    return "not a regular file";
-}
+private:
+    struct Open {
+        char bracket;
+        std::size_t dots;  // the dotted key's levels where it opened
+    };
+    std::vector<Open> mOpen;
+    bool mKey = true;  // reading a key (or a table header), not a value
+    std::size_t mDots = 0;
+};
 
 }  // namespace
-
-std::string readSmallFile(const std::string& path, std::size_t limit, const std::string& kind) {
-    const std::string name = core::quoted(path);
-    auto refuse = [&](const std::string& why) { return FileError("cannot read " + name + ": " + why); };
-    struct stat st {};
-    if (stat(path.c_str(), &st) != 0) {
-        const int e = errno;
-        if (e == ENOENT) throw refuse("there is no such file");
-        if (e == EACCES) throw refuse("permission denied");
-        throw refuse(std::strerror(e));
-    }
-    if (!S_ISREG(st.st_mode)) throw refuse("it is " + kindOfFile(st.st_mode) + ", not " + kind);
-    auto tooLarge = [&](std::uintmax_t size) {
-        return refuse("it is " + std::to_string(size) + " bytes; " + kind + " may be at most " +
-                      std::to_string(limit) + " bytes");
-    };
-    if (std::uintmax_t(st.st_size) > limit) throw tooLarge(std::uintmax_t(st.st_size));
-    const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) throw refuse(errno == EACCES ? std::string("permission denied") : std::strerror(errno));
-    std::string text;
-    try {
-        if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) throw refuse("it changed into something that is not a regular file");
-        char buffer[65536];
-        for (;;) {
-            const ssize_t n = read(fd, buffer, sizeof buffer);
-            if (n < 0 && errno == EINTR) continue;
-            if (n < 0) throw refuse(std::strerror(errno));
-            if (n == 0) break;
-            text.append(buffer, std::size_t(n));
-            if (text.size() > limit) throw tooLarge(text.size());
-        }
-    } catch (...) {
-        ::close(fd);
-        throw;
-    }
-    ::close(fd);
-    return text;
-}
-
 
 AsciiToml::AsciiToml(std::string_view text) {
     // A byte-order mark (Windows editors write one) is no character of the TOML text.
     if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
     mText.reserve(text.size());
+    Nesting nesting;
     scanToml(text, [&](const TomlChar& c) {
         if (!c.utf8) return problem(c.line, c.column, "a byte that is not UTF-8: the file must be UTF-8 text");
+        const bool code = c.context == Context::Code || (c.context == Context::Comment && c.bytes == "\n");  // a comment's end
+        if (code && c.bytes.size() == 1 && nesting.step(c.bytes[0]) > MAX_TOML_NESTING)
+            return problem(c.line, c.column,
+                           "nested more than " + std::to_string(MAX_TOML_NESTING) +
+                               " levels deep (tables, dotted keys, arrays and inline tables inside each other): lightlab's "
+                               "files need a few");
         if (static_cast<unsigned char>(c.bytes[0]) < 0x80) {
             mText.append(c.bytes);
             return true;

@@ -1,7 +1,8 @@
 #pragma once
-// What the TOML readers (pattern and scene files) share: the file read with every check, the text
-// as toml++ may get it (ASCII only), and the words of their messages.
+// What the TOML readers (pattern and scene files) share: the text as toml++ may get it (ASCII
+// only, nested at most MAX_TOML_NESTING levels), and the words of their messages.
 #include "core/Text.h"
+#include "io/InputFile.h"
 
 #include <optional>
 #include <stdexcept>
@@ -13,14 +14,9 @@
 
 namespace lightlab::io {
 
-// A file that cannot be read: "cannot read 'f.toml': it is a FIFO (named pipe), not a pattern file".
-struct FileError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-// The whole file, refusing at once (never blocking) anything that is not a regular file of at
-// most `limit` bytes; `kind` names what it should be ("a pattern file"). Throws FileError.
-std::string readSmallFile(const std::string& path, std::size_t limit, const std::string& kind);
+// How deep a TOML file may nest: tables in headers and dotted keys, arrays and inline tables,
+// one level each. Deeper text is refused before toml++ (which recurses once a level) reads it.
+constexpr std::size_t MAX_TOML_NESTING = 32;
 
 // The text as toml++ gets it: ASCII only. toml++ 3.3 reaches undefined behaviour when it tests
 // some characters beyond ASCII for whitespace (its is_non_ascii_horizontal_whitespace), so none

@@ -1,0 +1,74 @@
+#include "io/InputFile.h"
+
+#include "core/Text.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace lightlab::io {
+namespace {
+
+std::string kindOfFile(mode_t mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+FileError refused(const std::string& path, const std::string& why) {
+    return FileError("cannot read " + core::quoted(path) + ": " + why);
+}
+
+FileError tooLarge(const std::string& path, std::uintmax_t size, std::size_t limit, const std::string& kind) {
+    return refused(path, "it is " + std::to_string(size) + " bytes; " + kind + " may be at most " + std::to_string(limit) +
+                             " bytes");
+}
+
+}  // namespace
+
+int openRegularFile(const std::string& path, std::size_t limit, const std::string& kind) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) {
+        const int e = errno;
+        if (e == ENOENT) throw refused(path, "there is no such file");
+        if (e == EACCES) throw refused(path, "permission denied");
+        throw refused(path, std::strerror(e));
+    }
+    if (!S_ISREG(st.st_mode)) throw refused(path, "it is " + kindOfFile(st.st_mode) + ", not " + kind);
+    if (std::uintmax_t(st.st_size) > limit) throw tooLarge(path, std::uintmax_t(st.st_size), limit, kind);
+    // O_NONBLOCK: a file swapped for a FIFO between stat and open does not hang the program.
+    const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) throw refused(path, errno == EACCES ? std::string("permission denied") : std::strerror(errno));
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw refused(path, "it changed into something that is not a regular file");
+    }
+    return fd;
+}
+
+std::string readSmallFile(const std::string& path, std::size_t limit, const std::string& kind) {
+    const int fd = openRegularFile(path, limit, kind);
+    std::string text;
+    try {
+        char buffer[65536];
+        for (;;) {
+            const ssize_t n = read(fd, buffer, sizeof buffer);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) throw refused(path, std::strerror(errno));
+            if (n == 0) break;
+            text.append(buffer, std::size_t(n));
+            if (text.size() > limit) throw tooLarge(path, text.size(), limit, kind);
+        }
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    ::close(fd);
+    return text;
+}
+
+}  // namespace lightlab::io
