@@ -14,6 +14,7 @@
 #include "io/Png.h"
 #include "platform/EglContext.h"
 #include "platform/GlfwWindow.h"
+#include "platform/MemoryLimit.h"
 #include "render/Framebuffer.h"
 #include "render/GpuMesh.h"
 #include "render/Renderer.h"
@@ -235,6 +236,22 @@ private:
     bool mTerminal;
 };
 
+// A turntable that cannot fit in memory is refused before its first frame: a GIF keeps every frame
+// until its colours are counted, WebP's encoder a few frames and what it has encoded.
+void checkTurntableMemory(const CommandLine& c) {
+    const std::uint64_t frame = std::uint64_t(c.state.width) * std::uint64_t(c.state.height) * 4;
+    const bool gif = *io::animationFormatFromPath(c.output) == io::AnimationFormat::Gif;
+    const std::uint64_t needed = gif ? frame * std::uint64_t(c.turntable) + frame : frame * 4 + frame / 2 * std::uint64_t(c.turntable);
+    const std::uint64_t free = platform::memoryAvailable();
+    const std::uint64_t forGl = std::uint64_t(256) << 20;  // the driver's own and the framebuffers'
+    if (needed + forGl <= free) return;
+    throw std::runtime_error("out of memory: " + std::to_string(c.turntable) + " frames of " + std::to_string(c.state.width) +
+                             " x " + std::to_string(c.state.height) + " into " + (gif ? "a GIF" : "WebP") + " need about " +
+                             megabytes(needed) + ", and about " + megabytes(free > forGl ? free - forGl : 0) +
+                             " are free; give fewer --turntable frames or a smaller --width and --height" +
+                             (gif ? ", or write .webp (encoded frame by frame)" : ""));
+}
+
 // --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
 // `render --rotate-y` gives at its angle, into a GIF or WebP; a progress line on stderr.
 void writeTurntable(Headless& headless, const CommandLine& c) {
@@ -423,6 +440,7 @@ int runRender(const CommandLine& c) {
         if (triangles > 2'000'000)  // seconds of work: say so before it starts
             std::cerr << "lightlab: building and drawing " << triangles << " triangles ..." << std::endl;
     }
+    if (c.turntable > 0) checkTurntableMemory(c);
     Headless headless(state, c.compare.has_value());
     const std::string driver = render::Renderer::contextDescription();
     if (c.turntable > 0) {

@@ -227,7 +227,9 @@ public:
     // A command's flag (--real-size, --gizmos): whether it was given.
     bool commandFlag(const std::string& name) const {
         const auto at = mCommandFlags.find(name);
-        return at != mCommandFlags.end() && at->second->count() > 0;
+        if (at == mCommandFlags.end() || at->second->count() == 0) return false;
+        const std::string last = at->second->results().empty() ? "" : at->second->results().back();
+        return last != "false" && last != "-1";  // --json=false (CLI11 writes a false flag as -1)
     }
     // The options given here, by their table name.
     std::vector<std::string> given() const {
@@ -287,6 +289,8 @@ private:
 
 // Notes for options that change nothing in what this command makes (the window is left out: its
 // keys can switch to a stage or object where they act).
+// `given` says whether an option was given (--compare's parameter asks for its own alone).
+template <class Given>
 std::vector<std::string> unusedOptions(Command command, const Given& o, const core::SceneState& s) {
     using core::ObjectKind;
     std::vector<std::string> notes;
@@ -301,6 +305,8 @@ std::vector<std::string> unusedOptions(Command command, const Given& o, const co
     };
     if (object != ObjectKind::Pisanka) unused({"--pattern", "--ornament-edges"}, the + " has no ornament (it decorates the pisanka)");
     if (object != ObjectKind::Ellipsoid) unused({"--egg-a", "--egg-b"}, "they shape the ellipsoid, not " + the);
+    if (s.isEgg() && o.has("--egg-species"))
+        unused({"--egg-preset"}, "--egg-species gives the egg its measured shape, which replaces the preset's");
     if (!s.isEgg())
         unused({"--egg-preset", "--egg-species", "--egg-length", "--egg-breadth", "--egg-shift", "--egg-d4"},
                "they shape the eggs (hugelschaffer, universal-egg, pisanka), not " + the);
@@ -442,6 +448,9 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
 }
 
 CommandLine interpret(Command command, const Given& o) {
+    for (const OptionSpec& spec : COMMAND_OPTIONS)  // an empty value (--scene '') is none
+        if (!spec.value.empty() && o[spec.name] && o[spec.name]->empty())
+            throw UsageError(spellings(spec.name).back() + " needs a value: " + spec.value + got(""));
     CommandLine c;
     c.command = command;
     core::SceneInput input;
@@ -470,7 +479,21 @@ CommandLine interpret(Command command, const Given& o) {
     } else if (compare) {
         try {
             core::Comparison comparison = core::parseComparison(*compare);
-            for (bool right : {false, true}) core::comparedSide(c.state, comparison, right);  // both sides valid
+            core::SceneState sides[2];
+            for (bool right : {false, true}) sides[right] = core::comparedSide(c.state, comparison, right);  // both valid
+            // Halves that draw one picture: the size is the half's whatever the value, or the
+            // parameter changes nothing in this scene (an egg's on the cube).
+            struct Only {
+                std::string name;
+                bool has(const std::string& n) const { return n == name; }
+            };
+            const Only only{"--" + std::string(comparison.parameter->name)};
+            for (core::SceneState& side : sides) side.width = s.width, side.height = s.height;
+            std::vector<std::string> why = unusedOptions(command, only, s);
+            if (sides[0] == sides[1]) why.insert(why.begin(), "both halves draw the same picture");
+            if (!why.empty())
+                c.notes.push_back(compareOrigin + " " + std::string(comparison.parameter->name) + " changes nothing here: " +
+                                  why.front().substr(why.front().find(": ") == std::string::npos ? 0 : why.front().find(": ") + 2));
             c.compare = std::move(comparison);
         } catch (const core::ParameterError& e) {
             throw UsageError(compareOrigin + " " + std::string(e.what()) + got(*compare));
@@ -610,13 +633,15 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                                                 "--egg-species makes");
     eggs->allow_extras();
     std::string eggsSearch, eggsSort, eggsFormat, eggsPlot;
-    eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
-        ->type_name("TEXT");
-    eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN");
-    eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT");
-    eggs->add_option("--plot", eggsPlot, "instead of the list, the figure: every species in the plane of asymmetry and "
+    std::vector<CLI::Option*> eggsOptions;
+    eggsOptions.push_back(eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
+        ->type_name("TEXT"));
+    eggsOptions.push_back(eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN"));
+    eggsOptions.push_back(eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT"));
+    eggsOptions.push_back(eggs->add_option("--plot", eggsPlot, "instead of the list, the figure: every species in the plane of asymmetry and "
                                          "ellipticity, some drawn as their eggs, into a PNG")
-        ->type_name("FILE.png");
+        ->type_name("FILE.png"));
+    for (CLI::Option* option : eggsOptions) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last counts
     eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
     std::string topic;
@@ -640,9 +665,21 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         "  lightlab help render                            the options of one command\n"
         "Exit status: 0 success, 2 a usage error (one line naming the option), 1 a runtime failure.");
     app.require_subcommand(0, 1);
-    for (int i = 1; i < argc; ++i)
-        if (std::string_view(argv[i]) == "--")
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        if (arg == "--")
             throw UsageError("'--' means nothing to lightlab: every argument is an option with its value, or a command");
+        // A flag's value is true or false, exactly (CLI11 would also take yes, on, 2 and -1).
+        const std::size_t eq = arg.find('=');
+        if (eq == std::string_view::npos || !arg.starts_with("--")) continue;
+        const std::string name(arg.substr(0, eq));
+        const std::string_view value = arg.substr(eq + 1);
+        std::vector<std::string> flags = flagNames();
+        for (const OptionSpec& spec : COMMAND_OPTIONS)
+            if (spec.value.empty()) flags.push_back(spec.name);
+        if (std::find(flags.begin(), flags.end(), name) != flags.end() && value != "true" && value != "false")
+            throw UsageError(name + " takes true or false (" + name + " alone is " + name + "=true)" + got(std::string(value)));
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -681,6 +718,9 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                              didYouMean(arg.substr(0, arg.find('=')), {"--search", "--sort", "--format", "--plot"}) +
                              " (lightlab eggs --help)");
         }
+        for (const CLI::Option* option : eggsOptions)
+            if (option->count() > 0 && option->as<std::string>().empty())
+                throw UsageError(option->get_name() + " needs a value: " + option->get_type_name() + got(""));
         CommandLine c;
         c.command = Command::Eggs;
         c.eggsSearch = eggsSearch;

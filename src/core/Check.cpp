@@ -1,6 +1,7 @@
 #include "core/Check.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -320,8 +321,15 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     // The outline: every hypothesis drawn at the widest field of view; a narrower one is that
     // picture scaled about its centre by tan(widest / 2) / tan(fovy / 2), so the search samples it.
     const std::vector<std::uint8_t> upright = aligned(picture, area, false, 0, 0);
+    const Mask drawnUpright = drawnMask(upright, background);
+    // Nothing drawn on the background (a blank picture, of any size): turned away before any
+    // picture is drawn to compare it with.
+    if (std::find(drawnUpright.begin(), drawnUpright.end(), true) == drawnUpright.end()) {
+        result.reason = "nothing is drawn on its background: the whole picture is one colour";
+        return result;
+    }
     const std::vector<std::uint8_t> turned = aligned(picture, area, true, 0, 0);
-    const Mask drawnUpright = drawnMask(upright, background), drawnTurned = drawnMask(turned, background);
+    const Mask drawnTurned = drawnMask(turned, background);
     // The scene's own field of view (45 degrees, or --zoom's) is tried exactly as well, and
     // preferred where it agrees as well as another.
     const double own = fovyOfZoom(scene.zoom);
@@ -335,6 +343,25 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     }
     const double narrowest = *std::min_element(fovys.begin(), fovys.end());
     const double widest = std::max(MAX_FOVY, *std::max_element(fovys.begin(), fovys.end()));
+    // A picture that draws far less than every hypothesis does at the widest field of view (a dot
+    // on a blank 8192 x 8192 picture) is turned away after small pictures only, not 40 of its size.
+    const auto share = [](const Mask& m) { return double(std::count(m.begin(), m.end(), 1)) / double(std::max<std::size_t>(1, m.size())); };
+    const double shrink = std::min(1.0, 240.0 / std::max(width, height));
+    double least = 1.0;
+    for (const Hypothesis& h : tried) {
+        SceneState s = h.state;
+        s.width = std::max(MIN_SIZE, int(std::lround(width * shrink)));
+        s.height = std::max(MIN_SIZE, int(std::lround(height * shrink)));
+        s.zoom = zoomForFovy(widest);
+        least = std::min(least, share(drawnMask(render(s), background)));
+    }
+    if (const double drawn = share(drawnUpright); drawn < least * 0.2) {
+        char shares[128];
+        std::snprintf(shares, sizeof shares, "%.2f%% of the picture; the scene's object covers at least %.1f%%", drawn * 100,
+                      least * 100);
+        result.reason = std::string("it draws almost nothing on its background (") + shares + ")";
+        return result;
+    }
     // The widest picture is drawn larger where the screenshot is small, so that the narrowest
     // field of view still samples whole pixels of it.
     int scale = std::clamp(480 / std::min(width, height), 1, 8);

@@ -388,7 +388,9 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
         case T::Flag: return "must be true or false";
         case T::Choice:
         case T::Path: return "must be one of " + list(choices);
-        case T::Name: return "must be the name of a species of the table (lightlab eggs lists them)";
+        case T::Name:
+            return "must be the name of a species of the table, at most " + std::to_string(MAX_SPECIES_NAME) +
+                   " characters (lightlab eggs lists them)";
         case T::Triple:
             if (valueName == "R,G,B") return "must be R,G,B with each a number" + range;
             return "must be " + names + "three numbers" + range + (nonZero ? (bounded ? ", not all zero" : " not all zero") : "");
@@ -440,6 +442,7 @@ void check(ParameterType type, double lo, double hi, std::span<const std::string
         case T::Path:
         case T::Name:
             if (!std::holds_alternative<std::string>(value) || text(value).empty()) fail();
+            if (type == T::Name && text(value).size() > MAX_SPECIES_NAME) fail();
             return;
         case T::Triple:
         case T::Pair: {

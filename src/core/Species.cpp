@@ -78,6 +78,7 @@ std::vector<Species> parseTable() {
 // The rows a name finds: the one whose museum's name it is (those are unique), else those whose
 // paper's name it is.
 std::vector<const Species*> answering(std::string_view name) {
+    if (name.size() > MAX_SPECIES_NAME) return {};
     const std::string wanted = folded(name);
     for (const Species& s : speciesTable())
         if (s.foldedMuseumName == wanted) return {&s};
@@ -112,7 +113,7 @@ std::string speciesProblem(std::string_view name) {
 }
 
 std::vector<std::string> nearestSpecies(std::string_view name, std::size_t count) {
-    const std::string wanted = folded(name);
+    const std::string wanted = folded(name.substr(0, MAX_SPECIES_NAME));  // the distances' cost bounded
     std::vector<std::pair<std::size_t, const Species*>> near;
     for (const Species& s : speciesTable())
         near.emplace_back(std::min(editDistance(wanted, folded(s.key)), editDistance(wanted, s.foldedMuseumName)), &s);

@@ -36,6 +36,9 @@ std::span<const Species> speciesTable();
 // spaces as one ("gallus  GALLUS"). Nothing where none or several rows answer; `speciesProblem`
 // says which, with the nearest names.
 const Species* findSpecies(std::string_view name);
+// The longest name a species is looked up by (the table's longest is 45 characters): a longer
+// one is refused before any search, and the nearest names are sought for its first characters.
+constexpr std::size_t MAX_SPECIES_NAME = 100;
 std::string speciesProblem(std::string_view name);
 // The keys of the `count` species whose names are nearest to `name` (edit distance, no case).
 std::vector<std::string> nearestSpecies(std::string_view name, std::size_t count = 3);

@@ -128,10 +128,25 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 }
 
 std::string closest(std::string_view written, const std::vector<std::string_view>& known) {
+    // Without case ("STAGE": 'stage'); a text far longer than every name is like none of them, and
+    // a name whose length differs by the distance to beat is skipped unmeasured: so the cost is
+    // bounded whatever was written.
+    std::size_t longest = 0;
+    for (std::string_view k : known) longest = std::max(longest, k.size());
+    if (written.size() > 2 * longest + 8) return "";
+    const auto lower = [](std::string_view t) {
+        std::string out(t);
+        for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+        return out;
+    };
+    const std::string wanted = lower(written);
     std::string_view best;
     std::size_t bestDistance = std::max<std::size_t>(2, written.size() / 3) + 1;
-    for (std::string_view k : known)
-        if (const std::size_t d = editDistance(written, k); d < bestDistance) best = k, bestDistance = d;
+    for (std::string_view k : known) {
+        const std::size_t gap = k.size() > wanted.size() ? k.size() - wanted.size() : wanted.size() - k.size();
+        if (gap >= bestDistance) continue;
+        if (const std::size_t d = editDistance(wanted, lower(k)); d < bestDistance) best = k, bestDistance = d;
+    }
     return std::string(best);
 }
 

@@ -461,7 +461,7 @@ void writeGif(std::FILE* file, const std::filesystem::path& path, GifFrames& gif
         },
         &error));
     auto failed = [&](int code) {
-        if (code == E_GIF_ERR_WRITE_FAILED)
+        if (code == E_GIF_ERR_WRITE_FAILED || code == E_GIF_ERR_DISK_IS_FULL)  // a short write: say why
             return std::runtime_error(cannotWrite(path) + writeFailureReason(errno ? errno : EIO, path));
         const char* text = GifErrorString(code);
         return std::runtime_error(cannotWrite(path) + "giflib failed: " + (text ? text : std::to_string(code)));

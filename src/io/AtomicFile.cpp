@@ -125,7 +125,12 @@ std::filesystem::path folderOf(const std::filesystem::path& file) {
 std::string writeFailureReason(int error, const std::filesystem::path& target) {
     const std::string folder = core::quoted(folderOf(target).string());
     switch (error) {
-        case ENOENT: return "the folder " + folder + " does not exist: create it first, or write elsewhere";
+        case ENOENT: {
+            std::error_code e;
+            if (std::filesystem::is_directory(folderOf(target), e))  // /proc, /sys: no file can be made there
+                return "the folder " + folder + " takes no new files (a special file system): write elsewhere";
+            return "the folder " + folder + " does not exist: create it first, or write elsewhere";
+        }
         case ENOTDIR: return "a part of " + folder + " is not a folder: write elsewhere";
         case EACCES:
         case EPERM: return "permission denied in the folder " + folder + ": write into a folder of your own";
@@ -141,11 +146,25 @@ std::string writeFailureReason(int error, const std::filesystem::path& target) {
     }
 }
 
-void writeFileAtomically(const std::filesystem::path& target, const std::function<void(std::FILE*)>& write) {
+std::filesystem::path linkTarget(const std::filesystem::path& file) {
+    std::filesystem::path path = file;
+    for (int hops = 0; hops < 40; ++hops) {  // the kernel's own limit of links in a row
+        std::error_code error;
+        if (!std::filesystem::is_symlink(path, error)) return path;
+        const std::filesystem::path next = std::filesystem::read_symlink(path, error);
+        if (error) return path;
+        path = next.is_absolute() ? next : folderOf(path) / next;
+    }
+    return path;
+}
+
+void writeFileAtomically(const std::filesystem::path& named, const std::function<void(std::FILE*)>& write) {
     auto failure = [&](int error) {
-        return std::runtime_error("cannot write " + core::quoted(target.string()) + ": " + writeFailureReason(error, target));
+        return std::runtime_error("cannot write " + core::quoted(named.string()) + ": " + writeFailureReason(error, named));
     };
-    if (target.filename().empty()) throw std::runtime_error("cannot write " + core::quoted(target.string()) + ": the path names no file");
+    if (named.filename().empty()) throw std::runtime_error("cannot write " + core::quoted(named.string()) + ": the path names no file");
+    // A symbolic link is written through: the file it names is replaced, the link stays a link.
+    const std::filesystem::path target = linkTarget(named);
     const std::filesystem::path dir = folderOf(target);
     struct stat existing {};
     if (stat(target.c_str(), &existing) == 0 && S_ISDIR(existing.st_mode)) throw failure(EISDIR);

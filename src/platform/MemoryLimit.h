@@ -14,4 +14,9 @@ constexpr std::uint64_t MIN_GL_ADDRESS_SPACE = std::uint64_t(512) << 20;
 // throws std::runtime_error naming the limit and what to do when it is below MIN_GL_ADDRESS_SPACE.
 void checkAddressSpaceForGl();
 
+// The memory this process may still take, in bytes: the least of the memory the system has
+// available (MemAvailable) and what the address-space limit leaves (ulimit -v, less what is
+// mapped already); UINT64_MAX where neither can be read.
+std::uint64_t memoryAvailable();
+
 }  // namespace lightlab::platform
