@@ -107,12 +107,12 @@ target() {
 # The targets run side by side, as many at once as there are cores (each libFuzzer run is one
 # thread): every target still fuzzes for SECONDS, in less time on the clock.
 echo "Fuzzing: replaying fuzz/corpus, then $seconds s per target, $(nproc) at a time"
-for spec in "pattern 16384" "cmdline 4096" "scene 8192"; do
+for spec in "pattern 16384" "cmdline 4096" "scene 8192" "address 8192"; do
   while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
   target $spec &
 done
 wait
-for name in pattern cmdline scene; do
+for name in pattern cmdline scene address; do
   cat "$work/$name.out"
   [ "$(cat "$work/$name.status" 2>/dev/null)" = 0 ] || failed=1
 done

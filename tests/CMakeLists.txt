@@ -52,7 +52,8 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 # The command line, through the real binary; files read back by independent libraries
 # (stb_image for PNG, tinyobjloader for OBJ).
 add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp cli/ProbeCliTest.cpp cli/SceneCliTest.cpp
-               cli/CompareCliTest.cpp cli/EggsCliTest.cpp cli/FigureCliTest.cpp cli/CheckCliTest.cpp)
+               cli/CompareCliTest.cpp cli/EggsCliTest.cpp cli/FigureCliTest.cpp cli/CheckCliTest.cpp
+               cli/HostileSecondTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
@@ -74,7 +75,7 @@ set_tests_properties(window.keys_match_render PROPERTIES LABELS window TIMEOUT 4
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_executable(lightlab_io_tests io/MeshFileTest.cpp io/PatternFileTest.cpp io/GlbTextureTest.cpp io/SceneFileTest.cpp
-               io/AddressTest.cpp io/AnimationTest.cpp)
+               io/AddressTest.cpp io/AnimationTest.cpp io/LinearTimeTest.cpp)
 target_include_directories(lightlab_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_io_tests PRIVATE lightlab_io lightlab_app assimp::assimp nlohmann_json::nlohmann_json
                       PkgConfig::TINYOBJ PkgConfig::STB GTest::gtest_main)

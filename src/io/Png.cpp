@@ -5,7 +5,9 @@
 #include "io/AtomicFile.h"
 #include "io/InputFile.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <png.h>
@@ -78,7 +80,6 @@ struct Decoding {
     png_infop info = nullptr;
     std::FILE* file = nullptr;
     core::Image image;
-    std::vector<png_bytep> rows;
     char message[256] = {};
     ~Decoding() {
         png_destroy_read_struct(&png, &info, nullptr);
@@ -112,21 +113,52 @@ bool decode(Decoding& d) {
         return false;
     }
     // As a viewer shows it, in 8-bit sRGB: palette, grey and fewer bits expanded, transparency as
-    // alpha (opaque where there is none), 16 bits rounded to 8. The file's gamma is its gAMA
-    // chunk, sRGB for an sRGB chunk, and sRGB where it says nothing (the screenshots of every
-    // program, 16-bit ones included: libpng's simplified reader takes those as linear).
+    // alpha (opaque where there is none). The file's gamma is its gAMA chunk where it has one and
+    // no sRGB chunk; else sRGB (every program's screenshots, 16-bit ones included: libpng's
+    // simplified reader takes those as linear). Values of another gamma, and 16-bit ones, go
+    // through a table: decoded to linear light, encoded as sRGB, rounded to 8 bits.
     png_set_expand(d.png);
     png_set_gray_to_rgb(d.png);
     png_set_add_alpha(d.png, 0xFF, PNG_FILLER_AFTER);
-    png_set_gamma(d.png, PNG_DEFAULT_sRGB, PNG_DEFAULT_sRGB);
-    png_set_scale_16(d.png);
     png_set_interlace_handling(d.png);
+    double fileGamma = 1.0 / 2.2;
+    if (!png_get_valid(d.png, d.info, PNG_INFO_sRGB)) png_get_gAMA(d.png, d.info, &fileGamma);
+    const bool srgb = std::abs(fileGamma - 1.0 / 2.2) < 0.01;
+    const bool wide = png_get_bit_depth(d.png, d.info) == 16 || !srgb;
+    if (wide) png_set_expand_16(d.png);
     png_read_update_info(d.png, d.info);
-    if (png_get_rowbytes(d.png, d.info) != std::size_t(width) * 4) png_error(d.png, "unexpected row size");
+    const std::size_t bytes = wide ? 8 : 4;
+    if (png_get_rowbytes(d.png, d.info) != std::size_t(width) * bytes) png_error(d.png, "unexpected row size");
     d.image = core::Image(int(width), int(height));
-    d.rows.resize(height);
-    for (png_uint_32 y = 0; y < height; ++y) d.rows[y] = d.image.pixels.data() + std::size_t(y) * width * 4;
-    png_read_image(d.png, d.rows.data());
+    std::vector<png_byte> row(std::size_t(width) * bytes);
+    std::vector<std::uint8_t> table;  // a 16-bit value to its 8-bit sRGB value
+    if (wide) {
+        table.resize(65536);
+        for (std::size_t v = 0; v < table.size(); ++v) {
+            const double c = std::pow(double(v) / 65535.0, srgb ? 1.0 : 1.0 / fileGamma);  // linear light
+            const double e = srgb ? c : c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+            table[v] = std::uint8_t(std::lround(std::clamp(e, 0.0, 1.0) * 255.0));
+        }
+    }
+    const int passes = png_set_interlace_handling(d.png);
+    for (int pass = 0; pass < passes; ++pass)
+        for (png_uint_32 y = 0; y < height; ++y) {
+            std::uint8_t* out = d.image.pixels.data() + std::size_t(y) * width * 4;
+            if (!wide) {
+                png_read_row(d.png, out, nullptr);
+                continue;
+            }
+            if (passes > 1)  // an interlaced file's later passes fill in the row read before
+                for (png_uint_32 x = 0; x < width * 4; ++x) {
+                    const std::uint16_t v = std::uint16_t(out[x] * 257);
+                    row[x * 2] = png_byte(v >> 8), row[x * 2 + 1] = png_byte(v & 0xFF);
+                }
+            png_read_row(d.png, row.data(), nullptr);
+            for (png_uint_32 x = 0; x < width * 4; ++x) {
+                const unsigned v = unsigned(row[x * 2]) << 8 | row[x * 2 + 1];
+                out[x] = x % 4 == 3 ? std::uint8_t((v * 255 + 32767) / 65535) : table[v];
+            }
+        }
     png_read_end(d.png, nullptr);
     return true;
 }

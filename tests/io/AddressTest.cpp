@@ -102,4 +102,39 @@ TEST(Address, AStateWrittenAndReadBackIsTheSameState) {
     EXPECT_EQ(app::loadQuery(app::writeQuery(s)).state, s);
 }
 
+
+TEST(Address, OnlyThePicturesParametersAreTaken) {
+    // The command line's own options are refused, and nothing is printed (help=1 printed the help).
+    ::testing::internal::CaptureStdout();
+    const auto loaded = app::loadQuery("help=1&output=x.png&fps=3&save-scene=s.toml&show-vectors=1,1&scene=a.toml&turntable=4"
+                                       "&json=1&rotate-x=30");
+    EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+    ASSERT_EQ(loaded.errors.size(), 8u);
+    for (const auto& [name, message] : loaded.errors)
+        EXPECT_NE(message.find("is an option of the command line, not a parameter of the picture"), std::string::npos)
+            << name << ": " << message;
+    EXPECT_EQ(loaded.state, commandLineState({"--rotate-x", "30"}));
+    // A flag is 1 or 0 in an address, and nothing else.
+    for (const char* value : {"yes", "true", "2", "", "-1"}) {
+        const auto flag = app::loadQuery(std::string("two-sided=") + value);
+        ASSERT_EQ(flag.errors.size(), 1u) << value;
+        EXPECT_EQ(flag.errors[0].second, "two-sided takes 1 or 0 in an address (two-sided=1), got '" + std::string(value) + "'");
+        EXPECT_FALSE(flag.state.twoSided);
+    }
+    // The last of a repeated parameter counts; a ninth light is refused; unknown names get the
+    // command line's message, in the address's order.
+    EXPECT_FLOAT_EQ(app::loadQuery("rotate-x=10&rotate-x=20&rotate-x=40").state.rotateX, 40.0f);
+    std::string nine;
+    for (int i = 0; i < 9; ++i) nine += "&light=type:point;position:" + std::to_string(i) + ",1,1";
+    const auto lights = app::loadQuery(nine);
+    ASSERT_EQ(lights.errors.size(), 1u);
+    EXPECT_NE(lights.errors[0].second.find("at most 8 lights"), std::string::npos);
+    EXPECT_EQ(lights.state.lights.size(), 8u);
+    const auto order = app::loadQuery("ambient=2&rotat-x=3&stage=nope");
+    ASSERT_EQ(order.errors.size(), 3u);
+    EXPECT_EQ(order.errors[0].first, "ambient");
+    EXPECT_EQ(order.errors[1].second, commandLineMessage({"--rotat-x", "3"}));
+    EXPECT_EQ(order.errors[2].first, "stage");
+}
+
 }  // namespace
