@@ -81,11 +81,7 @@ namespace {
 // alone: at most a few such parses, so that an address of a million unknown items stays quick.
 std::string notAParameter(const QueryItem& item, std::size_t& unknownParsed) {
     if (item.name == "light" || core::findParameter(item.name)) return "";
-    static const std::vector<std::string> commandOptions{"scene", "save-scene", "scene-out", "output", "o", "json",
-                                                         "tolerance", "fovy", "show-vectors", "gizmos", "turntable", "fps",
-                                                         "at", "screenshot-dir", "compare", "panel", "ui-scale", "scale",
-                                                         "real-size", "help", "h", "version"};
-    if (std::find(commandOptions.begin(), commandOptions.end(), item.name) != commandOptions.end())
+    if (isCommandOption(item.name))
         return core::quoted(item.name) + " is an option of the command line, not a parameter of the picture: an address "
                "holds the scene's parameters (stage, rotate-x, light, ...)";
     if (unknownParsed++ < 8) {

@@ -289,9 +289,9 @@ private:
 
 // Notes for options that change nothing in what this command makes (the window is left out: its
 // keys can switch to a stage or object where they act).
-// `given` says whether an option was given (--compare's parameter asks for its own alone).
-template <class Given>
-std::vector<std::string> unusedOptions(Command command, const Given& o, const core::SceneState& s) {
+// `o.has(NAME)` says whether an option was given (for --compare, its parameter alone).
+template <class Options>
+std::vector<std::string> unusedOptions(Command command, const Options& o, const core::SceneState& s) {
     using core::ObjectKind;
     std::vector<std::string> notes;
     if (command == Command::View) return notes;
@@ -489,11 +489,12 @@ CommandLine interpret(Command command, const Given& o) {
             };
             const Only only{"--" + std::string(comparison.parameter->name)};
             for (core::SceneState& side : sides) side.width = s.width, side.height = s.height;
-            std::vector<std::string> why = unusedOptions(command, only, s);
-            if (sides[0] == sides[1]) why.insert(why.begin(), "both halves draw the same picture");
+            const std::vector<std::string> unused = unusedOptions(command, only, s);  // "--x changes nothing here: why"
+            const std::string why = sides[0] == sides[1] ? "both halves draw the same picture"
+                                    : unused.empty()     ? ""
+                                                         : unused.front().substr(unused.front().find(": ") + 2);
             if (!why.empty())
-                c.notes.push_back(compareOrigin + " " + std::string(comparison.parameter->name) + " changes nothing here: " +
-                                  why.front().substr(why.front().find(": ") == std::string::npos ? 0 : why.front().find(": ") + 2));
+                c.notes.push_back(compareOrigin + " " + std::string(comparison.parameter->name) + " changes nothing here: " + why);
             c.compare = std::move(comparison);
         } catch (const core::ParameterError& e) {
             throw UsageError(compareOrigin + " " + std::string(e.what()) + got(*compare));
@@ -603,6 +604,14 @@ void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
 
 }  // namespace
 
+bool isCommandOption(std::string_view name) {
+    if (name == "help" || name == "h" || name == "version") return true;
+    for (const OptionSpec& spec : COMMAND_OPTIONS)
+        for (const std::string& spelling : spellings(spec.name))
+            if (std::string_view(spelling).substr(spelling.find_first_not_of('-')) == name && spec.name != "--light") return true;
+    return false;
+}
+
 std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
                  "\"Basics of the OpenGL lighting model\" (docs/lab.md).\n"
@@ -633,14 +642,14 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                                                 "--egg-species makes");
     eggs->allow_extras();
     std::string eggsSearch, eggsSort, eggsFormat, eggsPlot;
-    std::vector<CLI::Option*> eggsOptions;
-    eggsOptions.push_back(eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
-        ->type_name("TEXT"));
-    eggsOptions.push_back(eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN"));
-    eggsOptions.push_back(eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT"));
-    eggsOptions.push_back(eggs->add_option("--plot", eggsPlot, "instead of the list, the figure: every species in the plane of asymmetry and "
-                                         "ellipticity, some drawn as their eggs, into a PNG")
-        ->type_name("FILE.png"));
+    const std::vector<CLI::Option*> eggsOptions{
+        eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
+            ->type_name("TEXT"),
+        eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN"),
+        eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT"),
+        eggs->add_option("--plot", eggsPlot, "instead of the list, the figure: every species in the plane of asymmetry and "
+                                             "ellipticity, some drawn as their eggs, into a PNG")
+            ->type_name("FILE.png")};
     for (CLI::Option* option : eggsOptions) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last counts
     eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
@@ -665,6 +674,9 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         "  lightlab help render                            the options of one command\n"
         "Exit status: 0 success, 2 a usage error (one line naming the option), 1 a runtime failure.");
     app.require_subcommand(0, 1);
+    std::vector<std::string> flags = flagNames();  // the scene's and the commands' (--json)
+    for (const OptionSpec& spec : COMMAND_OPTIONS)
+        if (spec.value.empty()) flags.push_back(spec.name);
     for (int i = 1; i < argc; ++i) {
         const std::string_view arg(argv[i]);
         if (arg == "--")
@@ -674,9 +686,6 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         if (eq == std::string_view::npos || !arg.starts_with("--")) continue;
         const std::string name(arg.substr(0, eq));
         const std::string_view value = arg.substr(eq + 1);
-        std::vector<std::string> flags = flagNames();
-        for (const OptionSpec& spec : COMMAND_OPTIONS)
-            if (spec.value.empty()) flags.push_back(spec.name);
         if (std::find(flags.begin(), flags.end(), name) != flags.end() && value != "true" && value != "false")
             throw UsageError(name + " takes true or false (" + name + " alone is " + name + "=true)" + got(std::string(value)));
     }

@@ -324,7 +324,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     const Mask drawnUpright = drawnMask(upright, background);
     // Nothing drawn on the background (a blank picture, of any size): turned away before any
     // picture is drawn to compare it with.
-    if (std::find(drawnUpright.begin(), drawnUpright.end(), true) == drawnUpright.end()) {
+    if (std::find(drawnUpright.begin(), drawnUpright.end(), std::uint8_t(1)) == drawnUpright.end()) {
         result.reason = "nothing is drawn on its background: the whole picture is one colour";
         return result;
     }
@@ -343,19 +343,23 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     }
     const double narrowest = *std::min_element(fovys.begin(), fovys.end());
     const double widest = std::max(MAX_FOVY, *std::max_element(fovys.begin(), fovys.end()));
-    // A picture that draws far less than every hypothesis does at the widest field of view (a dot
-    // on a blank 8192 x 8192 picture) is turned away after small pictures only, not 40 of its size.
-    const auto share = [](const Mask& m) { return double(std::count(m.begin(), m.end(), 1)) / double(std::max<std::size_t>(1, m.size())); };
-    const double shrink = std::min(1.0, 240.0 / std::max(width, height));
+    // A large picture that draws far less than every hypothesis does at the widest field of view (a
+    // dot on a blank 8192 x 8192 picture) is turned away after small pictures only, not 40 of its
+    // size. (A small one is checked as quickly in full.)
+    const auto share = [](const Mask& m) {
+        return double(std::count(m.begin(), m.end(), std::uint8_t(1))) / double(std::max<std::size_t>(1, m.size()));
+    };
+    const double shrink = 240.0 / std::max(width, height);
     double least = 1.0;
     for (const Hypothesis& h : tried) {
+        if (shrink > 0.25) break;  // at most 960 pixels a side
         SceneState s = h.state;
         s.width = std::max(MIN_SIZE, int(std::lround(width * shrink)));
         s.height = std::max(MIN_SIZE, int(std::lround(height * shrink)));
         s.zoom = zoomForFovy(widest);
         least = std::min(least, share(drawnMask(render(s), background)));
     }
-    if (const double drawn = share(drawnUpright); drawn < least * 0.2) {
+    if (const double drawn = share(drawnUpright); shrink <= 0.25 && drawn < least * 0.2) {
         char shares[128];
         std::snprintf(shares, sizeof shares, "%.2f%% of the picture; the scene's object covers at least %.1f%%", drawn * 100,
                       least * 100);

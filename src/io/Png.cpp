@@ -74,12 +74,14 @@ namespace {
 constexpr std::size_t MAX_PNG_BYTES = std::size_t(1) << 30;
 
 // What decoding one file holds: outside the function that calls setjmp, so that nothing it
-// changes is a local that libpng's longjmp leaves indeterminate.
+// changes is a local that libpng's longjmp leaves indeterminate, and no destructor is skipped.
 struct Decoding {
     png_structp png = nullptr;
     png_infop info = nullptr;
     std::FILE* file = nullptr;
     core::Image image;
+    std::vector<png_byte> row;          // a 16-bit row
+    std::vector<std::uint8_t> table;    // a 16-bit value to its 8-bit sRGB value
     char message[256] = {};
     ~Decoding() {
         png_destroy_read_struct(&png, &info, nullptr);
@@ -130,9 +132,10 @@ bool decode(Decoding& d) {
     const std::size_t bytes = wide ? 8 : 4;
     if (png_get_rowbytes(d.png, d.info) != std::size_t(width) * bytes) png_error(d.png, "unexpected row size");
     d.image = core::Image(int(width), int(height));
-    std::vector<png_byte> row(std::size_t(width) * bytes);
-    std::vector<std::uint8_t> table;  // a 16-bit value to its 8-bit sRGB value
+    std::vector<png_byte>& row = d.row;
+    std::vector<std::uint8_t>& table = d.table;
     if (wide) {
+        row.resize(std::size_t(width) * bytes);
         table.resize(65536);
         for (std::size_t v = 0; v < table.size(); ++v) {
             const double c = std::pow(double(v) / 65535.0, srgb ? 1.0 : 1.0 / fileGamma);  // linear light
