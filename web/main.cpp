@@ -264,7 +264,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
         out.append(&g == core::parameterGroups().data() ? "" : ",")
             .append("{\"title\":").append(json(g.title)).append(",\"names\":[").append(names).append("]}");
     }
-    out += "],\"lights\":[";
+    out += "],\"newLight\":" + json(core::formatLightSpec(core::SceneState::addedLight())) + ",\"lights\":[";
     for (std::size_t i = 0; i < page.state.lights.size(); ++i)
         out.append(i ? "," : "").append(json(core::formatLightSpec(page.state.lights[i])));
     return reply(out + "]}");

@@ -259,7 +259,7 @@ function connect() {
     showMessages(message ? [message] : []);
     if (!message) changed();
   });
-  $('add-light').onclick = () => setLights([...lightSpecs(), 'type:point;position:0,3,3;color:1,1,1']);
+  $('add-light').onclick = () => setLights([...lightSpecs(), JSON.parse(ll.parameters()).newLight]);
 }
 
 function readPicked(input, use) {

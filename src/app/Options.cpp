@@ -22,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -231,6 +232,24 @@ public:
         const std::string last = at->second->results().empty() ? "" : at->second->results().back();
         return last != "false" && last != "-1";  // --json=false (CLI11 writes a false flag as -1)
     }
+    // How many times an option with a value was given.
+    std::size_t count(const std::string& name) const {
+        const auto at = mOptions.find(name);
+        return at == mOptions.end() ? 0 : at->second->count();
+    }
+    // A note for each option given more than once that keeps one value (the last).
+    std::vector<std::string> repeated() const {
+        std::vector<std::string> notes;
+        for (const auto& [name, option] : mOptions)
+            if (option->count() > 1)
+                notes.push_back(name + " is given " + std::to_string(option->count()) + " times: the last, " +
+                                core::quoted(mValues.at(name)) + ", counts");
+        for (const auto& [name, option] : mFlags)
+            if (option->count() > 1)
+                notes.push_back(name + " is given " + std::to_string(option->count()) + " times: the last, " +
+                                (mFlagValues.at(name) ? "true" : "false") + ", counts");
+        return notes;
+    }
     // The options given here, by their table name.
     std::vector<std::string> given() const {
         std::vector<std::string> names;
@@ -272,6 +291,13 @@ public:
     bool commandFlag(const std::string& name) const {
         return mCommand.commandFlag(name) || (mTop && mTop->commandFlag(name));
     }
+    std::size_t count(const std::string& name) const { return mCommand.count(name) + (mTop ? mTop->count(name) : 0); }
+    std::vector<std::string> repeated() const {
+        std::vector<std::string> notes = mCommand.repeated();
+        if (mTop)
+            for (std::string& note : mTop->repeated()) notes.push_back(std::move(note));
+        return notes;
+    }
     bool has(const std::string& name) const {
         if (name == "--light") return !lights().empty();
         // A command's flag (an option of the table without a value: --real-size, --gizmos, --json).
@@ -297,10 +323,10 @@ std::vector<std::string> unusedOptions(Command command, const Options& o, const 
     if (command == Command::View) return notes;
     const ObjectKind object = s.effectiveObject();
     const std::string the = "the " + std::string(core::objectName(object));
-    auto unused = [&](std::initializer_list<const char*> names, const std::string& why) {
+    auto unused = [&](const std::vector<std::string>& names, const std::string& why) {
         std::string list;
-        for (const char* n : names)
-            if (o.has(n)) list += (list.empty() ? "" : ", ") + std::string(n);
+        for (const std::string& n : names)
+            if (o.has(n)) list.append(list.empty() ? "" : ", ").append(n);
         if (!list.empty()) notes.push_back(list + " changes nothing here: " + why);
     };
     if (object != ObjectKind::Pisanka) unused({"--pattern", "--ornament-edges"}, the + " has no ornament (it decorates the pisanka)");
@@ -319,12 +345,11 @@ std::vector<std::string> unusedOptions(Command command, const Options& o, const 
         unused({"--stacks", "--slices", "--normals"}, "the cube has six flat faces, whatever they say");
     if (command == Command::Export && o.has("--object"))
         unused({"--stage"}, "--object chooses the object, and export writes no lighting");
-    if (command == Command::Export) {
-        unused({"--light", "--ambient", "--light-color", "--light-dir", "--rotate-x", "--rotate-y", "--width", "--height", "--zoom",
-                "--two-sided", "--no-axes", "--show-normals", "--light-pos", "--attenuation", "--spot-dir", "--spot-angles", "--specular",
-                "--shininess", "--specular-model", "--shading", "--eye", "--gamma", "--terms", "--background", "--samples",
-                "--ornament-edges"},
-               "export writes the object's shape and colours, not a picture");
+    if (command == Command::Export) {  // the rows that are not the mesh's (Parameter::mesh), and the lights
+        std::vector<std::string> picture{"--light"};
+        for (const core::Parameter& p : core::parameters())
+            if (!p.mesh) picture.push_back(optionName(p));
+        unused(picture, "export writes the object's shape and colours, not a picture");
         return notes;
     }
     if (command == Command::Check) {
@@ -355,6 +380,25 @@ std::vector<std::string> unusedOptions(Command command, const Options& o, const 
         unused({"--spot-angles"}, "light 0 is a point light: the spot angles need --spot-dir");
     if (!terms.ambient) unused({"--ambient"}, "--terms leaves the ambient term out");
     return notes;
+}
+
+// What a mesh format drops, and an STL's size in the millimetres a slicer reads it in.
+template <class Has>
+void exportNotes(CommandLine& c, bool realSize, const Has& has) {
+    if (io::meshFormatFromPath(c.output) != io::MeshFormat::Stl) return;
+    std::string colours;
+    for (const char* name : {"--object-color", "--pattern"})
+        if (has(name)) colours.append(colours.empty() ? "" : ", ").append(name);
+    if (!colours.empty())
+        c.notes.push_back(colours + " changes nothing here: an STL file holds the shape alone, no colours (OBJ, PLY and GLB "
+                                    "keep them)");
+    if (realSize) return;
+    char size[160];
+    const double length = c.state.objectLength() * c.scale;
+    std::snprintf(size, sizeof size, "the STL's %s is %.4g units long, which a slicer reads as %.4g mm", 
+                  std::string(core::objectName(c.state.effectiveObject())).c_str(), length, length);
+    c.notes.push_back(std::string(size) + (c.scale == 1.0 ? ": --scale S multiplies it" : "") +
+                      (c.state.isEgg() && !c.state.egg.species.empty() ? ", --real-size makes it the species' own" : ""));
 }
 
 // The file an option writes (-o; eggs --plot): named by its format, in a folder that exists.
@@ -390,16 +434,17 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
     // A stage or an egg preset given here brings its own parts, as it does without a file: the
     // file's lights, object, colour, normals, k_s and shininess give way to the stage's, its
     // egg's sizes to the preset's (options given here still override both).
-    const auto drop = [&](std::initializer_list<std::string_view> names) {
+    const auto drop = [&](std::span<const std::string_view> names) {
         std::erase_if(input.settings, [&](const core::Setting& s) {
             return std::find(names.begin(), names.end(), s.parameter->name) != names.end();
         });
     };
     if (o["--stage"]) {
         input.lights.reset();
-        drop({"object", "normals", "object-color", "specular", "shininess"});
+        drop(core::stageParameters());
     }
-    if (o["--egg-preset"]) drop({"egg-breadth", "egg-shift", "egg-d4"});
+    static constexpr std::string_view PRESET_SIZES[] = {"egg-breadth", "egg-shift", "egg-d4"};
+    if (o["--egg-preset"]) drop(PRESET_SIZES);
     if (!o.lights().empty()) {
         if (o.lights().size() > std::size_t(core::MAX_LIGHTS))
             throw UsageError("--light is given " + std::to_string(o.lights().size()) + " times: a scene has at most " +
@@ -427,7 +472,7 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
         try {
             input.add({&p, core::parseParameter(p, *text), name, p.type == core::ParameterType::Path ? "" : core::quoted(*text)});
         } catch (const core::ParameterError& e) {
-            throw UsageError(name + " " + e.what() + got(*text));
+            throw UsageError(name + " " + e.what() + got(*text) + e.hint);
         }
     }
     const auto loadPattern = [&](const std::string& text, const std::string& origin) {
@@ -453,6 +498,10 @@ CommandLine interpret(Command command, const Given& o) {
             throw UsageError(spellings(spec.name).back() + " needs a value: " + spec.value + got(""));
     CommandLine c;
     c.command = command;
+    if (const std::size_t scenes = o.count("--scene"); scenes > 1)
+        throw UsageError("--scene is given " + std::to_string(scenes) +
+                         " times: a command reads one scene file (options after it override it)");
+    c.notes = o.repeated();
     core::SceneInput input;
     c.state = interpretScene(o, c.notes, input);
     c.sceneFile = o["--scene"].value_or("");
@@ -517,6 +566,7 @@ CommandLine interpret(Command command, const Given& o) {
     } else if (command != Command::View && command != Command::Check) {
         c.output = command == Command::Export ? "lightlab.obj" : c.turntable ? "lightlab.gif" : "lightlab.png";
     }
+    if (command == Command::Export) exportNotes(c, o.commandFlag("--real-size"), [&](const char* n) { return o.has(n); });
     c.gizmos = o.commandFlag("--gizmos");
     c.json = o.commandFlag("--json");
     if (auto v = o["--tolerance"]) c.tolerance = int(numberIn("--tolerance", *v, 0, 64, true));
@@ -581,7 +631,16 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
         throw UsageError("unknown command " + core::quoted(arg) + didYouMean(arg, commands) +
                          "; the commands are view, render, export, probe, check, eggs and help");
     }
-    const std::string hint = std::filesystem::path(arg).has_extension() ? " (to name the file, write -o " + core::quoted(arg) + ")" : "";
+    // A file where none is taken: a second scene file, or an output without its -o.
+    const bool output = command == Command::Export ? io::meshFormatFromPath(arg).has_value()
+                        : command == Command::Render ? core::endsWithIgnoringCase(arg, ".png") ||
+                                                           core::endsWithIgnoringCase(arg, ".gif") ||
+                                                           core::endsWithIgnoringCase(arg, ".webp")
+                                                     : false;
+    const std::string hint = core::endsWithIgnoringCase(arg, ".toml")
+                                 ? " (a command reads one scene file, --scene FILE.toml; options after it override it)"
+                             : output ? " (to name the file, write -o " + core::quoted(arg) + ")"
+                                      : "";
     throw UsageError("unexpected argument " + core::quoted(arg) + " after " + where + hint + "; see " + help);
 }
 
@@ -677,10 +736,23 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     std::vector<std::string> flags = flagNames();  // the scene's and the commands' (--json)
     for (const OptionSpec& spec : COMMAND_OPTIONS)
         if (spec.value.empty()) flags.push_back(spec.name);
+    // What each option with a value takes, for an option given last or before another option
+    // (CLI11 would say "1 required S missing").
+    std::map<std::string, std::string, std::less<>> takes;
+    if (std::find_if(argv + 1, argv + argc, [](const char* a) { return std::string_view(a) == "eggs"; }) != argv + argc)
+        takes = {{"--search", "TEXT"}, {"--sort", std::string("COLUMN, one of ") + EGG_COLUMNS},
+                 {"--format", "table or csv"}, {"--plot", "FILE.png"}};
+    for (const core::Parameter& p : core::parameters())
+        if (p.type != core::ParameterType::Flag) takes[optionName(p)] = core::allowedText(p).substr(std::string_view("must be ").size());
+    for (const OptionSpec& spec : COMMAND_OPTIONS)
+        if (!spec.value.empty())
+            for (const std::string& spelling : spellings(spec.name)) takes[spelling] = spec.value;
     for (int i = 1; i < argc; ++i) {
         const std::string_view arg(argv[i]);
         if (arg == "--")
             throw UsageError("'--' means nothing to lightlab: every argument is an option with its value, or a command");
+        if (const auto what = takes.find(arg); what != takes.end() && (i + 1 == argc || std::string_view(argv[i + 1]).starts_with("--")))
+            throw UsageError(std::string(arg) + " needs a value: " + what->second);
         // A flag's value is true or false, exactly (CLI11 would also take yes, on, 2 and -1).
         const std::size_t eq = arg.find('=');
         if (eq == std::string_view::npos || !arg.starts_with("--")) continue;

@@ -62,14 +62,16 @@ const Parameter PARAMETERS[] = {
     {.name = "stage", .type = T::Choice, .valueName = "S", .choices = STAGE_NAMES, .defaultText = "diffuse",
      .help = "the lab's stage: the sheet's four, then specular, point and spot lights, several lights",
      .set = [](SceneState& s, const Value& v) { applyStage(s, *parseStage(text(v))); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return std::string(stageName(s.stage)); }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return std::string(stageName(s.stage)); },
+     .mesh = true},
     {.name = "object", .type = T::Choice, .valueName = "O", .choices = OBJECT_NAMES,
      .help = "overrides the stage's object",
      .set = [](SceneState& s, const Value& v) { s.object = *parseObject(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.object) return std::nullopt;
          return std::string(objectName(*s.object));
-     }},
+     },
+     .mesh = true},
     {.name = "ambient", .type = T::Number, .valueName = "A", .lo = 0, .hi = 1, .defaultText = "0.5",
      .help = "A_l, light 0's ambient light", .title = "ambient",
      .set = [](SceneState& s, const Value& v) { light0(s).ambient = float(number(v)); },
@@ -131,7 +133,8 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.objectColor) return std::nullopt;
          return of(*s.objectColor);
-     }},
+     },
+     .mesh = true},
     {.name = "rotate-x", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
      .help = "rot_x in degrees",
      .set = [](SceneState& s, const Value& v) { s.rotateX = float(number(v)); },
@@ -143,11 +146,13 @@ const Parameter PARAMETERS[] = {
     {.name = "egg-a", .type = T::Number, .valueName = "A", .lo = 0.001, .hi = 100, .defaultText = "1.3",
      .help = "the ellipsoid's a, half its length along X",
      .set = [](SceneState& s, const Value& v) { s.eggA = number(v); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.eggA; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.eggA; },
+     .mesh = true},
     {.name = "egg-b", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 100, .defaultText = "0.7",
      .help = "the ellipsoid's b, its largest radius",
      .set = [](SceneState& s, const Value& v) { s.eggB = number(v); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.eggB; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.eggB; },
+     .mesh = true},
     {.name = "egg-length", .type = T::Number, .valueName = "L", .lo = 0.001, .hi = 1000, .defaultText = "2.6",
      .help = "the egg's length along X",
      .set =
@@ -156,7 +161,8 @@ const Parameter PARAMETERS[] = {
              if (const Species* species = s.egg.species.empty() ? nullptr : findSpecies(s.egg.species))
                  s.egg = speciesEgg(*species, s.egg.length);  // its breadth and widest point at this length
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.length; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.length; },
+     .mesh = true},
     {.name = "egg-preset", .type = T::Choice, .valueName = "NAME", .choices = EGG_PRESET_CHOICES,
      .help = "an egg shape (docs/eggs.md), scaled to the egg's length",
      .set =
@@ -167,7 +173,8 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.eggPreset.empty()) return std::nullopt;
          return s.eggPreset;
-     }},
+     },
+     .mesh = true},
     {.name = "egg-species", .type = T::Name, .valueName = "NAME",
      .help = "a bird species' average egg, measured (Stoddard et al. 2017; lightlab eggs lists the 1,400): Baker's "
              "profile of its asymmetry and ellipticity at the egg's length; the paper's or the museum's scientific name, "
@@ -183,14 +190,16 @@ const Parameter PARAMETERS[] = {
          const EggPreset* preset = findEggPreset(s.eggPreset);
          if (s.egg.species.empty() || (preset && preset->species == s.egg.species)) return std::nullopt;  // the preset's
          return std::string(s.egg.species);
-     }},
+     },
+     .mesh = true},
     {.name = "egg-breadth", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 1000, .defaultText = "1.9",
      .help = "the egg's largest diameter",
      .set =
          [](SceneState& s, const Value& v) {
              if (s.egg.species.empty()) s.egg.breadth = number(v);  // a species' breadth is the table's
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.breadth; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.breadth; },
+     .mesh = true},
     {.name = "egg-shift", .type = T::Number, .valueName = "W", .lo = 0, .hi = 1000, .rangeText = "[0, L/2)",
      .defaultText = "0.15",
      .help = "how far the widest point lies towards the blunt end",
@@ -201,7 +210,8 @@ const Parameter PARAMETERS[] = {
                                       ")");
              if (s.egg.species.empty()) s.egg.shift = number(v);
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.shift; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.shift; },
+     .mesh = true},
     {.name = "egg-d4", .type = T::Number, .valueName = "D", .lo = 0.001, .hi = 1000, .defaultText = "Hugelschaffer's",
      .help = "the diameter at L/4 from the pointed end (universal egg and pisanka)",
      .set =
@@ -211,12 +221,14 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.egg.d4) return std::nullopt;
          return *s.egg.d4;
-     }},
+     },
+     .mesh = true},
     {.name = "pattern", .type = T::Path, .valueName = "P", .defaultText = "classic",
      .help = "the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
              ".toml file (docs/patterns.md)",
      .title = "pattern",
-     .get = [](const SceneState& s) -> std::optional<Value> { return s.patternFile.empty() ? s.patternName : s.patternFile; }},
+     .get = [](const SceneState& s) -> std::optional<Value> { return s.patternFile.empty() ? s.patternName : s.patternFile; },
+     .mesh = true},
     {.name = "ornament-edges", .type = T::Choice, .valueName = "E", .choices = ORNAMENT_EDGES_CHOICES,
      .defaultText = "smooth",
      .help = "the pisanka's motif edges: smooth (each filtered over its pixels; lines thinner than a pixel fade) or "
@@ -231,25 +243,28 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.stacks) return std::nullopt;
          return double(*s.stacks);
-     }},
+     },
+     .mesh = true},
     {.name = "slices", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
      .defaultText = "10; eggs 96", .help = "segments around X",
      .set = [](SceneState& s, const Value& v) { s.slices = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.slices) return std::nullopt;
          return double(*s.slices);
-     }},
+     },
+     .mesh = true},
     {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_NAMES,
      .defaultText = "flat; eggs smooth", .help = "flat (per quad, eq. 7-12) or smooth (analytic)",
      .set = [](SceneState& s, const Value& v) { s.normals = *parseNormals(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.normals) return std::nullopt;
          return std::string(normalsName(*s.normals));
-     }},
+     },
+     .mesh = true},
     {.name = "two-sided", .type = T::Flag, .help = "|A_d| as eq. 3 writes it instead of max(0, A_d): n flipped per light",
      .set = [](SceneState& s, const Value& v) { s.twoSided = std::get<bool>(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.twoSided; }},
-    {.name = "show-normals", .type = T::Flag, .help = "draws the normals the lighting uses as short yellow lines",
+    {.name = "show-normals", .type = T::Flag, .help = "draws the normals the lighting uses as short orange lines",
      .set = [](SceneState& s, const Value& v) { s.showNormals = std::get<bool>(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.showNormals; }},
     {.name = "no-axes", .type = T::Flag, .help = "do not draw the axes",
@@ -300,7 +315,8 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.mistake == Mistake::None) return std::nullopt;
          return std::string(MISTAKE_NAMES[std::size_t(s.mistake)]);
-     }},
+     },
+     .mesh = true},
     {.name = "terms", .type = T::List, .valueName = "LIST", .choices = TERM_CHOICES,
      .defaultText = "ambient,diffuse,specular", .help = "the terms the sum keeps", .title = "terms",
      .set =
@@ -585,9 +601,43 @@ std::string allowedText(const LightField& f) {
     return allowed(f.type, {}, {}, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen);
 }
 
+std::string colourHint(const std::vector<double>& parts) {
+    bool over = false;
+    std::string fractions;
+    for (double x : parts) {
+        if (!(x >= 0.0 && x <= 255.0)) return "";
+        over = over || x > 1.0;
+        char part[32];
+        std::snprintf(part, sizeof part, "%.3g", x / 255.0);
+        fractions.append(fractions.empty() ? "" : ",").append(part);
+    }
+    if (!over) return "";
+    std::string hint(" (a colour's parts are fractions of 1, not 0-255: write ");
+    return hint.append(fractions).append(")");
+}
+
+std::string valueHint(const Parameter& p, const ParameterValue& value) {
+    const std::vector<std::string_view> choices(p.choices.begin(), p.choices.end());
+    const auto nearest = [&](const std::string& written) { return didYouMean(written, choices); };
+    if (p.type == T::Choice)
+        if (const auto* written = std::get_if<std::string>(&value)) return nearest(*written);
+    if (p.type == T::List)
+        if (const auto* names = std::get_if<std::vector<std::string>>(&value))
+            for (const std::string& n : *names)
+                if (std::find(choices.begin(), choices.end(), n) == choices.end()) return nearest(n);
+    if (p.type == T::Triple && p.valueName == "R,G,B")
+        if (const auto* parts = std::get_if<std::vector<double>>(&value)) return colourHint(*parts);
+    return "";
+}
+
 void checkParameter(const Parameter& p, ParameterValue& value) {
     if (const auto* t = std::get_if<std::string>(&value); t && !p.word.empty() && *t == p.word) return;
-    check(p.type, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, !isDoubleParameter(p), value, allowedText(p));
+    const ParameterValue given = value;
+    try {
+        check(p.type, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, !isDoubleParameter(p), value, allowedText(p));
+    } catch (const ParameterError& e) {
+        throw ParameterError(e.what(), valueHint(p, given));
+    }
 }
 
 void checkLightField(const LightField& f, ParameterValue& value) {
@@ -713,7 +763,9 @@ LightSource parseLightSpec(const std::string& spec, int index) {
         try {
             checkLightField(f, value);
         } catch (const ParameterError&) {
-            throw ParameterError("'" + std::string(f.name) + "' " + allowedText(f) + ", got " + quoted(*text));
+            const auto* parts = f.name == "color" ? std::get_if<std::vector<double>>(&value) : nullptr;
+            throw ParameterError("'" + std::string(f.name) + "' " + allowedText(f) + ", got " + quoted(*text) +
+                                 (parts ? colourHint(*parts) : std::string()));
         }
         f.set(light, value);
     }
@@ -813,7 +865,7 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
         } catch (const ParameterError& e) {
             const std::string what = e.what();
             const bool range = what.starts_with("must be") && !setting.written.empty();
-            throw ParameterError(setting.origin + " " + what + (range ? ", got " + setting.written : ""));
+            throw ParameterError(setting.origin + " " + what + (range ? ", got " + setting.written + e.hint : ""));
         }
     };
     if (const Setting* stage = input.find("stage")) apply(*stage);

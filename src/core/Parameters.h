@@ -34,9 +34,12 @@ enum class ParameterType {
 // A parameter's value: a flag, a number, a text (Choice, Path) or several numbers or names.
 using ParameterValue = std::variant<bool, double, std::string, std::vector<double>, std::vector<std::string>>;
 
-// A wrong value: `what` is the part after the parameter's name ("must be a number in [0, 1]").
+// A wrong value: `what` is the part after the parameter's name ("must be a number in [0, 1]");
+// `hint`, where there is one, is said after the value written (" (did you mean 'pisanka'?)").
 struct ParameterError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    explicit ParameterError(const std::string& what, std::string hint = {})
+        : std::runtime_error(what), hint(std::move(hint)) {}
+    std::string hint;
 };
 
 struct Parameter {
@@ -59,6 +62,9 @@ struct Parameter {
     // not given) or it lives in the lights (written as [[light]] tables).
     std::optional<ParameterValue> (*get)(const SceneState&) = nullptr;
     bool lightZero = false;  // a field of light 0 (written in its [[light]] table, not as a key)
+    // Written into a mesh file by `export` (the object's shape and colours); every other
+    // parameter belongs to the picture alone, and export notes that it changes nothing.
+    bool mesh = false;
 };
 
 // Every parameter, in the order they are applied (the stage first: it brings its defaults; the
@@ -68,6 +74,13 @@ const Parameter* findParameter(std::string_view name);
 
 // What a parameter allows, after "--name " or "key ": "must be a number in [0, 1]".
 std::string allowedText(const Parameter& p);
+
+// What to say after a wrong value, where it is plainly near a right one: " (did you mean
+// 'pisanka'?)" for a misspelt choice, " (a colour's parts are fractions of 1: ...)" for a colour in
+// 0-255; else empty. ParameterError's hint from parseParameter and checkParameter.
+std::string valueHint(const Parameter& p, const ParameterValue& value);
+// The same for the numbers of a colour (R,G,B in [0, 1]) written in 0-255.
+std::string colourHint(const std::vector<double>& parts);
 
 // Reads a command-line value (`0.5`, `1,0,0`, `ambient,diffuse`, `true`) as the parameter's
 // type, checked against its range; throws ParameterError(allowedText(p)).

@@ -85,6 +85,13 @@ LightSource SceneState::sheetLight() {
     return light;
 }
 
+LightSource SceneState::addedLight() {
+    LightSource light;
+    light.kind = LightKind::Point;
+    light.position = {2, 3, 2};
+    return light;
+}
+
 Terms SceneState::effectiveTerms() const {
     if (stage == Stage::Ambient) return {terms.ambient, false, false};
     return terms;
@@ -102,6 +109,11 @@ SurfaceInput SceneState::surfaceInput(glm::dvec3 position, glm::dvec3 normal, gl
     in.twoSided = twoSided;
     in.terms = effectiveTerms();
     return in;
+}
+
+std::span<const std::string_view> stageParameters() {
+    static constexpr std::string_view NAMES[] = {"object", "normals", "object-color", "specular", "shininess"};
+    return NAMES;
 }
 
 void applyStage(SceneState& s, Stage stage) {

@@ -89,6 +89,9 @@ struct SceneState {
 
     // The light the sheet's stages are lit by: directional, white, straight down, A_l 0.5.
     static LightSource sheetLight();
+    // The light the window's panel and the page add: a white point light above and in front,
+    // where it lights the object.
+    static LightSource addedLight();
 
     ObjectKind effectiveObject() const;
     glm::vec3 effectiveObjectColor() const;
@@ -142,6 +145,9 @@ Profile objectProfile(const MeshParams& p);
 // Sets the stage and what it brings: its object, colour and normals (the stage's defaults), its
 // lights, specular strength and shininess. Light 0's ambient A_l stays (F1 / F2 set it).
 void applyStage(SceneState& s, Stage stage);
+// The parameters applyStage sets besides the lights, by name: a stage given on the command line
+// takes them back from a scene file.
+std::span<const std::string_view> stageParameters();
 
 // The names of the stages, objects and normal modes, in their enums' order (the options' and
 // scene files' words).

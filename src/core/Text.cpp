@@ -150,6 +150,20 @@ std::string closest(std::string_view written, const std::vector<std::string_view
     return std::string(best);
 }
 
+std::string didYouMean(std::string_view written, const std::vector<std::string_view>& known) {
+    std::vector<std::string_view> names;
+    if (const std::string best = closest(written, known); !best.empty())
+        names.push_back(*std::find(known.begin(), known.end(), best));
+    else if (written.size() >= 3)
+        for (std::string_view k : known)
+            if (k.size() > written.size() && k.find(written) != std::string_view::npos) names.push_back(k);
+    if (names.empty() || names.size() > 3) return "";
+    std::string out(" (did you mean ");
+    for (std::size_t i = 0; i < names.size(); ++i)
+        out.append(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ").append(quoted(names[i]));
+    return out.append("?)");
+}
+
 std::string closest(std::string_view written, std::initializer_list<std::string_view> known) {
     return closest(written, std::vector<std::string_view>(known));
 }

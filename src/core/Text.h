@@ -50,5 +50,8 @@ std::size_t editDistance(std::string_view a, std::string_view b);
 // third of its length, and at least 2, edits away), for "did you mean ...?"; else empty.
 std::string closest(std::string_view written, std::initializer_list<std::string_view> known);
 std::string closest(std::string_view written, const std::vector<std::string_view>& known);
+// " (did you mean 'x'?)" for the closest of `known`, else for those that hold what was written
+// ("normals": 'inward-normals'; at most three, " (did you mean 'a' or 'b'?)"); else empty.
+std::string didYouMean(std::string_view written, const std::vector<std::string_view>& known);
 
 }  // namespace lightlab::core

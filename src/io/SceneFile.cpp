@@ -108,8 +108,8 @@ private:
                 *value = core::parseParameter(p, *text);
             else
                 core::checkParameter(p, *value);
-        } catch (const core::ParameterError&) {
-            fail(node.source(), std::string(p.name) + must);
+        } catch (const core::ParameterError& e) {
+            fail(node.source(), std::string(p.name) + must + e.hint);
         }
         if (p.type == ParameterType::Path) {
             // A pattern file is found beside the scene file; a preset is a name.

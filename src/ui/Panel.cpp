@@ -246,10 +246,7 @@ void Panel::lights(core::SceneState& state, bool& changed) {
         changed = true;
     }
     if (state.lights.size() < std::size_t(core::MAX_LIGHTS) && ImGui::Button("add a light")) {
-        core::LightSource light;  // a white point light above and in front, where it lights the object
-        light.kind = core::LightKind::Point;
-        light.position = {2, 3, 2};
-        state.lights.push_back(light);
+        state.lights.push_back(core::SceneState::addedLight());
         changed = true;
     }
 }

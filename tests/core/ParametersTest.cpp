@@ -4,6 +4,7 @@
 #include "core/EggPresets.h"
 #include "core/Parameters.h"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -219,3 +220,69 @@ TEST(Parameters, LightFieldsCoverTheKinds) {
 }
 
 }  // namespace
+
+// stageParameters() names exactly what a stage sets besides the lights: each of them set to a
+// value of its own is taken back by applyStage, every other parameter is kept.
+TEST(Parameters, AStageSetsExactlyItsParameters) {
+    const auto stageOwned = stageParameters();
+    int owned = 0, kept = 0;
+    for (const Parameter& p : parameters()) {
+        if (p.lightZero || p.name == "stage" || !p.get) continue;
+        std::vector<std::string> candidates;
+        switch (p.type) {
+            case ParameterType::Number:
+            case ParameterType::Integer: candidates = {"3", "0.25", "7", "200"}; break;
+            case ParameterType::Choice: candidates.assign(p.choices.rbegin(), p.choices.rend()); break;
+            case ParameterType::Triple: candidates = {"0.25,0.5,0.75", "1,2,3"}; break;
+            case ParameterType::Flag: candidates = {"true"}; break;
+            default: continue;
+        }
+        for (const std::string& text : candidates) {
+            SceneState s;
+            try {
+                p.set(s, parseParameter(p, text));
+            } catch (const ParameterError&) {
+                continue;
+            }
+            const auto before = p.get(s);
+            if (!before || before == p.get(SceneState{})) continue;  // the default: shows nothing
+            applyStage(s, Stage::Diffuse);
+            const bool isOwned = std::find(stageOwned.begin(), stageOwned.end(), p.name) != stageOwned.end();
+            SceneState fresh;
+            applyStage(fresh, Stage::Diffuse);
+            if (isOwned) EXPECT_EQ(p.get(s), p.get(fresh)) << p.name << " " << text;
+            else EXPECT_EQ(p.get(s), before) << p.name << " " << text << ": a stage sets it, but stageParameters() does not say so";
+            ++(isOwned ? owned : kept);
+            break;
+        }
+    }
+    EXPECT_EQ(owned, int(stageOwned.size()));
+    EXPECT_GT(kept, 15);
+}
+
+// Export's notes come from the rows: what a mesh holds is marked in its row.
+TEST(Parameters, TheMeshRowsAreTheShapeAndItsColours) {
+    std::vector<std::string> mesh;
+    for (const Parameter& p : parameters())
+        if (p.mesh) mesh.emplace_back(p.name);
+    EXPECT_EQ(mesh, (std::vector<std::string>{"stage", "object", "object-color", "egg-a", "egg-b", "egg-length", "egg-preset",
+                                              "egg-species", "egg-breadth", "egg-shift", "egg-d4", "pattern", "stacks",
+                                              "slices", "normals", "mistake"}));
+}
+
+TEST(Parameters, HintsForValuesNearARightOne) {
+    const Parameter& stage = *findParameter("stage");
+    EXPECT_EQ(valueHint(stage, std::string("pisnka")), " (did you mean 'pisanka'?)");
+    EXPECT_EQ(valueHint(stage, std::string("zzzzzzzz")), "");
+    EXPECT_EQ(valueHint(*findParameter("terms"), std::vector<std::string>{"ambient", "difuse"}), " (did you mean 'diffuse'?)");
+    EXPECT_EQ(valueHint(*findParameter("light-color"), std::vector<double>{255, 0, 127.5}),
+              " (a colour's parts are fractions of 1, not 0-255: write 1,0,0.5)");
+    EXPECT_EQ(valueHint(*findParameter("light-color"), std::vector<double>{0.5, 0, 1}), "");
+    EXPECT_EQ(valueHint(*findParameter("light-dir"), std::vector<double>{255, 0, 0}), "");  // not a colour
+    try {
+        parseParameter(stage, "pisnka");
+        FAIL();
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(e.hint, " (did you mean 'pisanka'?)");
+    }
+}
