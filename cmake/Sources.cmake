@@ -39,6 +39,8 @@ set(LIGHTLAB_RENDER_SOURCES
 )
 set(LIGHTLAB_APP_SOURCES
   src/app/Options.cpp
+  src/app/CommandTable.cpp
+  src/app/OptionsReference.cpp
   src/app/Outputs.cpp
   src/app/Explain.cpp
   src/app/SceneView.cpp

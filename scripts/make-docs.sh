@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Renders every picture in docs/ with lightlab itself (headless), so the README shows what the
+# Renders every picture in docs/ with lightlab itself (headless), so the pages show what the
 # program draws. Run it after a change that alters a picture: scripts/make-docs.sh
-# The README is the one source of the pictures' commands: every `lightlab render OPTIONS -o
-# docs/NAME.png` in it (scripts/readme-pictures.sh lists them) is run with --save-scene, which
+# The pages are the one source of the pictures' commands: every `lightlab render OPTIONS -o
+# docs/NAME.png` in README.md and docs/*.md (scripts/readme-pictures.sh lists them) is run with --save-scene, which
 # writes its scene file scenes/NAME.toml, and the picture is then drawn from that file alone
 # (`lightlab render --scene scenes/NAME.toml -o docs/NAME.png`). tests/docs/readme_pictures_test.sh
 # checks that the README's command and the scene file each still draw the picture. The two
@@ -38,10 +38,12 @@ scene() {
 }
 shot() { local name=$1; shift; scene "scenes/gallery/${name#.gallery/}.toml" "$out/$name.png" "$@"; }
 
-echo "The README's pictures, each from its scene file in scenes/"
+echo "The options reference, from the tables: docs/options.md"
+"$bin" help options >docs/options.md
+echo "The pictures of the README and docs/, each from its scene file in scenes/"
 mkdir -p scenes/gallery
 rm -f scenes/*.toml scenes/gallery/*.toml
-commands=$(bash scripts/readme-pictures.sh README.md)
+commands=$(bash scripts/readme-pictures.sh)  # README.md and docs/*.md
 while read -ra words; do
     # words: lightlab render OPTIONS... -o docs/NAME.png; lightlab is the binary just built.
     n=${#words[@]}

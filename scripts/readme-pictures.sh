@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
-# Prints the README's picture commands, one a line, exactly as the README shows them: every
-# inline code span of the form `lightlab render OPTIONS -o docs/NAME.png`. scripts/make-docs.sh
-# runs them to make the pictures; tests/docs/readme_pictures_test.sh runs them to check the
-# pictures in docs/ are what they claim to be.
-# Usage: scripts/readme-pictures.sh [README]   (default: the README.md beside scripts/)
+# Prints the picture commands of the README and the docs, one a line, exactly as they are shown:
+# every inline code span of the form `lightlab render OPTIONS -o docs/NAME.png`, in README.md
+# and docs/*.md. scripts/make-docs.sh runs them to make the pictures;
+# tests/docs/readme_pictures_test.sh runs them to check the pictures in docs/ are what they claim
+# to be. A picture keeps its command beside it, in whichever page shows it.
+# Usage: scripts/readme-pictures.sh [FILE.md...]   (default: README.md and docs/*.md beside scripts/)
 #
 # A picture command must stand on one line, end in `-o docs/NAME.png`, and consist of plain words
 # (letters, digits and , . _ / = - only): its consumers split it at spaces and never hand it to a
 # shell. Exits 1, naming the line, for a command that breaks these rules, for two commands that
 # write one picture, and when there is no picture command at all.
 set -euo pipefail
-readme=${1:-"$(cd "$(dirname "$0")/.." && pwd)/README.md"}
-[ -f "$readme" ] || { echo "readme-pictures: no file $readme" >&2; exit 1; }
+root=$(cd "$(dirname "$0")/.." && pwd)
+if [ $# -eq 0 ]; then set -- "$root/README.md" "$root"/docs/*.md; fi
+for page in "$@"; do [ -f "$page" ] || { echo "readme-pictures: no file $page" >&2; exit 1; }; done
 
-awk -v file="$readme" '
-function fail(msg) { printf "readme-pictures: %s:%d: %s\n", file, NR, msg > "/dev/stderr"; bad = 1 }
+awk '
+function fail(msg) { printf "readme-pictures: %s:%d: %s\n", FILENAME, FNR, msg > "/dev/stderr"; bad = 1 }
+FNR == 1 { fenced = 0 }
 /^[ \t]*(```|~~~)/ { fenced = !fenced; next }  # commands in fenced blocks are examples, not pictures
 fenced { next }
 {
@@ -35,13 +38,13 @@ fenced { next }
         }
         picture = span
         sub(/.* -o /, "", picture)
-        if (picture in seen) { fail(picture " is written by two commands (the other on line " seen[picture] ")"); continue }
-        seen[picture] = NR
+        if (picture in seen) { fail(picture " is written by two commands (the other at " seen[picture] ")"); continue }
+        seen[picture] = FILENAME ":" FNR
         out[++count] = span
     }
 }
 END {
-    if (count == 0 && !bad) { printf "readme-pictures: %s has no picture command (`lightlab render OPTIONS -o docs/NAME.png`)\n", file > "/dev/stderr"; bad = 1 }
+    if (count == 0 && !bad) { printf "readme-pictures: no picture command (`lightlab render OPTIONS -o docs/NAME.png`) in the pages given\n" > "/dev/stderr"; bad = 1 }
     if (!bad) for (i = 1; i <= count; i++) print out[i]
     exit bad
-}' "$readme"
+}' "$@"

@@ -5,6 +5,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release lightlab  # only the program: no tests, no benchmarks
+# `lightlab` on the PATH, so that the commands of the README and docs/ run as written.
+if [ -w /usr/local/bin ] && { [ ! -e /usr/local/bin/lightlab ] || [ -L /usr/local/bin/lightlab ]; }; then
+  ln -sf "$PWD/build/release/lightlab" /usr/local/bin/lightlab
+  echo "lightlab: /usr/local/bin/lightlab now calls $PWD/build/release/lightlab" >&2
+else
+  echo "lightlab: the program is $PWD/build/release/lightlab (put build/release on your PATH to call it lightlab)" >&2
+fi
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
   exec build/release/lightlab "$@"
 fi

@@ -1,5 +1,6 @@
 #include "app/Address.h"
 
+#include "app/CommandTable.h"
 #include "app/Options.h"
 #include "core/LightModel.h"
 #include "core/Parameters.h"

@@ -1,5 +1,7 @@
 #include "app/Options.h"
 
+#include "app/CommandTable.h"
+#include "app/OptionsReference.h"
 #include "app/Outputs.h"
 
 #include "core/EggPresets.h"
@@ -60,64 +62,6 @@ std::optional<std::pair<int, int>> toPair(const std::string& text) {
     return std::pair<int, int>(int(*x), int(*y));
 }
 
-// The columns of `lightlab eggs`, as --sort names them.
-constexpr const char* EGG_COLUMNS = "name, family, length, breadth, asymmetry, ellipticity, eggs, volume";
-
-// The commands an option belongs to; given to another, CLI11 leaves it over and the message says
-// where it belongs.
-enum : unsigned { VIEW = 1, RENDER = 2, EXPORT = 4, PROBE = 8, CHECK = 16, ALL = 31 };
-constexpr const char* COMMAND_NAMES[] = {"view", "render", "export", "probe", "check"};
-constexpr unsigned COMMANDS = 5;
-
-// Every option is read as text and checked after CLI11 has split the command line, so that each
-// error names its option and the range it allows in one line. The scene's parameters come from
-// core::parameters() (every command takes them: export notes those that draw no mesh); these
-// are the commands' own.
-struct OptionSpec {
-    std::string name;
-    std::string value;  // how --help shows its value
-    std::string help;
-    unsigned commands = ALL;
-};
-const OptionSpec COMMAND_OPTIONS[] = {
-    {"--scene", "FILE.toml", "a scene file: everything that decides a picture (options given here override it)"},
-    {"--light", "SPEC", "a light as the keys of a scene file's [[light]] table, KEY:VALUE joined by ';' "
-                        "(type:point;position:0,3,2;color:1,0.8,0.6); repeated for up to 8 lights, which replace "
-                        "the stage's and the scene file's"},
-    {"--scale", "S", "positions times S, 0.000001..1000000 (default 1; 10 makes a 2.6-unit egg 26 mm long in STL)",
-     EXPORT},
-    {"--real-size", "", "a measured egg (--egg-species, or a measured --egg-preset) at its species' average length, "
-                        "in millimetres (for printing)", EXPORT},
-    {"-o,--output", "FILE", "render: the PNG (default lightlab.png); export: .obj, .ply, .stl or .glb (default "
-                            "lightlab.obj); window: F12's first screenshot (the next ones are numbered after it); "
-                            "check: the differences' PNG (several screenshots: a folder, NAME-check.png in it)",
-     VIEW | RENDER | EXPORT | CHECK},
-    {"--json", "", "prints one JSON object a screenshot (file, correct, mistake, within, background, fovy, flipped, "
-                   "...) instead of the words", CHECK},
-    {"--tolerance", "N", "how far a pixel may be from lightlab's, per channel out of 255: a whole number 0..64 "
-                         "(default 3)", CHECK},
-    {"--fovy", "DEG", "the screenshot's vertical field of view in degrees, 10..120, instead of searching 30..90 "
-                      "for it", CHECK},
-    {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
-    {"--show-vectors", "X,Y", "draws n, l, v and r (or h) at the surface point under pixel X,Y, labelled, and prints "
-                              "the probe's terms there: a figure of the equations", RENDER},
-    {"--gizmos", "", "draws the lights: an arrow along a directional light, a wire ball at a point light, a spot "
-                     "light's cones", RENDER},
-    {"--turntable", "N", "an animation of N frames, 2..720, rot_y turning 360/N degrees a frame, into -o's .gif or "
-                         ".webp (lossless)", RENDER},
-    {"--fps", "F", "the turntable's frames a second, 1..100 (default 24; a GIF keeps whole hundredths of a second)",
-     RENDER},
-    {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
-    {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
-    {"--compare", "NAME=A,B", "the picture split in two halves, the left with parameter NAME at A, the right at B, "
-                              "each labelled (shading=vertex,fragment; NAME=A|B where the values have commas)",
-     VIEW | RENDER},
-    {"--panel", "show|hide", "the parameter panel at the start (default hide; Tab shows and hides it)", VIEW},
-    {"--ui-scale", "S", "the panel's size, 0.5..4 (default: the monitor's content scale; 2 for a projector)", VIEW},
-    {"--scene-out", "FILE.toml", "Ctrl+S's first scene file (the next ones are numbered after it; default: "
-                                 "lightlab-scene-NNN.toml beside the screenshots)", VIEW},
-};
-
 // A scene file to write (--save-scene, --scene-out): a .toml file in a folder that exists.
 std::string sceneFileToWrite(const std::string& option, const std::string& value) {
     const std::filesystem::path path(value);
@@ -128,62 +72,6 @@ std::string sceneFileToWrite(const std::string& option, const std::string& value
         throw UsageError(option + ": the folder " + core::quoted(io::folderOf(value).string()) + " does not exist");
     if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(value));
     return value;
-}
-
-// "--ambient" for core's "ambient".
-std::string optionName(const core::Parameter& p) { return "--" + std::string(p.name); }
-
-// A parameter's help line: its words, what it allows and its default.
-std::string helpOf(const core::Parameter& p) {
-    std::string allowed = core::allowedText(p);
-    allowed = allowed.substr(allowed.find("must be ") + 8);
-    std::string help(p.help);
-    if (p.type != core::ParameterType::Flag && p.type != core::ParameterType::Path) help.append(": ").append(allowed);
-    if (!p.defaultText.empty()) help.append(" (default ").append(p.defaultText).append(")");
-    return help;
-}
-
-// Every option with a value: the scene's parameters (not the flags), then the commands' own.
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> all = [] {
-        std::vector<OptionSpec> out;
-        for (const core::Parameter& p : core::parameters())
-            if (p.type != core::ParameterType::Flag) out.push_back({optionName(p), std::string(p.valueName), helpOf(p)});
-        out.insert(out.end(), std::begin(COMMAND_OPTIONS), std::end(COMMAND_OPTIONS));
-        return out;
-    }();
-    return all;
-}
-
-// The flags: the scene's parameters of type Flag.
-std::vector<std::string> flagNames() {
-    std::vector<std::string> out;
-    for (const core::Parameter& p : core::parameters())
-        if (p.type == core::ParameterType::Flag) out.push_back(optionName(p));
-    return out;
-}
-
-// The option names as typed ("-o,--output" is typed "--output" or "-o").
-std::vector<std::string> spellings(const std::string& name) {
-    std::vector<std::string> out;
-    std::string all = name;
-    for (std::size_t start = 0; start <= all.size();) {
-        const std::size_t comma = std::min(all.find(',', start), all.size());
-        out.push_back(all.substr(start, comma - start));
-        start = comma + 1;
-    }
-    return out;
-}
-
-// "export", "view and render", "view, render and export".
-std::string commandsOf(unsigned mask) {
-    std::vector<std::string> names;
-    for (unsigned i = 0; i < COMMANDS; ++i)
-        if (mask & (1u << i)) names.emplace_back(COMMAND_NAMES[i]);
-    std::string list;
-    for (std::size_t i = 0; i < names.size(); ++i)
-        list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-    return list;
 }
 
 // The options of one command (the window's on the top level too), as text.
@@ -301,7 +189,7 @@ public:
     bool has(const std::string& name) const {
         if (name == "--light") return !lights().empty();
         // A command's flag (an option of the table without a value: --real-size, --gizmos, --json).
-        const bool flagOfACommand = std::any_of(std::begin(COMMAND_OPTIONS), std::end(COMMAND_OPTIONS),
+        const bool flagOfACommand = std::any_of(commandOptions().begin(), commandOptions().end(),
                                                 [&](const OptionSpec& spec) { return spec.name == name && spec.value.empty(); });
         if (flagOfACommand) return commandFlag(name);
         const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
@@ -493,7 +381,7 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
 }
 
 CommandLine interpret(Command command, const Given& o) {
-    for (const OptionSpec& spec : COMMAND_OPTIONS)  // an empty value (--scene '') is none
+    for (const OptionSpec& spec : commandOptions())  // an empty value (--scene '') is none
         if (!spec.value.empty() && o[spec.name] && o[spec.name]->empty())
             throw UsageError(spellings(spec.name).back() + " needs a value: " + spec.value + got(""));
     CommandLine c;
@@ -663,13 +551,6 @@ void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
 
 }  // namespace
 
-bool isCommandOption(std::string_view name) {
-    if (name == "help" || name == "h" || name == "version") return true;
-    for (const OptionSpec& spec : COMMAND_OPTIONS)
-        for (const std::string& spelling : spellings(spec.name))
-            if (std::string_view(spelling).substr(spelling.find_first_not_of('-')) == name && spec.name != "--light") return true;
-    return false;
-}
 
 std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
@@ -700,16 +581,13 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App* eggs = app.add_subcommand("eggs", "list the measured eggs of 1,400 bird species (Stoddard et al. 2017) that "
                                                 "--egg-species makes");
     eggs->allow_extras();
-    std::string eggsSearch, eggsSort, eggsFormat, eggsPlot;
-    const std::vector<CLI::Option*> eggsOptions{
-        eggs->add_option("--search", eggsSearch, "the species whose name, museum name, family or order contains TEXT (any case)")
-            ->type_name("TEXT"),
-        eggs->add_option("--sort", eggsSort, "by a column: " + std::string(EGG_COLUMNS) + " (default name)")->type_name("COLUMN"),
-        eggs->add_option("--format", eggsFormat, "table (aligned, the default) or csv (for a spreadsheet)")->type_name("FORMAT"),
-        eggs->add_option("--plot", eggsPlot, "instead of the list, the figure: every species in the plane of asymmetry and "
-                                             "ellipticity, some drawn as their eggs, into a PNG")
-            ->type_name("FILE.png")};
-    for (CLI::Option* option : eggsOptions) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last counts
+    std::string eggsValues[4];  // --search, --sort, --format, --plot, in the table's order
+    std::string &eggsSearch = eggsValues[0], &eggsSort = eggsValues[1], &eggsFormat = eggsValues[2], &eggsPlot = eggsValues[3];
+    std::vector<CLI::Option*> eggsOptions;
+    for (const OptionSpec& spec : app::eggsOptions())
+        eggsOptions.push_back(eggs->add_option(spec.name, eggsValues[eggsOptions.size()], spec.help)
+                                  ->type_name(spec.value)
+                                  ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast));  // the last counts
     eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
     CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
     std::string topic;
@@ -734,17 +612,16 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         "Exit status: 0 success, 2 a usage error (one line naming the option), 1 a runtime failure.");
     app.require_subcommand(0, 1);
     std::vector<std::string> flags = flagNames();  // the scene's and the commands' (--json)
-    for (const OptionSpec& spec : COMMAND_OPTIONS)
+    for (const OptionSpec& spec : commandOptions())
         if (spec.value.empty()) flags.push_back(spec.name);
     // What each option with a value takes, for an option given last or before another option
     // (CLI11 would say "1 required S missing").
     std::map<std::string, std::string, std::less<>> takes;
     if (std::find_if(argv + 1, argv + argc, [](const char* a) { return std::string_view(a) == "eggs"; }) != argv + argc)
-        takes = {{"--search", "TEXT"}, {"--sort", std::string("COLUMN, one of ") + EGG_COLUMNS},
-                 {"--format", "table or csv"}, {"--plot", "FILE.png"}};
+        for (const OptionSpec& spec : app::eggsOptions()) takes[spec.name] = spec.value;
     for (const core::Parameter& p : core::parameters())
         if (p.type != core::ParameterType::Flag) takes[optionName(p)] = core::allowedText(p).substr(std::string_view("must be ").size());
-    for (const OptionSpec& spec : COMMAND_OPTIONS)
+    for (const OptionSpec& spec : commandOptions())
         if (!spec.value.empty())
             for (const std::string& spelling : spellings(spec.name)) takes[spelling] = spec.value;
     for (int i = 1; i < argc; ++i) {
@@ -788,9 +665,13 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             std::cout << eggs->help();
             return std::nullopt;
         }
+        if (topic == "options") {  // the reference of every option, in Markdown (docs/options.md)
+            std::cout << optionsReference();
+            return std::nullopt;
+        }
         throw UsageError("help: unknown command " + core::quoted(topic) +
-                         didYouMean(topic, {"view", "render", "export", "probe", "check", "eggs"}) +
-                         "; the commands are view, render, export, probe, check and eggs");
+                         didYouMean(topic, {"view", "render", "export", "probe", "check", "eggs", "options"}) +
+                         "; the commands are view, render, export, probe, check and eggs (help options: every option)");
     }
     if (eggs->parsed()) {
         if (!eggs->remaining().empty()) {

@@ -7,7 +7,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -55,9 +54,6 @@ struct UsageError : std::runtime_error {
     explicit UsageError(const std::string& message) : std::runtime_error(core::oneLine(message)) {}
 };
 
-// Whether `name` (without its dashes: "output", "o", "json", "help") is an option of the command
-// line's own, not a parameter of the scene.
-bool isCommandOption(std::string_view name);
 
 // The parsed command line, or nothing when --help or --version printed what was asked
 // (exit 0). Throws UsageError for anything a user typed wrong.

@@ -67,7 +67,7 @@ TEST_F(SameRules, EveryOptionWithoutItsValueSaysWhatItTakes) {
         EXPECT_EQ(r.err.rfind(std::string("lightlab: ") + name + " needs a value: ", 0), 0u) << r.err;
     }
     const Result eggs = lightlab({"eggs", "--sort"});
-    EXPECT_EQ(eggs.err.rfind("lightlab: --sort needs a value: COLUMN, one of name, ", 0), 0u) << eggs.err;
+    EXPECT_EQ(eggs.err, "lightlab: --sort needs a value: COLUMN\n");
 }
 
 TEST_F(SameRules, ARepeatedOptionIsANoteAndTheLastCounts) {

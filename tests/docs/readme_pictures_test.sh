@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Every picture the README shows is what its command draws: each README command
-# `lightlab render OPTIONS -o docs/NAME.png` (as scripts/readme-pictures.sh extracts them) is run
-# again into a temporary folder and compared with docs/NAME.png, pixel for pixel (same size,
-# ImageMagick's absolute error count 0). Also: every docs/*.png picture the README shows exists,
-# and each has a command in the README or, for the montaged galleries, in scripts/make-docs.sh.
-# Fails when a picture differs, is missing, or when the README has no picture command at all.
+# Every picture the README and docs/*.md show is what its command draws: each command
+# `lightlab render OPTIONS -o docs/NAME.png` of those pages (as scripts/readme-pictures.sh extracts
+# them) is run again into a temporary folder and compared with docs/NAME.png, pixel for pixel
+# (same size, ImageMagick's absolute error count 0). Also: every docs/*.png picture a page shows
+# exists, and has its command in the page that shows it or, for the montaged galleries, in
+# scripts/make-docs.sh; and docs/options.md is what `lightlab help options` prints now.
+# Fails when a picture differs, is missing, or when the pages have no picture command at all.
 # On failure the rendered pictures and a diff image are kept, and their folder is named.
 # Usage: readme_pictures_test.sh PATH/TO/lightlab SOURCE-DIR
 set -uo pipefail
@@ -24,13 +25,14 @@ trap '[ "$keep" = 1 ] || rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-if ! commands=$(bash "$src/scripts/readme-pictures.sh" "$readme" 2>"$work/extract.log"); then
+pages=("$readme" "$src"/docs/*.md)
+if ! commands=$(bash "$src/scripts/readme-pictures.sh" "${pages[@]}" 2>"$work/extract.log"); then
     sed 's/^/FAIL: /' "$work/extract.log"
-    echo "FAIL: no picture checked: scripts/readme-pictures.sh refused README.md (above)"
+    echo "FAIL: no picture checked: scripts/readme-pictures.sh refused the pages (above)"
     exit 1
 fi
 mapfile -t lines <<<"$commands"
-[ "${#lines[@]}" -gt 0 ] && [ -n "${lines[0]}" ] || { echo "FAIL: README.md has no picture command"; exit 1; }
+[ "${#lines[@]}" -gt 0 ] && [ -n "${lines[0]}" ] || { echo "FAIL: the README and docs/ have no picture command"; exit 1; }
 
 cd "$src"  # the commands are written for the repository root, as a reader runs them
 declare -A commanded=() scenes=()
@@ -110,28 +112,44 @@ for scene in scenes/*.toml; do
     [ -n "${scenes[$scene]:-}" ] || fail "$scene belongs to no README picture (scripts/make-docs.sh writes them afresh)"
 done
 
-# Every docs picture the README shows: it exists, and its command is in the README, or, for a
-# gallery (a montage of several renders), in scripts/make-docs.sh.
-shown=$(grep -o '!\[[^]]*\](docs/[^)]*\.png)' "$readme" | sed 's/.*(\(docs\/[^)]*\))/\1/' | sort -u)
-[ -n "$shown" ] || fail "README.md shows no picture from docs/"
-for picture in $shown; do
+# Every docs picture a page shows (the README as docs/NAME.png, a page of docs/ as NAME.png): it
+# exists, and its command is in that page, or, for a gallery (a montage of several renders), in
+# scripts/make-docs.sh.
+[ -n "$(grep -o '!\[[^]]*\](docs/[^)]*\.png)' "$readme")" ] || fail "README.md shows no picture from docs/"
+for page in "${pages[@]}"; do
+  name=${page#"$src"/}
+  if [ "$page" = "$readme" ]; then
+    shown=$(grep -o '!\[[^]]*\](docs/[^)/]*\.png)' "$page" | sed 's/.*(\(docs\/[^)]*\))/\1/' | sort -u)
+  else
+    shown=$(grep -o '!\[[^]]*\]([^)/]*\.png)' "$page" | sed 's/.*(\([^)]*\))/docs\/\1/' | sort -u)
+  fi
+  for picture in $shown; do
     if [ ! -f "$picture" ]; then
         [ -n "${commanded[$picture]:-}" ] ||  # else reported above
-            fail "README.md shows $picture, which does not exist (bash scripts/make-docs.sh makes the pictures)"
-    elif [ -z "${commanded[$picture]:-}" ]; then
+            fail "$name shows $picture, which does not exist (bash scripts/make-docs.sh makes the pictures)"
+    elif ! grep -qF -- "-o $picture\`" "$page" && ! grep -qF -- "-o $picture<br>" "$page"; then
         if [[ "$picture" == docs/gallery-*.png ]] && grep -qF "\$out/${picture#docs/}" "$src/scripts/make-docs.sh"; then
             echo "ok: $picture exists (a gallery: scripts/make-docs.sh montages it)"
-        elif grep -qF "lightlab eggs --plot $picture" "$readme"; then
+        elif grep -qF "lightlab eggs --plot $picture" "$page"; then
             # The eggs' figure: drawn again by its own command, pixel for pixel.
             "$bin" eggs --plot "$work/plot.png" >/dev/null 2>&1 || fail "lightlab eggs --plot failed"
             n=$(compare -metric AE "$work/plot.png" "$picture" null: 2>&1 || true)
             if [ "$n" = "0" ]; then echo "ok: $picture is what lightlab eggs --plot draws"
             else fail "$picture differs from lightlab eggs --plot in $n pixels (bash scripts/make-docs.sh draws it again)"; fi
         else
-            fail "README.md shows $picture without its command (\`lightlab render OPTIONS -o $picture\`)"
+            fail "$name shows $picture without its command beside it (\`lightlab render OPTIONS -o $picture\`)"
         fi
     fi
+  done
 done
+
+# The options reference is the table's, now.
+if "$bin" help options >"$work/options.md" 2>&1 && cmp -s "$work/options.md" "$src/docs/options.md"; then
+    echo "ok: docs/options.md is what lightlab help options prints"
+else
+    fail "docs/options.md is stale: it differs from lightlab help options (bash scripts/make-docs.sh writes it; $bin help options >docs/options.md)"
+    diff "$src/docs/options.md" "$work/options.md" | head -20
+fi
 
 if [ "$failures" -gt 0 ]; then
     [ "$keep" = 1 ] && echo "the pictures as rendered now, and diff images, are in $work"
