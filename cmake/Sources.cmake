@@ -10,6 +10,10 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Lighting.cpp
   src/core/LightModel.cpp
   src/core/Parameters.cpp
+  src/core/ValueCheck.cpp
+  src/core/NumberText.cpp
+  src/core/LightSpec.cpp
+  src/core/SceneBuild.cpp
   src/core/Ornament.cpp
   src/core/SceneState.cpp
   src/core/Input.cpp

@@ -9,6 +9,7 @@
 #include "FuzzCheck.h"
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
+#include "core/SceneBuild.h"
 
 #include <cstddef>
 #include <cstdint>

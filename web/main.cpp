@@ -13,6 +13,7 @@
 #include "core/Presentation.h"
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
+#include "core/LightSpec.h"
 
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>

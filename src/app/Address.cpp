@@ -5,6 +5,7 @@
 #include "core/LightModel.h"
 #include "core/Parameters.h"
 #include "io/PatternFile.h"
+#include "core/LightSpec.h"
 
 #include <algorithm>
 #include <cctype>

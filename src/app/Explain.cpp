@@ -6,6 +6,7 @@
 #include "core/RayCast.h"
 #include "core/Text.h"
 #include "io/PatternFile.h"
+#include "core/LightSpec.h"
 
 #include <algorithm>
 #include <cmath>

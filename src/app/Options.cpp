@@ -13,6 +13,9 @@
 #include "io/MeshFormat.h"
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
+#include "core/LightSpec.h"
+#include "core/NumberText.h"
+#include "core/SceneBuild.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>

@@ -2,6 +2,7 @@
 
 #include "app/CommandTable.h"
 #include "core/Parameters.h"
+#include "core/LightSpec.h"
 
 #include <initializer_list>
 

@@ -1,6 +1,7 @@
 #include "core/Comparison.h"
 
 #include "core/Text.h"
+#include "core/SceneBuild.h"
 
 #include <vector>
 

@@ -1,6 +1,7 @@
 #include "core/Presentation.h"
 
 #include "core/Parameters.h"
+#include "core/LightSpec.h"
 
 #include <cstdio>
 #include <sstream>

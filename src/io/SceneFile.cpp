@@ -3,6 +3,9 @@
 #include "core/Text.h"
 #include "io/AtomicFile.h"
 #include "io/Toml.h"
+#include "core/LightSpec.h"
+#include "core/NumberText.h"
+#include "core/SceneBuild.h"
 
 #include <algorithm>
 #include <sstream>
@@ -162,44 +165,29 @@ private:
             if (!core::findLightField(key.str()))
                 fail(key.source(), where + ": unknown key " + core::quoted(key.str()) + suggestion(key.str(), known) +
                                        ", expected " + names);
-        const toml::node* typeNode = t.get("type");
-        if (!typeNode) fail(t.source(), where + ": 'type' is missing: it must be one of directional, point, spot");
-        core::LightSource light;
-        light.ambient = index == 0 ? 0.5f : 0.0f;  // light 0's ambient is the sheet's A_l
-        for (const core::LightField& f : core::lightFields()) {
+        // core::buildLight's rules; here only where each problem is in the file, and TOML's words.
+        try {
+            return core::buildLight([&](const core::LightField& f) -> std::optional<ParameterValue> {
+                const toml::node* node = t.get(f.name);
+                if (!node) return std::nullopt;
+                return shaped(f.type, *node).value_or(std::string());  // a wrong shape fails the field's check
+            }, index);
+        } catch (const core::LightError& e) {
+            using P = core::LightError::Problem;
+            if (e.problem == P::Light) fail(t.source(), where + ": " + e.what());
+            const core::LightField& f = *e.field;
+            const std::string here = f.name == "type" ? where : where + " (" + std::string(core::lightKindName(e.kind)) + ")";
             const toml::node* node = t.get(f.name);
-            const std::string kindName(core::lightKindName(light.kind));
-            const std::string here = f.name == "type" ? where : where + " (" + kindName + ")";
-            const unsigned bit = 1u << unsigned(light.kind);
-            if (!node) {
-                const bool required = (f.name == "position" && light.kind != core::LightKind::Directional) ||
-                                      (f.name == "direction" && light.kind != core::LightKind::Point);
-                if (required)
-                    fail(t.source(), here + ": '" + std::string(f.name) + "' is missing: a " + kindName + " light needs it (" +
-                                         std::string(f.help) + ")");
-                continue;
+            if (e.problem != P::Value) fail(node ? node->source() : t.source(), here + ": " + e.what());
+            const auto value = shaped(f.type, *node);
+            if (f.name == "angles" && value && value->index() == 3 && std::get<std::vector<double>>(*value).size() == 2) {
+                const auto& a = std::get<std::vector<double>>(*value);
+                if (a[0] > a[1] && a[0] >= 0 && a[1] < 90)
+                    fail(node->source(), here + ": 'angles': inner must be <= outer, got " + describe(*node));
             }
-            if (!(f.kinds & bit))
-                fail(node->source(), here + ": '" + std::string(f.name) + "' means nothing to a " + kindName + " light (" +
-                                         std::string(f.help) + ")");
-            const std::string must = ": '" + std::string(f.name) + "' " +
-                                     tomlAllowed(f.type, core::allowedText(f)) + ", got " + describe(*node);
-            auto value = shaped(f.type, *node);
-            if (!value) fail(node->source(), here + must);
-            try {
-                core::checkLightField(f, *value);
-            } catch (const core::ParameterError&) {
-                if (f.name == "angles" && value->index() == 3 && std::get<std::vector<double>>(*value).size() == 2) {
-                    const auto& a = std::get<std::vector<double>>(*value);
-                    if (a[0] > a[1] && a[0] >= 0 && a[1] < 90)
-                        fail(node->source(), here + ": 'angles': inner must be <= outer, got " + describe(*node));
-                }
-                fail(node->source(), here + must);
-            }
-            f.set(light, *value);
+            fail(node->source(), here + ": '" + std::string(f.name) + "' " + tomlAllowed(f.type, core::allowedText(f)) +
+                                     ", got " + describe(*node));
         }
-        if (auto problem = core::validateLight(light)) fail(t.source(), where + ": " + *problem);
-        return light;
     }
 
     std::filesystem::path mFolder;

@@ -17,6 +17,7 @@
 // `lightlab render --scene FILE.toml` with no other option draws the picture the file describes.
 #include "core/Comparison.h"
 #include "core/Parameters.h"
+#include "core/SceneBuild.h"
 
 #include <filesystem>
 #include <stdexcept>

@@ -1,6 +1,6 @@
 #include "io/Toml.h"
 
-#include "core/Parameters.h"
+#include "core/NumberText.h"
 #include "core/Text.h"
 
 #include <charconv>

@@ -3,6 +3,7 @@
 #include "core/Gizmos.h"
 #include "core/Shapes.h"
 #include "render/OrnamentShader.h"
+#include "core/LightSpec.h"
 
 #include <algorithm>
 #include <cmath>

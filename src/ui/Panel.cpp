@@ -5,6 +5,8 @@
 #include "core/Input.h"
 #include "core/Parameters.h"
 #include "io/PatternFile.h"
+#include "core/LightSpec.h"
+#include "core/SceneBuild.h"
 
 #include <algorithm>
 #include <array>

@@ -3,6 +3,9 @@
 // buildScene applies settings in the table's order with the stage first.
 #include "core/EggPresets.h"
 #include "core/Parameters.h"
+#include "core/LightSpec.h"
+#include "core/NumberText.h"
+#include "core/SceneBuild.h"
 
 #include <algorithm>
 #include <bit>

@@ -8,6 +8,7 @@
 #include "core/Shapes.h"
 #include "core/Species.h"
 #include "support/MeshChecks.h"
+#include "core/SceneBuild.h"
 
 #include <cmath>
 #include <cstdio>

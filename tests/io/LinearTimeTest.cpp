@@ -7,6 +7,7 @@
 #include "core/Text.h"
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
+#include "core/SceneBuild.h"
 
 #include <chrono>
 #include <functional>

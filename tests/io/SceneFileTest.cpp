@@ -4,6 +4,7 @@
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
 #include "support/RandomState.h"
+#include "core/SceneBuild.h"
 
 #include <filesystem>
 #include <fstream>
