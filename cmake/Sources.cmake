@@ -10,6 +10,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Lighting.cpp
   src/core/LightModel.cpp
   src/core/Parameters.cpp
+  src/core/Quantise.cpp
   src/core/ValueCheck.cpp
   src/core/NumberText.cpp
   src/core/LightSpec.cpp
