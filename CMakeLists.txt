@@ -87,7 +87,14 @@ target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_rend
 
 # ---- app --------------------------------------------------------------------------------------
 add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES}
-  src/app/Commands.cpp
+  src/app/CommandSupport.cpp
+  src/app/Headless.cpp
+  src/app/ViewCommand.cpp
+  src/app/RenderCommand.cpp
+  src/app/ExportCommand.cpp
+  src/app/ProbeCommand.cpp
+  src/app/CheckCommand.cpp
+  src/app/EggsCommand.cpp
   src/app/CheckRenders.cpp
   src/app/WindowFrame.cpp
   src/app/EggFigure.cpp

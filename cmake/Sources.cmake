@@ -1,6 +1,7 @@
 # The sources the native build (CMakeLists.txt) and the web page's (web/CMakeLists.txt) share,
 # relative to the repository's root. Native only: src/io/Png.cpp and MeshFile.cpp (libpng, the
-# exports), src/platform, src/ui (Dear ImGui's library), src/app/Commands.cpp and WindowFrame.cpp.
+# exports), src/platform, src/ui (Dear ImGui's library), the subcommands (src/app/*Command.cpp), the headless
+# renderer and WindowFrame.cpp.
 set(LIGHTLAB_ROOT ${CMAKE_CURRENT_LIST_DIR}/..)
 set(LIGHTLAB_CORE_SOURCES
   src/core/Normals.cpp

@@ -41,14 +41,7 @@ void SceneView::overlay(const core::SceneState& state, int width, int height, un
     mRenderer.drawOverlay(*mOverlay, state, width, height);
 }
 
-const core::Mesh& SceneView::meshOf(const core::SceneState& state) {
-    const core::MeshParams params = core::meshParams(state);
-    if (!mMesh || !(mMeshParams == params)) {
-        mMesh = core::makeObjectMesh(params);
-        mMeshParams = params;
-    }
-    return *mMesh;
-}
+const core::Mesh& SceneView::meshOf(const core::SceneState& state) { return mMeshes.get(state); }
 
 core::SceneState shownAt(const core::SceneState& state, int width, int height) {
     core::SceneState shown = state;

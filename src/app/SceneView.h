@@ -3,6 +3,7 @@
 // render` draws it, again only when the state or the size changed), copied into the target; the
 // lines over it (the probe's arrows, the lights); and the probe, pinned by Ctrl+click, which
 // follows the surface as the object turns. No panel, no window: those are the caller's.
+#include "core/MeshCache.h"
 #include "core/Mesh.h"
 #include "core/RayCast.h"
 #include "core/SceneState.h"
@@ -63,8 +64,7 @@ private:
     // The probe: a surface point (kept in object space, so it turns with the object).
     std::optional<core::RayHit> mProbe;
     std::optional<core::SceneState> mProbedFor;  // the state its text is for
-    std::optional<core::Mesh> mMesh;             // the mesh its ray was cast on
-    core::MeshParams mMeshParams;
+    core::MeshCache mMeshes;                     // the mesh its ray was cast on
     // The lines over the picture and what they were made for.
     std::optional<render::GpuMesh> mOverlay;
     std::optional<core::SceneState> mOverlayFor;

@@ -1,0 +1,79 @@
+// `lightlab check`: screenshots against the equations and the mistakes, one verdict each.
+#include "app/CheckRenders.h"
+#include "app/CheckReport.h"
+#include "app/CommandSupport.h"
+#include "app/Commands.h"
+#include "app/Outputs.h"
+#include "core/Check.h"
+#include "core/Text.h"
+#include "io/Png.h"
+#include "ui/Label.h"
+
+#include <algorithm>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lightlab::app {
+namespace {
+
+// The differences' picture of a check, each panel named at its top.
+void labelCheckPanels(core::Image& diff, const core::CheckResult& r) {
+    const int panels = diff.width / std::max(1, r.found.width);
+    const int scale = std::max(1, r.found.height / 300);
+    const std::string mistake = "with the mistake " + std::string(core::mistakeName(r.mistake));
+    const std::vector<std::string> names =
+        panels == 4 ? std::vector<std::string>{"yours", "lightlab's", mistake, "differences from lightlab's"}
+                    : std::vector<std::string>{"yours", "lightlab's", "differences from lightlab's"};
+    for (int i = 0; i < panels && i < int(names.size()); ++i) {
+        const int x = i * r.found.width + 4 * scale, y = 4 * scale;
+        ui::drawLabel(diff, x + scale, y + scale, names[std::size_t(i)], scale, i * r.found.width, (i + 1) * r.found.width, {0, 0, 0});
+        ui::drawLabel(diff, x, y, names[std::size_t(i)], scale, i * r.found.width, (i + 1) * r.found.width, {255, 255, 255});
+    }
+}
+
+}  // namespace
+
+int runCheck(const CommandLine& c) {
+    CheckRenders renders;
+    const core::CheckRender render = renders.function();
+    core::CheckOptions options;
+    options.tolerance = c.tolerance;
+    options.fovy = c.fovy;
+    options.diffImage = !c.output.empty();
+    const bool several = c.checkFiles.size() > 1;
+    const ProgressLine progress(c.checkFiles.size(), 10);
+    int status = 0;
+    const std::vector<std::string> diffPaths = differencePaths(c.checkFiles, c.output);
+    for (std::size_t i = 0; i < c.checkFiles.size(); ++i) {
+        const std::string& file = c.checkFiles[i];
+        core::Image picture;
+        try {
+            picture = io::readPng(file);
+        } catch (const std::runtime_error& e) {
+            // A file that is not a PNG: said, and the others still checked; the exit status says 2.
+            if (c.json) std::cout << checkErrorJson(file, e.what()) << "\n";
+            std::cerr << "lightlab: check: " << core::oneLine(e.what()) << std::endl;
+            status = 2;
+            continue;
+        }
+        core::CheckResult result = core::checkPicture(picture, c.state, render, options);
+        std::string diffPath;
+        if (options.diffImage && result.diff.width > 0) {
+            diffPath = diffPaths[i];
+            labelCheckPanels(result.diff, result);
+            io::writePng(diffPath, result.diff);
+        }
+        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, c.tolerance, diffPath, options.diffImage))
+                  << std::flush;
+        if (result.verdict != core::Verdict::Correct && status == 0) status = 1;
+        if (several)
+            progress.report(i + 1, "checked " + std::to_string(i + 1) + " of " + std::to_string(c.checkFiles.size()) +
+                                       " screenshots (" + std::to_string(renders.drawn()) + " pictures drawn, " +
+                                       std::to_string(renders.reused()) + " reused)");
+    }
+    return status;
+}
+
+}  // namespace lightlab::app

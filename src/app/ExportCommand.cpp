@@ -1,0 +1,51 @@
+// `lightlab export`: the object as a mesh file (OBJ, PLY, STL, GLB).
+#include "app/CommandSupport.h"
+#include "app/Commands.h"
+#include "core/Ornament.h"
+#include "core/Shapes.h"
+#include "core/Text.h"
+#include "io/MeshFile.h"
+#include "io/MeshFormat.h"
+
+#include <iostream>
+#include <string>
+
+namespace lightlab::app {
+
+int runExport(const CommandLine& c) {
+    const core::MeshParams params = core::meshParams(c.state);
+    core::Mesh mesh = withMemory("building the " + std::string(core::objectName(params.object)) + " mesh",
+                                 meshBytes(c.state), meshAdvice(c.state), [&] { return core::makeObjectMesh(params); });
+    const io::MeshFormat format = *io::meshFormatFromPath(c.output);  // checked with the options
+    io::MeshFileOptions options{c.scale, nullptr};
+    core::Image texture;
+    if (const core::Ornament* ornament = c.state.ornament()) {
+        const float length = float(c.state.objectLength());
+        if (format == io::MeshFormat::Glb) {
+            // A glTF takes the ornament as a texture (and then no vertex colours), crisp at any
+            // tessellation: 2048 texels around, 1024 along, finer than the window shows an egg.
+            texture = withMemory("baking the ornament's texture", std::size_t(2048) * 1024 * 4,
+                                 meshAdvice(c.state) + ", or raise ulimit -v", [&] {
+                return core::bakeOrnamentTexture(*ornament, core::objectProfile(params), params.color, length, 2048, 1024);
+            });
+            options.texture = &texture;
+        } else {
+            // The other formats: vertex colours, on the same last dye as the picture (--object-color).
+            core::Ornament dyed = *ornament;
+            dyed.background = params.color;
+            core::bakeOrnament(mesh, dyed, length);
+        }
+    }
+    if (mesh.triangleCount() > 1'000'000)  // seconds of work: say so before it starts
+        std::cerr << "lightlab: writing " << mesh.triangleCount() << " triangles to " << absolute(c.output) << " ..." << std::endl;
+    withMemory("writing " + core::quoted(c.output), 0, meshAdvice(c.state),
+               [&] { io::writeMesh(c.output, mesh, format, options); });
+    std::cout << "lightlab: wrote " << absolute(c.output) << " (" << core::objectName(params.object) << ", "
+              << mesh.vertices.size() << " vertices, " << mesh.triangleCount() << " triangles";
+    if (c.scale != 1.0) std::cout << ", scaled by " << c.scale;
+    if (options.texture) std::cout << ", the ornament as a " << texture.width << " x " << texture.height << " texture";
+    std::cout << ")" << std::endl;
+    return 0;
+}
+
+}  // namespace lightlab::app

@@ -1,0 +1,93 @@
+// `lightlab render`: a picture, a figure or a turntable, headless.
+#include "app/CommandSupport.h"
+#include "app/Commands.h"
+#include "app/Headless.h"
+#include "core/Revolution.h"
+#include "core/Text.h"
+#include "io/Animation.h"
+#include "io/AtomicFile.h"
+#include "io/Png.h"
+#include "io/SceneFile.h"
+#include "platform/MemoryLimit.h"
+
+#include <cstdint>
+#include <iostream>
+#include <string>
+
+namespace lightlab::app {
+namespace {
+
+// A turntable that cannot fit in memory is refused before its first frame: a GIF keeps every frame
+// until its colours are counted, WebP's encoder a few frames and what it has encoded.
+void checkTurntableMemory(const CommandLine& c) {
+    const std::uint64_t frame = std::uint64_t(c.state.width) * std::uint64_t(c.state.height) * 4;
+    const bool gif = *io::animationFormatFromPath(c.output) == io::AnimationFormat::Gif;
+    const std::uint64_t needed = gif ? frame * std::uint64_t(c.turntable) + frame : frame * 4 + frame / 2 * std::uint64_t(c.turntable);
+    const std::uint64_t free = platform::memoryAvailable();
+    const std::uint64_t forGl = std::uint64_t(256) << 20;  // the driver's own and the framebuffers'
+    if (needed + forGl <= free) return;
+    throw std::runtime_error("out of memory: " + std::to_string(c.turntable) + " frames of " + std::to_string(c.state.width) +
+                             " x " + std::to_string(c.state.height) + " into " + (gif ? "a GIF" : "WebP") + " need about " +
+                             megabytes(needed) + ", and about " + megabytes(free > forGl ? free - forGl : 0) +
+                             " are free; give fewer --turntable frames or a smaller --width and --height" +
+                             (gif ? ", or write .webp (encoded frame by frame)" : ""));
+}
+
+// --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
+// `render --rotate-y` gives at its angle, into a GIF or WebP; a progress line on stderr.
+void writeTurntable(Headless& headless, const CommandLine& c) {
+    core::SceneState frame = c.state;
+    const io::AnimationFormat format = *io::animationFormatFromPath(c.output);  // checked with the options
+    io::AnimationWriter writer(c.output, format, frame.width, frame.height, c.fps, frame.transparentBackground);
+    const ProgressLine progress(std::size_t(c.turntable), 4);
+    for (int i = 0; i < c.turntable; ++i) {
+        frame.rotateY = float(double(c.state.rotateY) + 360.0 * i / c.turntable);
+        core::Image image = headless.draw(frame, c.compare, {std::nullopt, c.gizmos});
+        if (frame.transparentBackground) core::unpremultiply(image);
+        writer.add(image);
+        progress.report(std::size_t(i + 1), "turntable frame " + std::to_string(i + 1) + " of " + std::to_string(c.turntable));
+    }
+    writer.finish();
+}
+
+}  // namespace
+
+int runRender(const CommandLine& c) {
+    const core::SceneState& state = c.state;
+    if (state.effectiveObject() != core::ObjectKind::Cube) {
+        const std::size_t triangles = core::revolutionTriangleCount(state.effectiveStacks(), state.effectiveSlices());
+        if (triangles > 2'000'000)  // seconds of work: say so before it starts
+            std::cerr << "lightlab: building and drawing " << triangles << " triangles ..." << std::endl;
+    }
+    if (c.turntable > 0) checkTurntableMemory(c);
+    Headless headless(state, c.compare.has_value());
+    const std::string driver = render::Renderer::contextDescription();
+    if (c.turntable > 0) {
+        writeTurntable(headless, c);
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << c.turntable << " frames of " << state.width << " x "
+                  << state.height << " at " << c.fps << " fps, rot_y from " << state.rotateY << " degrees in steps of "
+                  << 360.0 / c.turntable << ", stage " << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+    } else {
+        core::Image picture = headless.draw(state, c.compare, {c.vectorsAt, c.gizmos});
+        if (state.transparentBackground) core::unpremultiply(picture);
+        io::writePng(c.output, picture, state.transparentBackground);
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
+                  << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+        if (c.vectorsAt) {
+            // The terms at the pixel, as `lightlab probe --at X,Y` prints them (on the picture
+            // without the lines).
+            const auto [x, y] = *c.vectorsAt;
+            const auto px = headless.draw(state).at(x, y);
+            writeProbe(std::cout, state, headless.mesh(state), x, y, glm::vec3(px[0], px[1], px[2]));
+            std::cout << std::flush;
+        }
+    }
+    if (!c.saveScene.empty()) {
+        writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene), c.compare ? &*c.compare : nullptr));
+        std::cout << "lightlab: wrote " << absolute(c.saveScene) << " (the scene: lightlab render --scene "
+                  << core::escaped(c.saveScene) << " draws this picture again)" << std::endl;
+    }
+    return 0;
+}
+
+}  // namespace lightlab::app
