@@ -45,6 +45,7 @@ set(LIGHTLAB_RENDER_SOURCES
 )
 set(LIGHTLAB_APP_SOURCES
   src/app/Options.cpp
+  src/app/OptionRules.cpp
   src/app/CommandTable.cpp
   src/app/OptionsReference.cpp
   src/app/Outputs.cpp

@@ -1,6 +1,7 @@
 #include "app/Options.h"
 
 #include "app/CommandTable.h"
+#include "app/OptionRules.h"
 #include "app/OptionsReference.h"
 #include "app/Outputs.h"
 
@@ -204,94 +205,6 @@ private:
     const RawOptions* mTop;
 };
 
-// Notes for options that change nothing in what this command makes (the window is left out: its
-// keys can switch to a stage or object where they act).
-// `o.has(NAME)` says whether an option was given (for --compare, its parameter alone).
-template <class Options>
-std::vector<std::string> unusedOptions(Command command, const Options& o, const core::SceneState& s) {
-    using core::ObjectKind;
-    std::vector<std::string> notes;
-    if (command == Command::View) return notes;
-    const ObjectKind object = s.effectiveObject();
-    const std::string the = "the " + std::string(core::objectName(object));
-    auto unused = [&](const std::vector<std::string>& names, const std::string& why) {
-        std::string list;
-        for (const std::string& n : names)
-            if (o.has(n)) list.append(list.empty() ? "" : ", ").append(n);
-        if (!list.empty()) notes.push_back(list + " changes nothing here: " + why);
-    };
-    if (object != ObjectKind::Pisanka) unused({"--pattern", "--ornament-edges"}, the + " has no ornament (it decorates the pisanka)");
-    if (object != ObjectKind::Ellipsoid) unused({"--egg-a", "--egg-b"}, "they shape the ellipsoid, not " + the);
-    if (s.isEgg() && o.has("--egg-species"))
-        unused({"--egg-preset"}, "--egg-species gives the egg its measured shape, which replaces the preset's");
-    if (!s.isEgg())
-        unused({"--egg-preset", "--egg-species", "--egg-length", "--egg-breadth", "--egg-shift", "--egg-d4"},
-               "they shape the eggs (hugelschaffer, universal-egg, pisanka), not " + the);
-    else if (!s.egg.species.empty())
-        unused({"--egg-breadth", "--egg-shift", "--egg-d4"},
-               "the egg is a measured species' (" + std::string(s.egg.species) + "): its breadth and shape are the table's");
-    else if (object == ObjectKind::Hugelschaffer)
-        unused({"--egg-d4"}, "Hugelschaffer's egg has no D (the universal egg and the pisanka do)");
-    if (object == ObjectKind::Cube)
-        unused({"--stacks", "--slices", "--normals"}, "the cube has six flat faces, whatever they say");
-    if (command == Command::Export && o.has("--object"))
-        unused({"--stage"}, "--object chooses the object, and export writes no lighting");
-    if (command == Command::Export) {  // the rows that are not the mesh's (Parameter::mesh), and the lights
-        std::vector<std::string> picture{"--light"};
-        for (const core::Parameter& p : core::parameters())
-            if (!p.mesh) picture.push_back(optionName(p));
-        unused(picture, "export writes the object's shape and colours, not a picture");
-        return notes;
-    }
-    if (command == Command::Check) {
-        unused({"--width", "--height"}, "check draws at the size of the screenshot's drawable area");
-        unused({"--background"}, "check takes the background from the screenshot's border");
-        unused({"--samples"}, "check compares one sample a pixel, the exact equations");
-        unused({"--mistake"}, "check tries every mistake it knows");
-    }
-    const core::Terms terms = s.effectiveTerms();
-    const core::LightKind kind = s.lights[0].kind;
-    if (s.stage == core::Stage::Ambient) {
-        unused({"--light-dir", "--two-sided", "--normals", "--specular", "--shininess", "--specular-model"},
-               "the ambient stage's eq. 1 is the ambient term alone");
-        if (terms.ambient) unused({"--terms"}, "the ambient stage keeps the ambient term alone");
-    } else if (s.specular == 0.0f || !terms.specular) {
-        unused({"--shininess", "--specular-model"},
-               s.specular == 0.0f ? "k_s is 0 (--specular): no highlight" : "--terms leaves the specular term out");
-    }
-    if (kind != core::LightKind::Directional && s.stage != core::Stage::Ambient)
-        unused({"--light-dir"}, "light 0 is a " + std::string(core::lightKindName(kind)) +
-                                    " light: --light-dir is a directional light's (a spot's axis is --spot-dir)");
-    if (s.stage == core::Stage::Ambient && kind == core::LightKind::Point && s.lights[0].attenuation == glm::vec3(1, 0, 0))
-        unused({"--light-pos"}, "in the ambient stage a point light without attenuation gives the same ambient share everywhere");
-    if (kind == core::LightKind::Directional)
-        unused({"--attenuation", "--spot-angles"},
-               "light 0 is directional: attenuation and spot angles are for point and spot lights (--light-pos, --spot-dir)");
-    else if (kind == core::LightKind::Point)
-        unused({"--spot-angles"}, "light 0 is a point light: the spot angles need --spot-dir");
-    if (!terms.ambient) unused({"--ambient"}, "--terms leaves the ambient term out");
-    return notes;
-}
-
-// What a mesh format drops, and an STL's size in the millimetres a slicer reads it in.
-template <class Has>
-void exportNotes(CommandLine& c, bool realSize, const Has& has) {
-    if (io::meshFormatFromPath(c.output) != io::MeshFormat::Stl) return;
-    std::string colours;
-    for (const char* name : {"--object-color", "--pattern"})
-        if (has(name)) colours.append(colours.empty() ? "" : ", ").append(name);
-    if (!colours.empty())
-        c.notes.push_back(colours + " changes nothing here: an STL file holds the shape alone, no colours (OBJ, PLY and GLB "
-                                    "keep them)");
-    if (realSize) return;
-    char size[160];
-    const double length = c.state.objectLength() * c.scale;
-    std::snprintf(size, sizeof size, "the STL's %s is %.4g units long, which a slicer reads as %.4g mm", 
-                  std::string(core::objectName(c.state.effectiveObject())).c_str(), length, length);
-    c.notes.push_back(std::string(size) + (c.scale == 1.0 ? ": --scale S multiplies it" : "") +
-                      (c.state.isEgg() && !c.state.egg.species.empty() ? ", --real-size makes it the species' own" : ""));
-}
-
 // The file an option writes (-o; eggs --plot): named by its format, in a folder that exists.
 void checkOutput(Command command, const std::string& text, const std::string& option = "-o", bool animation = false) {
     const std::filesystem::path path(text);
@@ -423,11 +336,8 @@ CommandLine interpret(Command command, const Given& o) {
             for (bool right : {false, true}) sides[right] = core::comparedSide(c.state, comparison, right);  // both valid
             // Halves that draw one picture: the size is the half's whatever the value, or the
             // parameter changes nothing in this scene (an egg's on the cube).
-            struct Only {
-                std::string name;
-                bool has(const std::string& n) const { return n == name; }
-            };
-            const Only only{"--" + std::string(comparison.parameter->name)};
+            const std::string parameter = "--" + std::string(comparison.parameter->name);
+            const auto only = [&](const std::string& n) { return n == parameter; };
             for (core::SceneState& side : sides) side.width = s.width, side.height = s.height;
             const std::vector<std::string> unused = unusedOptions(command, only, s);  // "--x changes nothing here: why"
             const std::string why = sides[0] == sides[1] ? "both halves draw the same picture"
@@ -457,7 +367,7 @@ CommandLine interpret(Command command, const Given& o) {
     } else if (command != Command::View && command != Command::Check) {
         c.output = command == Command::Export ? "lightlab.obj" : c.turntable ? "lightlab.gif" : "lightlab.png";
     }
-    if (command == Command::Export) exportNotes(c, o.commandFlag("--real-size"), [&](const char* n) { return o.has(n); });
+    if (command == Command::Export) exportNotes(c, o.commandFlag("--real-size"), [&](const std::string& n) { return o.has(n); });
     c.gizmos = o.commandFlag("--gizmos");
     c.json = o.commandFlag("--json");
     if (auto v = o["--tolerance"]) c.tolerance = int(numberIn("--tolerance", *v, 0, 64, true));
@@ -483,7 +393,8 @@ CommandLine interpret(Command command, const Given& o) {
     std::error_code error;
     if (c.screenshotDir.empty() || !std::filesystem::is_directory(c.screenshotDir, error))
         throw UsageError("--screenshot-dir must name an existing folder" + got(c.screenshotDir));
-    for (std::string& note : unusedOptions(command, o, s)) c.notes.push_back(std::move(note));
+    for (std::string& note : unusedOptions(command, [&](const std::string& n) { return o.has(n); }, s))
+        c.notes.push_back(std::move(note));
     return c;
 }
 
