@@ -45,6 +45,8 @@ set(LIGHTLAB_RENDER_SOURCES
 )
 set(LIGHTLAB_APP_SOURCES
   src/app/Options.cpp
+  src/app/Given.cpp
+  src/app/Interpret.cpp
   src/app/OptionRules.cpp
   src/app/CommandTable.cpp
   src/app/OptionsReference.cpp

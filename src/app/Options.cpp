@@ -1,82 +1,25 @@
 #include "app/Options.h"
 
 #include "app/CommandTable.h"
-#include "app/OptionRules.h"
+#include "app/Given.h"
+#include "app/Interpret.h"
 #include "app/OptionsReference.h"
 #include "app/Outputs.h"
-
-#include "core/EggPresets.h"
 #include "core/Parameters.h"
 #include "core/Text.h"
-#include "core/Shapes.h"
-#include "core/Species.h"
-#include "io/AtomicFile.h"
 #include "io/MeshFormat.h"
-#include "io/PatternFile.h"
-#include "io/SceneFile.h"
-#include "core/LightSpec.h"
-#include "core/NumberText.h"
-#include "core/SceneBuild.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <filesystem>
-#include <cstdlib>
-#include <glm/geometric.hpp>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <span>
-#include <sstream>
-#include <tuple>
+#include <string_view>
 #include <vector>
 
 namespace lightlab::app {
 namespace {
-
-std::string got(const std::string& text) { return ", got " + core::quoted(text); }
-
-std::optional<double> toNumber(const std::string& text) { return core::decimalNumber(text); }
-
-std::string number(double v) {
-    std::ostringstream text;
-    text << v;
-    return text.str();
-}
-
-// A number in [lo, hi], as written (in double: the egg's profile is evaluated in double; a float
-// field takes it rounded). Sizes have a lo > 0 that a float holds, so that no mesh collapses.
-double numberIn(const std::string& option, const std::string& text, double lo, double hi, bool whole = false) {
-    const auto v = toNumber(text);
-    if (!v || *v < lo || *v > hi || (whole && (*v != std::floor(*v) || text.find_first_of(".eE") != std::string::npos)))
-        throw UsageError(option + " must be " + (whole ? "a whole number" : "a number") + " in [" + number(lo) + ", " +
-                         number(hi) + "]" + got(text));
-    return *v;
-}
-
-std::optional<std::pair<int, int>> toPair(const std::string& text) {
-    const std::size_t comma = text.find(',');
-    if (comma == std::string::npos) return std::nullopt;
-    const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
-    const auto x = toNumber(xs), y = toNumber(ys);
-    if (!x || !y || (xs + ys).find_first_of(".eE") != std::string::npos || std::abs(*x) > 1e6 || std::abs(*y) > 1e6)
-        return std::nullopt;
-    return std::pair<int, int>(int(*x), int(*y));
-}
-
-// A scene file to write (--save-scene, --scene-out): a .toml file in a folder that exists.
-std::string sceneFileToWrite(const std::string& option, const std::string& value) {
-    const std::filesystem::path path(value);
-    const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
-    if (!named || !core::endsWithIgnoringCase(value, ".toml")) throw UsageError(option + " must name a .toml file" + got(value));
-    std::error_code error;
-    if (!std::filesystem::is_directory(io::folderOf(value), error))
-        throw UsageError(option + ": the folder " + core::quoted(io::folderOf(value).string()) + " does not exist");
-    if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(value));
-    return value;
-}
 
 // The options of one command (the window's on the top level too), as text.
 class RawOptions {
@@ -105,54 +48,20 @@ public:
             if (p.type == core::ParameterType::Flag)
                 mFlags[optionName(p)] = app.add_flag(optionName(p), mFlagValues[optionName(p)], std::string(p.help));
     }
-    std::optional<std::string> value(const std::string& name) const {
-        const auto at = mOptions.find(name);
-        if (at == mOptions.end() || at->second->count() == 0) return std::nullopt;
-        return mValues.at(name);
-    }
-    // A flag's value when it was given, else nothing.
-    std::optional<bool> flag(const std::string& name) const {
-        if (mFlags.at(name)->count() == 0) return std::nullopt;
-        return mFlagValues.at(name);
-    }
-    // Every --light given, in order.
-    const std::vector<std::string>& lights() const { return mLights; }
-    // A command's flag (--real-size, --gizmos): whether it was given.
-    bool commandFlag(const std::string& name) const {
-        const auto at = mCommandFlags.find(name);
-        if (at == mCommandFlags.end() || at->second->count() == 0) return false;
-        const std::string last = at->second->results().empty() ? "" : at->second->results().back();
-        return last != "false" && last != "-1";  // --json=false (CLI11 writes a false flag as -1)
-    }
-    // How many times an option with a value was given.
-    std::size_t count(const std::string& name) const {
-        const auto at = mOptions.find(name);
-        return at == mOptions.end() ? 0 : at->second->count();
-    }
-    // A note for each option given more than once that keeps one value (the last).
-    std::vector<std::string> repeated() const {
-        std::vector<std::string> notes;
+    // What was given, once CLI11 has parsed.
+    GivenOptions read() const {
+        GivenOptions out;
         for (const auto& [name, option] : mOptions)
-            if (option->count() > 1)
-                notes.push_back(name + " is given " + std::to_string(option->count()) + " times: the last, " +
-                                core::quoted(mValues.at(name)) + ", counts");
+            if (option->count() > 0) out.values[name] = {mValues.at(name), option->count()};
         for (const auto& [name, option] : mFlags)
-            if (option->count() > 1)
-                notes.push_back(name + " is given " + std::to_string(option->count()) + " times: the last, " +
-                                (mFlagValues.at(name) ? "true" : "false") + ", counts");
-        return notes;
-    }
-    // The options given here, by their table name.
-    std::vector<std::string> given() const {
-        std::vector<std::string> names;
-        if (mLightOption && mLightOption->count() > 0) names.push_back("--light");
+            if (option->count() > 0) out.flags[name] = {mFlagValues.at(name), option->count()};
         for (const auto& [name, option] : mCommandFlags)
-            if (option->count() > 0) names.push_back(name);
-        for (const auto& [name, option] : mOptions)
-            if (option->count() > 0) names.push_back(name);
-        for (const auto& [name, option] : mFlags)
-            if (option->count() > 0) names.push_back(name);
-        return names;
+            if (option->count() > 0) {
+                const std::string last = option->results().empty() ? "" : option->results().back();
+                out.commandFlags[name] = last != "false" && last != "-1";  // --json=false (CLI11 writes false as -1)
+            }
+        out.lights = mLights;
+        return out;
     }
 
 private:
@@ -162,241 +71,6 @@ private:
     std::vector<std::string> mLights;
     CLI::Option* mLightOption = nullptr;
 };
-
-// The command's options, then those given on the top level before the command.
-class Given {
-public:
-    Given(const RawOptions& command, const RawOptions* top) : mCommand(command), mTop(top) {}
-    std::optional<std::string> operator[](const std::string& name) const {
-        if (auto v = mCommand.value(name)) return v;
-        return mTop ? mTop->value(name) : std::nullopt;
-    }
-    // A flag's value where it was given.
-    std::optional<bool> flag(const std::string& name) const {
-        if (auto v = mCommand.flag(name)) return v;
-        return mTop ? mTop->flag(name) : std::nullopt;
-    }
-    // The --light options: the command's, or those given before it.
-    const std::vector<std::string>& lights() const {
-        return !mCommand.lights().empty() || !mTop ? mCommand.lights() : mTop->lights();
-    }
-    bool commandFlag(const std::string& name) const {
-        return mCommand.commandFlag(name) || (mTop && mTop->commandFlag(name));
-    }
-    std::size_t count(const std::string& name) const { return mCommand.count(name) + (mTop ? mTop->count(name) : 0); }
-    std::vector<std::string> repeated() const {
-        std::vector<std::string> notes = mCommand.repeated();
-        if (mTop)
-            for (std::string& note : mTop->repeated()) notes.push_back(std::move(note));
-        return notes;
-    }
-    bool has(const std::string& name) const {
-        if (name == "--light") return !lights().empty();
-        // A command's flag (an option of the table without a value: --real-size, --gizmos, --json).
-        const bool flagOfACommand = std::any_of(commandOptions().begin(), commandOptions().end(),
-                                                [&](const OptionSpec& spec) { return spec.name == name && spec.value.empty(); });
-        if (flagOfACommand) return commandFlag(name);
-        const core::Parameter* p = name.starts_with("--") ? core::findParameter(name.substr(2)) : nullptr;
-        return p && p->type == core::ParameterType::Flag ? flag(name).value_or(false) : bool((*this)[name]);
-    }
-
-private:
-    const RawOptions& mCommand;
-    const RawOptions* mTop;
-};
-
-// The file an option writes (-o; eggs --plot): named by its format, in a folder that exists.
-void checkOutput(Command command, const std::string& text, const std::string& option = "-o", bool animation = false) {
-    const std::filesystem::path path(text);
-    const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
-    if (command == Command::Export) {
-        if (!named || !io::meshFormatFromPath(path)) throw UsageError(option + " must name a .obj, .ply, .stl or .glb file" + got(text));
-    } else if (animation) {
-        if (!named || !(core::endsWithIgnoringCase(text, ".gif") || core::endsWithIgnoringCase(text, ".webp")))
-            throw UsageError(option + " must name a .gif or .webp file for --turntable" + got(text));
-    } else if (!named || !core::endsWithIgnoringCase(text, ".png")) {
-        throw UsageError(option + " must name a .png file" + got(text));
-    }
-    const std::filesystem::path dir = io::folderOf(path);
-    std::error_code error;
-    if (!std::filesystem::is_directory(dir, error))
-        throw UsageError(option + ": the folder " + core::quoted(dir.string()) + " does not exist: create it first (mkdir -p " +
-                         core::quoted(dir.string()) + ") or name a file in another folder");
-    if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(text));
-}
-
-// The scene: the scene file's settings (--scene), then those given on the command line, applied
-// in the parameter table's order.
-core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes, core::SceneInput& input) {
-    if (auto file = o["--scene"]) {
-        try {
-            input = io::loadScene(*file);
-        } catch (const io::SceneError& e) {
-            throw UsageError(e.what());
-        }
-    }
-    // A stage or an egg preset given here brings its own parts, as it does without a file: the
-    // file's lights, object, colour, normals, k_s and shininess give way to the stage's, its
-    // egg's sizes to the preset's (options given here still override both).
-    const auto drop = [&](std::span<const std::string_view> names) {
-        std::erase_if(input.settings, [&](const core::Setting& s) {
-            return std::find(names.begin(), names.end(), s.parameter->name) != names.end();
-        });
-    };
-    if (o["--stage"]) {
-        input.lights.reset();
-        drop(core::stageParameters());
-    }
-    static constexpr std::string_view PRESET_SIZES[] = {"egg-breadth", "egg-shift", "egg-d4"};
-    if (o["--egg-preset"]) drop(PRESET_SIZES);
-    if (!o.lights().empty()) {
-        if (o.lights().size() > std::size_t(core::MAX_LIGHTS))
-            throw UsageError("--light is given " + std::to_string(o.lights().size()) + " times: a scene has at most " +
-                             std::to_string(core::MAX_LIGHTS) + " lights");
-        input.lights.emplace();
-        for (const std::string& spec : o.lights()) {
-            try {
-                input.lights->push_back(core::parseLightSpec(spec, int(input.lights->size())));
-            } catch (const core::ParameterError& e) {
-                const std::string what = e.what();  // where it names the value, not the whole SPEC again
-                throw UsageError("--light " + std::to_string(input.lights->size()) + ": " + what +
-                                 (what.find(", got ") == std::string::npos ? got(spec) : ""));
-            }
-        }
-        input.lightsOrigin = "--light";
-    }
-    for (const core::Parameter& p : core::parameters()) {
-        const std::string name = optionName(p);
-        if (p.type == core::ParameterType::Flag) {
-            if (auto v = o.flag(name)) input.add({&p, *v, name, ""});
-            continue;
-        }
-        const auto text = o[name];
-        if (!text) continue;
-        try {
-            input.add({&p, core::parseParameter(p, *text), name, p.type == core::ParameterType::Path ? "" : core::quoted(*text)});
-        } catch (const core::ParameterError& e) {
-            throw UsageError(name + " " + e.what() + got(*text) + e.hint);
-        }
-    }
-    const auto loadPattern = [&](const std::string& text, const std::string& origin) {
-        try {
-            io::Pattern pattern = io::loadPattern(text);
-            for (const std::string& note : pattern.notes) notes.push_back(origin + " " + core::quoted(text) + ": " + note);
-            const bool file = core::endsWithIgnoringCase(text, ".toml");
-            return core::PatternChoice{std::move(pattern.ornament), pattern.name, file ? text : std::string()};
-        } catch (const io::PatternError& e) {
-            throw core::ParameterError(e.what());
-        }
-    };
-    try {
-        return core::buildScene(input, loadPattern);
-    } catch (const core::ParameterError& e) {
-        throw UsageError(e.what());
-    }
-}
-
-CommandLine interpret(Command command, const Given& o) {
-    for (const OptionSpec& spec : commandOptions())  // an empty value (--scene '') is none
-        if (!spec.value.empty() && o[spec.name] && o[spec.name]->empty())
-            throw UsageError(spellings(spec.name).back() + " needs a value: " + spec.value + got(""));
-    CommandLine c;
-    c.command = command;
-    if (const std::size_t scenes = o.count("--scene"); scenes > 1)
-        throw UsageError("--scene is given " + std::to_string(scenes) +
-                         " times: a command reads one scene file (options after it override it)");
-    c.notes = o.repeated();
-    core::SceneInput input;
-    c.state = interpretScene(o, c.notes, input);
-    c.sceneFile = o["--scene"].value_or("");
-    const core::SceneState& s = c.state;
-    if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
-    if (o.commandFlag("--real-size")) {
-        if (o["--scale"]) throw UsageError("--real-size and --scale both set the size: give one of them");
-        const core::Species* species = s.isEgg() && !s.egg.species.empty() ? core::findSpecies(s.egg.species) : nullptr;
-        if (!species)
-            throw UsageError("--real-size needs a measured egg: --egg-species NAME (lightlab eggs lists them) or a measured "
-                             "--egg-preset, on an egg (hugelschaffer, universal-egg, pisanka), not the " +
-                             std::string(core::objectName(s.effectiveObject())) +
-                             (s.isEgg() ? std::string(" without a species") : std::string()));
-        c.scale = species->lengthMm() / s.egg.length;  // the file's units are millimetres
-    }
-    if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
-    if (auto v = o["--scene-out"]) c.sceneOut = sceneFileToWrite("--scene-out", *v);
-    // --compare, or the scene file's `compare` (for the window and render; the others note it).
-    const std::optional<std::string> compare = o["--compare"] ? o["--compare"] : input.compare;
-    const std::string compareOrigin = o["--compare"] ? "--compare" : input.compareOrigin;
-    if (compare && command != Command::View && command != Command::Render) {
-        c.notes.push_back(compareOrigin + " changes nothing here: " + COMMAND_NAMES[int(command)] +
-                          " makes one scene, the one both halves share");
-    } else if (compare) {
-        try {
-            core::Comparison comparison = core::parseComparison(*compare);
-            core::SceneState sides[2];
-            for (bool right : {false, true}) sides[right] = core::comparedSide(c.state, comparison, right);  // both valid
-            // Halves that draw one picture: the size is the half's whatever the value, or the
-            // parameter changes nothing in this scene (an egg's on the cube).
-            const std::string parameter = "--" + std::string(comparison.parameter->name);
-            const auto only = [&](const std::string& n) { return n == parameter; };
-            for (core::SceneState& side : sides) side.width = s.width, side.height = s.height;
-            const std::vector<std::string> unused = unusedOptions(command, only, s);  // "--x changes nothing here: why"
-            const std::string why = sides[0] == sides[1] ? "both halves draw the same picture"
-                                    : unused.empty()     ? ""
-                                                         : unused.front().substr(unused.front().find(": ") + 2);
-            if (!why.empty())
-                c.notes.push_back(compareOrigin + " " + std::string(comparison.parameter->name) + " changes nothing here: " + why);
-            c.compare = std::move(comparison);
-        } catch (const core::ParameterError& e) {
-            throw UsageError(compareOrigin + " " + std::string(e.what()) + got(*compare));
-        }
-    }
-    if (auto v = o["--panel"]) {
-        if (*v != "show" && *v != "hide") throw UsageError("--panel must be one of show, hide" + got(*v));
-        c.panel = *v == "show";
-    }
-    if (auto v = o["--ui-scale"]) c.uiScale = float(numberIn("--ui-scale", *v, 0.5, 4.0));
-
-    if (auto v = o["--turntable"]) c.turntable = int(numberIn("--turntable", *v, 2, 720, true));
-    if (auto v = o["--fps"]) {
-        c.fps = numberIn("--fps", *v, 1, 100);
-        if (!c.turntable) c.notes.push_back("--fps changes nothing here: it is the --turntable's frame rate");
-    }
-    if (auto v = o["-o,--output"]) {
-        if (command != Command::Check) checkOutput(command, *v, "-o", c.turntable > 0);
-        c.output = *v;
-    } else if (command != Command::View && command != Command::Check) {
-        c.output = command == Command::Export ? "lightlab.obj" : c.turntable ? "lightlab.gif" : "lightlab.png";
-    }
-    if (command == Command::Export) exportNotes(c, o.commandFlag("--real-size"), [&](const std::string& n) { return o.has(n); });
-    c.gizmos = o.commandFlag("--gizmos");
-    c.json = o.commandFlag("--json");
-    if (auto v = o["--tolerance"]) c.tolerance = int(numberIn("--tolerance", *v, 0, 64, true));
-    if (auto v = o["--fovy"]) c.fovy = numberIn("--fovy", *v, 10, 120);
-    c.probeX = s.width / 2;
-    c.probeY = s.height / 2;
-    // A pixel of the picture, X,Y from its top-left corner (--at, --show-vectors).
-    const auto pixel = [&](const std::string& option, const std::string& text) {
-        const auto xy = toPair(text);
-        if (!xy || xy->first < 0 || xy->first >= s.width || xy->second < 0 || xy->second >= s.height)
-            throw UsageError(option + " must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
-                             std::to_string(s.height) + " picture" + got(text));
-        return *xy;
-    };
-    if (auto v = o["--at"]) std::tie(c.probeX, c.probeY) = pixel("--at", *v);
-    if (auto v = o["--show-vectors"]) {
-        const std::pair<int, int> xy = pixel("--show-vectors", *v);
-        if (c.turntable) throw UsageError("--show-vectors and --turntable: the vectors are at one pixel of one picture, give one of them");
-        if (c.compare) throw UsageError("--show-vectors and --compare: the vectors are at one pixel of one scene, give one of them");
-        c.vectorsAt = xy;
-    }
-    c.screenshotDir = o["--screenshot-dir"].value_or(".");
-    std::error_code error;
-    if (c.screenshotDir.empty() || !std::filesystem::is_directory(c.screenshotDir, error))
-        throw UsageError("--screenshot-dir must name an existing folder" + got(c.screenshotDir));
-    for (std::string& note : unusedOptions(command, [&](const std::string& n) { return o.has(n); }, s))
-        c.notes.push_back(std::move(note));
-    return c;
-}
 
 // " (did you mean x?)" when one of `known` is close to what was written.
 std::string didYouMean(const std::string& written, const std::vector<std::string>& known) {
@@ -446,25 +120,7 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
     throw UsageError("unexpected argument " + core::quoted(arg) + " after " + where + hint + "; see " + help);
 }
 
-// check's screenshots (at least one; each that is no picture is said when it is read, and the
-// others still checked) and its -o: a .png for one screenshot, a folder (that exists) for several.
-void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
-    if (files.empty())
-        throw UsageError("check needs a screenshot: lightlab check SCREENSHOT.png [scene options] (see lightlab check --help)");
-    c.checkFiles = files;
-    if (c.output.empty()) return;
-    std::error_code error;
-    if (files.size() > 1 || std::filesystem::is_directory(c.output, error)) {
-        if (!std::filesystem::is_directory(c.output, error))
-            throw UsageError("-o must name a folder that exists when check has several screenshots (each NAME-check.png "
-                             "is written in it)" + got(c.output));
-        return;
-    }
-    checkOutput(Command::Render, c.output, "-o");
-}
-
 }  // namespace
-
 
 std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
@@ -597,29 +253,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         for (const CLI::Option* option : eggsOptions)
             if (option->count() > 0 && option->as<std::string>().empty())
                 throw UsageError(option->get_name() + " needs a value: " + option->get_type_name() + got(""));
-        CommandLine c;
-        c.command = Command::Eggs;
-        c.eggsSearch = eggsSearch;
-        if (!eggsSort.empty()) {
-            const std::string_view columns(EGG_COLUMNS);
-            bool known = false;
-            for (std::size_t at = 0; at < columns.size();) {
-                const std::size_t end = std::min(columns.find(',', at), columns.size());
-                known = known || columns.substr(at, end - at) == eggsSort;
-                at = end + 2;
-            }
-            if (!known) throw UsageError("--sort must be one of " + std::string(EGG_COLUMNS) + got(eggsSort));
-            c.eggsSort = eggsSort;
-        }
-        if (!eggsPlot.empty()) {
-            checkOutput(Command::Render, eggsPlot, "--plot");
-            c.eggsPlot = eggsPlot;
-        }
-        if (!eggsFormat.empty()) {
-            if (eggsFormat != "table" && eggsFormat != "csv") throw UsageError("--format must be one of table, csv" + got(eggsFormat));
-            c.eggsFormat = eggsFormat;
-        }
-        return c;
+        return interpretEggs(eggsSearch, eggsSort, eggsFormat, eggsPlot);
     }
     int index = 0;
     for (int i = 0; i < int(COMMANDS); ++i)
@@ -636,13 +270,14 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     if (!app.remaining().empty()) leftOver(app.remaining().front(), command, false);
     // Options given before the command belong to the window; those the command lacks are refused.
     if (commandGiven)
-        for (const std::string& name : top.given())
+        for (const std::string& name : top.read().names())
             for (const OptionSpec& spec : options())
                 if (spec.name == name && !(spec.commands & (1u << index)))
                     throw UsageError(spellings(spec.name).back() + " is not an option of " + COMMAND_NAMES[index] +
                                      ": it is for " + commandsOf(spec.commands));
+    const GivenOptions topGiven = top.read(), commandGiven_ = raw[std::size_t(index)]->read();
     CommandLine c =
-        commandGiven ? interpret(command, Given(*raw[std::size_t(index)], &top)) : interpret(command, Given(top, nullptr));
+        commandGiven ? interpret(command, Given(commandGiven_, &topGiven)) : interpret(command, Given(topGiven, nullptr));
     if (command == Command::Check) checkFiles(c, files);
     refuseOutputsOverInputs(c);
     return c;

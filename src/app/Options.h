@@ -1,5 +1,8 @@
 #pragma once
-// The command line shared by `lightlab [view]`, `lightlab render` and `lightlab export`.
+// The command line of every command: what it holds once read (CommandLine), and its parser.
+// Options.cpp wires CLI11 from the tables (core::parameters(), app/CommandTable.h) and says in our
+// own words what it leaves over or refuses; app/Interpret.cpp reads what it split into a
+// CommandLine, and app/OptionRules.cpp notes what changes nothing.
 #include "core/Comparison.h"
 #include "core/SceneState.h"
 #include "core/Text.h"
