@@ -184,21 +184,11 @@ bool sameScene(const app::CommandLine& a, const app::CommandLine& b) {
 void checkCommandLine(const app::CommandLine& c) {
     const core::SceneState& s = c.state;
     auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-    if (!in(s.lights[0].ambient, 0, 1)) fuzz::fail("an accepted ambient outside [0, 1]", std::to_string(s.lights[0].ambient));
-    if (!fuzz::unitColor(s.lights[0].color)) fuzz::fail("an accepted light colour outside [0, 1]", "");
-    if (s.objectColor && !fuzz::unitColor(*s.objectColor)) fuzz::fail("an accepted object colour outside [0, 1]", "");
+    // Each value within its row's range (from the tables); then what the rows cannot say alone.
+    fuzz::checkRows(s);
     if (!fuzz::finite(s.lights[0].direction) || std::abs(glm::length(s.lights[0].direction) - 1.0f) > 1e-3f)
         fuzz::fail("an accepted light direction that is not a finite unit vector", "");
     if (auto problem = core::validateLights(s.lights)) fuzz::fail("accepted lights the model cannot use", *problem);
-    for (const core::LightSource& l : s.lights)
-        if (!fuzz::unitColor(l.color) || !in(l.ambient, 0, 1) || !fuzz::finite(l.position))
-            fuzz::fail("an accepted light with a colour, ambient or position out of range", "");
-    if (!in(s.specular, 0, 1) || !in(s.shininess, 1, 1024) || !in(s.gamma, 1, 3))
-        fuzz::fail("an accepted specular, shininess or gamma outside its range", "");
-    if (!fuzz::finite(s.eye) || s.eye == glm::vec3(0.0f) || !fuzz::unitColor(s.background))
-        fuzz::fail("an accepted eye at the origin or a background outside [0, 1]", "");
-    if (!in(s.rotateX, -36000, 36000) || !in(s.rotateY, -36000, 36000))
-        fuzz::fail("an accepted rotation outside [-36000, 36000]", "");
     checkLength("--egg-a", s.eggA);
     checkLength("--egg-b", s.eggB);
     checkLength("egg length", s.egg.length);

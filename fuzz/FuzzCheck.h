@@ -2,12 +2,15 @@
 // What the fuzz targets hold every outcome to: a message is one printable line of at most
 // MAX_MESSAGE bytes; an ornament that was accepted is one the program can draw. A broken rule
 // prints what broke it (escaped) and aborts, which libFuzzer records as a crash.
+#include "core/LightSpec.h"
 #include "core/Ornament.h"
+#include "core/Parameters.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -81,6 +84,32 @@ inline bool unitColor(const glm::vec3& c) {
 // [0, 1]; and drawn on the CPU on a grid over a default-sized egg (2.6 long, 1.9 across, the
 // poles included) it gives colours in [0, 1], layers that exist and finite ranges, with UBSan
 // watching every conversion on the way.
+// Every value an accepted state holds passes its own row's check, from the tables: each
+// parameter the state gives (core::parameters()) and each field of each light
+// (core::lightFields()), so that a range changed in its row is the range the fuzzers hold to.
+inline void checkRows(const core::SceneState& s) {
+    for (const core::Parameter& p : core::parameters()) {
+        if (!p.get || p.type == core::ParameterType::Path || p.type == core::ParameterType::Name) continue;
+        std::optional<core::ParameterValue> value = p.get(s);
+        if (!value) continue;
+        try {
+            core::checkParameter(p, *value);
+        } catch (const core::ParameterError& e) {
+            fail("an accepted state whose value breaks its row", std::string(p.name) + " " + e.what());
+        }
+    }
+    for (const core::LightSource& light : s.lights)
+        for (const core::LightField& f : core::lightFields()) {
+            if (!(f.kinds & (1u << unsigned(light.kind)))) continue;
+            core::ParameterValue value = f.get(light);
+            try {
+                core::checkLightField(f, value);
+            } catch (const core::ParameterError& e) {
+                fail("an accepted light whose field breaks its row", std::string(f.name) + " " + e.what());
+            }
+        }
+}
+
 inline void checkOrnament(const core::Ornament& o, std::string_view where) {
     const std::string w(where);
     if (o.layers.size() > std::size_t(core::MAX_MOTIFS)) fail(w + ": more motifs than MAX_MOTIFS", std::to_string(o.layers.size()));

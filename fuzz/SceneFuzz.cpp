@@ -30,22 +30,14 @@ core::PatternChoice presetsOnly(const std::string& text, const std::string&) {
     }
 }
 
-bool in(float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
+// Each value within its row's range (from the tables), and what only the whole state can say.
 void checkState(const core::SceneState& s) {
     if (auto problem = core::validateLights(s.lights)) fuzz::fail("an accepted scene with bad lights", *problem);
-    for (const core::LightSource& l : s.lights) {
-        if (!fuzz::unitColor(l.color) || !in(l.ambient, 0, 1)) fuzz::fail("an accepted light colour or ambient outside [0, 1]", "");
+    fuzz::checkRows(s);
+    for (const core::LightSource& l : s.lights)
         if (!fuzz::finite(l.position) || !fuzz::finite(l.direction) || !fuzz::finite(l.attenuation))
             fuzz::fail("an accepted light with a number that is not finite", "");
-    }
-    if (!in(s.specular, 0, 1) || !in(s.shininess, 1, 1024) || !in(s.gamma, 1, 3) || !in(s.zoom, 1, 10))
-        fuzz::fail("an accepted specular, shininess, gamma or zoom outside its range", "");
-    if (!fuzz::finite(s.eye) || s.eye == glm::vec3(0.0f) || !fuzz::unitColor(s.background))
-        fuzz::fail("an accepted eye at the origin or a background outside [0, 1]", "");
-    if (s.width < core::MIN_SIZE || s.width > core::MAX_SIZE || s.height < core::MIN_SIZE || s.height > core::MAX_SIZE)
-        fuzz::fail("an accepted size outside [16, 8192]", "");
-    if (s.objectColor && !fuzz::unitColor(*s.objectColor)) fuzz::fail("an accepted object colour outside [0, 1]", "");
 }
 
 }  // namespace

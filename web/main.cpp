@@ -235,7 +235,6 @@ EMSCRIPTEN_KEEPALIVE int ll_gizmos() { return int(page.gizmos); }
 // "parameters" (name, type, lo, hi, choices, value, help, valueName) and "lights" (each as
 // core::formatLightSpec writes it).
 EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
-    static constexpr const char* TYPES[] = {"number", "integer", "flag", "choice", "triple", "pair", "list", "path", "name"};
     std::string out = "{\"parameters\":[";
     bool first = true;
     for (const core::Parameter& p : core::parameters()) {
@@ -247,7 +246,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
         std::snprintf(range, sizeof range, "%.17g,\"hi\":%.17g", p.lo, p.hi);
         out.append(first ? "" : ",")
             .append("{\"name\":").append(json(p.name))
-            .append(",\"type\":\"").append(TYPES[int(p.type)]).append("\"")
+            .append(",\"type\":\"").append(core::typeName(p.type)).append("\"")
             .append(",\"lo\":").append(range)
             .append(",\"upperOpen\":").append(p.upperOpen ? "true" : "false")
             .append(",\"choices\":[").append(choices).append("]")

@@ -273,8 +273,16 @@ std::string windowTitle(const core::SceneState& s) {
         title += " | " + titled(s, "specular") + " " + setting(s, "specular-model") + ", " + titled(s, "shininess");
     if (s.shading == core::Shading::Vertex || pastTheSheetsLight(s))
         title += " | " + setting(s, "shading") + " " + std::string(core::findParameter("shading")->title);
-    if (s.gamma != 1.0f) title += " | " + titled(s, "gamma");
-    if (s.terms != core::Terms{}) title += " | " + titled(s, "terms");
+    // Every other row with a title where the state differs from the sheet's (gamma, terms, and a
+    // new parameter given a .title), then the samples and the mistake.
+    static const core::SceneState sheet;
+    for (const core::Parameter& p : core::parameters()) {
+        const std::string_view n = p.name;
+        if (p.title.empty() || p.lightZero || n == "pattern" || n == "specular" || n == "shininess" || n == "shading" ||
+            n == "mistake")
+            continue;
+        if (const auto value = p.get(s); value && value != p.get(sheet)) title += " | " + titled(s, n);
+    }
     if (s.samples > 1) title += " | " + std::to_string(s.samples) + " samples";
     if (s.mistake != core::Mistake::None) title += " | " + titled(s, "mistake");
     return title;

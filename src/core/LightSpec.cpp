@@ -52,8 +52,8 @@ const LightField LIGHT_FIELDS[] = {
 
 }  // namespace
 
-std::string allowedText(const LightField& f) {
-    return allowed(f.type, {}, {}, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen);
+std::string allowedText(const LightField& f, bool arrays) {
+    return allowed(f.type, {}, {}, f.lo, f.hi, f.choices, f.nonZero, f.ordered, f.upperOpen, arrays);
 }
 
 void checkLightField(const LightField& f, ParameterValue& value) {

@@ -29,7 +29,8 @@ std::span<const LightField> lightFields();
 const LightField* findLightField(std::string_view name);
 // The same checks as for a parameter, for a light's field.
 void checkLightField(const LightField& f, ParameterValue& value);
-std::string allowedText(const LightField& f);
+// What a field allows, "must be ..."; with `arrays`, in a scene file's words.
+std::string allowedText(const LightField& f, bool arrays = false);
 std::string_view lightKindName(LightKind kind);
 // What is wrong with a light's fields: one missing that its kind needs, one its kind ignores, a
 // value its field does not allow (the caller says what was written), or the light as a whole

@@ -4,6 +4,7 @@
 // a wrong one.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -21,6 +22,9 @@ enum class ParameterType {
     Path,       // a preset name of `choices` or a file (resolved by the caller: the pattern)
     Name,       // a name its setter looks up (a species of the table), any non-empty text here
 };
+
+// The type's name in lower case ("number", "triple"): the web page's panel picks its widget by it.
+std::string_view typeName(ParameterType type);
 
 // A parameter's value: a flag, a number, a text (Choice, Path) or several numbers or names.
 using ParameterValue = std::variant<bool, double, std::string, std::vector<double>, std::vector<std::string>>;

@@ -46,15 +46,16 @@ const Parameter PARAMETERS[] = {
          if (!s.object) return std::nullopt;
          return std::string(objectName(*s.object));
      },
-     .mesh = true},
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return std::string(objectName(s.effectiveObject())); }},
     {.name = "ambient", .type = T::Number, .valueName = "A", .lo = 0, .hi = 1, .defaultText = "0.5",
      .help = "A_l, light 0's ambient light", .title = "ambient",
      .set = [](SceneState& s, const Value& v) { light0(s).ambient = float(number(v)); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.lights[0].ambient); }, .lightZero = true},
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.lights[0].ambient); }, .lightZero = true, .lightField = "ambient"},
     {.name = "light-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "1,1,1",
      .help = "C_l, light 0's colour",
      .set = [](SceneState& s, const Value& v) { light0(s).color = vec(v); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].color); }, .lightZero = true},
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].color); }, .lightZero = true, .lightField = "color"},
     {.name = "light-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF, .defaultText = "0,-1,0",
      .help = "L, the direction light 0 travels (a directional light), normalised", .nonZero = true,
      .set =
@@ -62,7 +63,7 @@ const Parameter PARAMETERS[] = {
              // A spot light's axis is --spot-dir: this is a directional light's direction only.
              if (light0(s).kind == LightKind::Directional) light0(s).direction = unit(v);
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true},
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true, .lightField = "direction", .lightKinds = 3},
     {.name = "light-pos", .type = T::Triple, .valueName = "X,Y,Z", .lo = -1000, .hi = 1000,
      .help = "makes light 0 a point light at this position (world space)",
      .set =
@@ -70,7 +71,7 @@ const Parameter PARAMETERS[] = {
              if (light0(s).kind == LightKind::Directional) light0(s).kind = LightKind::Point;
              light0(s).position = vec(v);
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].position); }, .lightZero = true},
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].position); }, .lightZero = true, .lightField = "position"},
     {.name = "attenuation", .type = T::Triple, .valueName = "C,L,Q", .lo = 0, .hi = 1000, .defaultText = "1,0,0",
      .help = "light 0's k_c, k_l, k_q: att = 1 / (k_c + k_l d + k_q d^2) (point and spot lights)", .nonZero = true,
      .set =
@@ -78,7 +79,7 @@ const Parameter PARAMETERS[] = {
              // A directional light has none (what it holds would be lost on writing the scene).
              if (light0(s).kind != LightKind::Directional) light0(s).attenuation = vec(v);
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].attenuation); }, .lightZero = true},
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].attenuation); }, .lightZero = true, .lightField = "attenuation"},
     {.name = "spot-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF,
      .help = "with --light-pos: makes light 0 a spot light pointing this way", .nonZero = true,
      .set =
@@ -89,7 +90,7 @@ const Parameter PARAMETERS[] = {
              light0(s).kind = LightKind::Spot;
              light0(s).direction = unit(v);
          },
-     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true},
+     .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true, .lightField = "direction", .lightKinds = 4},
     {.name = "spot-angles", .type = T::Pair, .valueName = "INNER,OUTER", .lo = 0, .hi = 90, .defaultText = "20,30",
      .help = "light 0's spot half-angles in degrees, soft between them", .ordered = true, .upperOpen = true,
      .set =
@@ -101,7 +102,7 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> {
          return std::vector<double>{s.lights[0].innerDegrees, s.lights[0].outerDegrees};
      },
-     .lightZero = true},
+     .lightZero = true, .lightField = "angles"},
     {.name = "object-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "the stage's",
      .help = "C_m, the material colour (the pisanka's last dye)",
      .set = [](SceneState& s, const Value& v) { s.objectColor = vec(v); },
@@ -109,7 +110,8 @@ const Parameter PARAMETERS[] = {
          if (!s.objectColor) return std::nullopt;
          return of(*s.objectColor);
      },
-     .mesh = true},
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveObjectColor()); }},
     {.name = "rotate-x", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
      .help = "rot_x in degrees",
      .set = [](SceneState& s, const Value& v) { s.rotateX = float(number(v)); },
@@ -197,7 +199,8 @@ const Parameter PARAMETERS[] = {
          if (!s.egg.d4) return std::nullopt;
          return *s.egg.d4;
      },
-     .mesh = true},
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return s.egg.effectiveD4(); }},
     {.name = "pattern", .type = T::Path, .valueName = "P", .defaultText = "classic",
      .help = "the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
              ".toml file (docs/patterns.md)",
@@ -219,7 +222,8 @@ const Parameter PARAMETERS[] = {
          if (!s.stacks) return std::nullopt;
          return double(*s.stacks);
      },
-     .mesh = true},
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.effectiveStacks()); }},
     {.name = "slices", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
      .defaultText = "10; eggs 96", .help = "segments around X",
      .set = [](SceneState& s, const Value& v) { s.slices = int(number(v)); },
@@ -227,7 +231,8 @@ const Parameter PARAMETERS[] = {
          if (!s.slices) return std::nullopt;
          return double(*s.slices);
      },
-     .mesh = true},
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.effectiveSlices()); }},
     {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_NAMES,
      .defaultText = "flat; eggs smooth", .help = "flat (per quad, eq. 7-12) or smooth (analytic)",
      .set = [](SceneState& s, const Value& v) { s.normals = *parseNormals(text(v)); },
@@ -235,7 +240,8 @@ const Parameter PARAMETERS[] = {
          if (!s.normals) return std::nullopt;
          return std::string(normalsName(*s.normals));
      },
-     .mesh = true},
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return std::string(normalsName(s.effectiveNormals())); }},
     {.name = "two-sided", .type = T::Flag, .help = "|A_d| as eq. 3 writes it instead of max(0, A_d): n flipped per light",
      .set = [](SceneState& s, const Value& v) { s.twoSided = std::get<bool>(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.twoSided; }},
@@ -337,14 +343,21 @@ std::vector<std::string> termNames(const Terms& terms) {
     return names;
 }
 
+const Parameter* lightZeroParameter(std::string_view field, LightKind kind) {
+    for (const Parameter& p : PARAMETERS)
+        if (p.lightZero && p.lightField == field && (p.lightKinds & (1u << unsigned(kind)))) return &p;
+    return nullptr;
+}
+
 const Parameter* findParameter(std::string_view name) {
     for (const Parameter& p : PARAMETERS)
         if (p.name == name) return &p;
     return nullptr;
 }
 
-std::string allowedText(const Parameter& p) {
-    const std::string text = allowed(p.type, p.valueName, p.rangeText, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen);
+std::string allowedText(const Parameter& p, bool arrays) {
+    const std::string text =
+        allowed(p.type, p.valueName, p.rangeText, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, arrays);
     return p.word.empty() ? text : text + ", or " + std::string(p.word);
 }
 

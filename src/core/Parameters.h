@@ -41,10 +41,21 @@ struct Parameter {
     // not given) or it lives in the lights (written as [[light]] tables).
     std::optional<ParameterValue> (*get)(const SceneState&) = nullptr;
     bool lightZero = false;  // a field of light 0 (written in its [[light]] table, not as a key)
+    // For a field of light 0: the [[light]] key it sets, for the kinds of light in `lightKinds`
+    // (bit 0 directional, 1 point, 2 spot: light-dir is a directional light's direction, spot-dir
+    // a spot's), so that the panel edits light 0's key through its option.
+    std::string_view lightField = {};
+    unsigned lightKinds = 7;
     // Written into a mesh file by `export` (the object's shape and colours); every other
     // parameter belongs to the picture alone, and export notes that it changes nothing.
     bool mesh = false;
+    // What the state draws where `get` gives nothing (the stage's object, its normals, ...): the
+    // panel shows it.
+    std::optional<ParameterValue> (*effective)(const SceneState&) = nullptr;
 };
+// The option of light 0's [[light]] key `field` for a light of this kind ("direction" of a spot:
+// "spot-dir"), or null.
+const Parameter* lightZeroParameter(std::string_view field, LightKind kind);
 
 // Every parameter, in the order they are applied (the stage first: it brings its defaults; the
 // egg's length before its preset, which is scaled to it; light 0's position before its spot axis).
@@ -52,7 +63,9 @@ std::span<const Parameter> parameters();
 const Parameter* findParameter(std::string_view name);
 
 // What a parameter allows, after "--name " or "key ": "must be a number in [0, 1]".
-std::string allowedText(const Parameter& p);
+// With `arrays`, in a scene file's words: "must be an array of three numbers" where the command
+// line writes "must be X,Y,Z, three numbers".
+std::string allowedText(const Parameter& p, bool arrays = false);
 
 // What to say after a wrong value, where it is plainly near a right one: " (did you mean
 // 'pisanka'?)" for a misspelt choice, " (a colour's parts are fractions of 1: ...)" for a colour in

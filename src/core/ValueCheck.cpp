@@ -7,6 +7,25 @@
 #include <cstdio>
 #include <glm/geometric.hpp>
 
+namespace lightlab::core {
+
+std::string_view typeName(ParameterType type) {
+    switch (type) {
+        case ParameterType::Number: return "number";
+        case ParameterType::Integer: return "integer";
+        case ParameterType::Flag: return "flag";
+        case ParameterType::Choice: return "choice";
+        case ParameterType::Triple: return "triple";
+        case ParameterType::Pair: return "pair";
+        case ParameterType::List: return "list";
+        case ParameterType::Path: return "path";
+        case ParameterType::Name: return "name";
+    }
+    return "";
+}
+
+}  // namespace lightlab::core
+
 namespace lightlab::core::values {
 namespace {
 using T = ParameterType;
@@ -40,12 +59,12 @@ std::string interval(double lo, double hi, bool upperOpen) {
 
 // The words after "must be", from the fields a parameter and a light field share.
 std::string allowed(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
-                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen) {
+                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays) {
     const bool bounded = std::isfinite(lo);
     const std::string range = !rangeText.empty() ? " in " + std::string(rangeText)
                               : bounded          ? " in " + interval(lo, hi, upperOpen)
                                                  : "";
-    const std::string names = valueName.empty() ? "" : std::string(valueName) + ", ";
+    const std::string names = arrays ? "an array of " : valueName.empty() ? "" : std::string(valueName) + ", ";
     switch (type) {
         case T::Number: return "must be a number" + range;
         case T::Integer: return "must be an integer" + range;
@@ -56,11 +75,13 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
             return "must be the name of a species of the table, at most " + std::to_string(MAX_SPECIES_NAME) +
                    " characters (lightlab eggs lists them)";
         case T::Triple:
-            if (valueName == "R,G,B") return "must be R,G,B with each a number" + range;
+            if (valueName == "R,G,B") return (arrays ? "must be [r, g, b] with each a number" : "must be R,G,B with each a number") + range;
             return "must be " + names + "three numbers" + range + (nonZero ? (bounded ? ", not all zero" : " not all zero") : "");
         case T::Pair:
             return "must be " + names + "two numbers" + range + (ordered ? ", the first <= the second" : "");
-        case T::List: return "must be a comma-separated list of " + list(choices) + " (at least one)";
+        case T::List:
+            return (arrays ? "must be an array of strings, each one of " : "must be a comma-separated list of ") + list(choices) +
+                   " (at least one)";
     }
     return "";
 }

@@ -35,9 +35,10 @@ std::size_t indexOf(const std::array<std::string_view, N>& names, const Paramete
 std::string list(std::span<const std::string_view> names);
 // "[lo, hi]" or "[lo, hi)".
 std::string interval(double lo, double hi, bool upperOpen);
-// The words after "must be", from the fields a parameter and a light field share.
+// The words from "must be", from the fields a parameter and a light field share; with `arrays`,
+// a scene file's (arrays where the command line writes commas: "must be an array of three numbers").
 std::string allowed(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
-                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen);
+                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays = false);
 // Checks a value against its type and range (a float field as that float: the value becomes
 // it); throws ParameterError(message).
 void check(ParameterType type, double lo, double hi, std::span<const std::string_view> choices, bool nonZero,

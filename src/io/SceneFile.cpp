@@ -102,7 +102,7 @@ private:
 
     ParameterValue read(const core::Parameter& p, const toml::node& node) const {
         std::string must(" ");  // appended piece by piece: GCC 12's -Wrestrict misfires on " " + std::string
-        must.append(tomlAllowed(p.type, core::allowedText(p))).append(", got ").append(describe(node));
+        must.append(core::allowedText(p, true)).append(", got ").append(describe(node));
         auto value = shaped(p.type, node);
         if (const auto* word = node.as_string(); word && !p.word.empty() && word->get() == p.word) value = word->get();
         if (!value) fail(node.source(), std::string(p.name) + must);
@@ -122,19 +122,6 @@ private:
                 if (!mFolder.empty() && mFolder != ".") path = (mFolder / path).string();
         }
         return *value;
-    }
-
-    // A scene file writes arrays where the command line writes commas.
-    static std::string tomlAllowed(ParameterType type, std::string text) {
-        if (type == ParameterType::Triple || type == ParameterType::Pair) {
-            if (text.starts_with("must be R,G,B")) return "must be [r, g, b]" + text.substr(13);
-            // "must be X,Y,Z, three numbers..." -> "must be an array of three numbers..."
-            const std::size_t count = std::min(text.find("three numbers"), text.find("two numbers"));
-            if (count != std::string::npos) return "must be an array of " + text.substr(count);
-        }
-        if (type == ParameterType::List)
-            return "must be an array of strings, each one of ambient, diffuse, specular (at least one)";
-        return text;
     }
 
     std::vector<core::LightSource> lights(const toml::node& node) const {
@@ -185,7 +172,7 @@ private:
                 if (a[0] > a[1] && a[0] >= 0 && a[1] < 90)
                     fail(node->source(), here + ": 'angles': inner must be <= outer, got " + describe(*node));
             }
-            fail(node->source(), here + ": '" + std::string(f.name) + "' " + tomlAllowed(f.type, core::allowedText(f)) +
+            fail(node->source(), here + ": '" + std::string(f.name) + "' " + core::allowedText(f, true) +
                                      ", got " + describe(*node));
         }
     }
@@ -248,7 +235,7 @@ std::string writeScene(const core::SceneState& s, const std::filesystem::path& f
             const auto relative = std::filesystem::relative(file, std::filesystem::absolute(folder, error), error);
             value = relative.empty() || error ? file.string() : relative.string();
         }
-        out.append(p.name).append(" = ").append(tomlValue(value, p.name.starts_with("egg-"))).append("\n");
+        out.append(p.name).append(" = ").append(tomlValue(value, core::isDoubleParameter(p))).append("\n");
     }
     if (comparison)
         out.append("compare = ")

@@ -20,17 +20,6 @@ namespace {
 using core::ParameterType;
 using core::ParameterValue;
 
-// The parameter a field of light 0 stands for (the table's light-zero rows), by the light's kind.
-std::string_view lightZeroParameter(std::string_view field, core::LightKind kind) {
-    if (field == "ambient") return "ambient";
-    if (field == "color") return "light-color";
-    if (field == "direction") return kind == core::LightKind::Spot ? "spot-dir" : "light-dir";
-    if (field == "position") return "light-pos";
-    if (field == "attenuation") return "attenuation";
-    if (field == "angles") return "spot-angles";
-    return {};
-}
-
 bool isColour(std::string_view name) { return name.ends_with("color") || name == "background"; }
 
 double toNumber(const ParameterValue& v) { return std::holds_alternative<double>(v) ? std::get<double>(v) : 0.0; }
@@ -140,21 +129,6 @@ bool valueWidget(const char* label, ParameterType type, std::span<const std::str
 }
 
 
-// What the state draws where it leaves a parameter to the stage (get gives nothing).
-std::optional<ParameterValue> effective(const core::SceneState& s, std::string_view name) {
-    if (name == "object") return std::string(core::objectName(s.effectiveObject()));
-    if (name == "normals") return std::string(core::normalsName(s.effectiveNormals()));
-    if (name == "stacks") return double(s.effectiveStacks());
-    if (name == "slices") return double(s.effectiveSlices());
-    if (name == "egg-d4") return s.egg.effectiveD4();
-    if (name == "object-color") {
-        const glm::vec3 c = s.effectiveObjectColor();
-        return std::vector<double>{c.r, c.g, c.b};
-    }
-    return std::nullopt;
-}
-
-
 }  // namespace
 
 void Panel::parameter(core::SceneState& state, std::string_view name, bool& changed) {
@@ -162,7 +136,7 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
     if (!p || p->lightZero) return;
     mShown.emplace_back(name);
     std::optional<ParameterValue> current = p->get(state);
-    if (!current) current = effective(state, name);
+    if (!current && p->effective) current = p->effective(state);
     ParameterValue value = current.value_or(ParameterValue{});
     std::vector<std::string> presetNames;
     std::vector<std::string_view> choices(p->choices.begin(), p->choices.end());
@@ -229,7 +203,7 @@ void Panel::lights(core::SceneState& state, bool& changed) {
             for (const core::LightField& f : core::lightFields()) {
                 if (!(f.kinds >> int(light.kind) & 1u)) continue;
                 if (i == 0)
-                    if (std::string_view p = lightZeroParameter(f.name, light.kind); !p.empty()) mShown.emplace_back(p);
+                    if (const core::Parameter* p = core::lightZeroParameter(f.name, light.kind)) mShown.emplace_back(p->name);
                 ParameterValue value = f.get(light);
                 const std::string label(f.name);
                 if (!valueWidget(label.c_str(), f.type, f.choices, f.lo, f.hi, f.name == "color", "", value)) continue;

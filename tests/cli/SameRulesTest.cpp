@@ -6,6 +6,8 @@
 #include "support/BinaryTest.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <string>
@@ -119,6 +121,32 @@ TEST_F(SameRules, AnSTLSaysItHasNoColourAndItsSizeInMillimetres) {
     const Result obj = lightlab({"export", "--object", "pisanka", "--pattern", "hutsul", "--stacks", "8", "--slices", "8",
                                  "-o", "x.obj"});
     EXPECT_EQ(obj.err.find("changes nothing"), std::string::npos) << obj.err;
+}
+
+}  // namespace
+
+namespace {
+
+// The hostile values of every number of the table, from its row: just below its lowest and just
+// above its highest value, each refused in one line that names the option and its range.
+TEST_F(SameRules, EveryNumberJustOutsideItsRowsRangeIsRefused) {
+    int tried = 0;
+    for (const core::Parameter& p : core::parameters()) {
+        if ((p.type != core::ParameterType::Number && p.type != core::ParameterType::Integer) || !std::isfinite(p.lo) ||
+            !p.rangeText.empty())
+            continue;
+        const double step = p.type == core::ParameterType::Integer ? 1.0 : std::max(1e-3, (p.hi - p.lo) * 1e-3);
+        for (const double v : {p.lo - step, p.hi + step}) {
+            char text[64];
+            std::snprintf(text, sizeof text, "%.17g", v);
+            const Result r = lightlab({"render", option(p), text});
+            EXPECT_EQ(r.status, 2) << option(p) << " " << text;
+            EXPECT_EQ(r.err, std::string("lightlab: ").append(option(p)).append(" ").append(core::allowedText(p))
+                                 .append(", got '").append(text).append("'\n"));
+            ++tried;
+        }
+    }
+    EXPECT_GE(tried, 30);
 }
 
 }  // namespace
