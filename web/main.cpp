@@ -14,6 +14,7 @@
 #include "io/PatternFile.h"
 #include "io/SceneFile.h"
 #include "core/LightSpec.h"
+#include "core/SceneBuild.h"
 
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
@@ -72,31 +73,27 @@ std::optional<core::Key> translate(std::string_view code, bool shift, bool ctrl)
     return std::nullopt;
 }
 
-std::string joined(const std::vector<app::QueryItem>& items) {
-    std::string out;
-    for (const app::QueryItem& item : items)
-        out.append(out.empty() ? "" : "&").append(item.name).append("=").append(app::percentEncoded(item.value));
-    return out;
+// A pattern for the panel's edit: a preset, or a file the user picked (written under /upload).
+core::PatternChoice patternChoice(const std::string& text, const std::string&) {
+    try {
+        io::Pattern pattern = io::loadPattern(text);
+        const bool file = core::endsWithIgnoringCase(text, ".toml");
+        return core::PatternChoice{std::move(pattern.ornament), pattern.name, file ? text : std::string()};
+    } catch (const io::PatternError& e) {
+        throw core::ParameterError(e.what());
+    }
 }
 
-// The state's query with `name` replaced by these items (light 0's parameters go with "light").
-std::string replaced(std::string_view name, const std::vector<app::QueryItem>& with) {
-    std::vector<app::QueryItem> items = app::parseQuery(app::writeQuery(page.state));
-    std::erase_if(items, [&](const app::QueryItem& item) {
-        if (item.name == name) return true;
-        const core::Parameter* p = core::findParameter(item.name);
-        return name == "light" && p && p->lightZero;
-    });
-    items.insert(items.end(), with.begin(), with.end());
-    return joined(items);
-}
-
-// Loads a query as the state where `name`'s item is accepted; else its message.
-std::string applyQuery(const std::string& query, std::string_view name) {
-    app::LoadedQuery loaded = app::loadQuery(query);
-    for (const auto& [item, message] : loaded.errors)
-        if (item == name) return message;
-    page.state = loaded.state;
+// One parameter set on the state itself, as the window's panel sets it (core::editParameter): an
+// empty text, or the command line's message (the state unchanged).
+std::string edit(const std::string& name, const std::string& value) {
+    const core::Parameter* p = core::findParameter(name);
+    if (!p) return "unknown parameter " + core::quoted(name);
+    try {
+        core::editParameter(page.state, *p, value, patternChoice);
+    } catch (const core::ParameterError& e) {
+        return e.what();
+    }
     return "";
 }
 
@@ -270,25 +267,31 @@ EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
     return reply(out + "]}");
 }
 
-// One parameter set from the panel, as the command line would take it: an empty text, or the
-// command line's message (the state unchanged).
-EMSCRIPTEN_KEEPALIVE const char* ll_set(const char* name, const char* value) {
-    return reply(applyQuery(replaced(name, {{name, value}}), name));
-}
+// One parameter set from the panel: edit()'s.
+EMSCRIPTEN_KEEPALIVE const char* ll_set(const char* name, const char* value) { return reply(edit(name, value)); }
 
-// Every light, one spec a line (core::parseLightSpec): an empty text, or the message.
+// Every light, one spec a line (core::parseLightSpec), on the state itself: an empty text, or
+// the command line's message (the state unchanged).
 EMSCRIPTEN_KEEPALIVE const char* ll_set_lights(const char* specs) {
-    std::vector<app::QueryItem> lights;
+    std::vector<std::string> lights;
     std::string_view rest(specs);
     while (!rest.empty()) {
         const std::size_t end = rest.find('\n');
-        if (end != 0) lights.push_back({"light", std::string(rest.substr(0, end))});
+        if (end != 0) lights.emplace_back(rest.substr(0, end));
         rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
     }
     if (lights.empty()) return reply("a scene has at least one light");
     if (lights.size() > std::size_t(core::MAX_LIGHTS))
         return reply("a scene has at most " + std::to_string(core::MAX_LIGHTS) + " lights");
-    return reply(applyQuery(replaced("light", lights), "light"));
+    core::SceneState next = page.state;
+    try {
+        next.lights = core::parseLightSpecs(lights);
+    } catch (const core::ParameterError& e) {
+        return reply(e.what());
+    }
+    if (auto problem = core::sceneProblem(next)) return reply("--light: " + problem->message);
+    page.state = std::move(next);
+    return reply("");
 }
 
 // The state as a scene file (the page's "scene" download and Ctrl+S).
@@ -311,7 +314,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_load_scene(const char* name, const char* tex
 // A pattern file the user picked, put on the pisanka: an empty text, or the message.
 EMSCRIPTEN_KEEPALIVE const char* ll_load_pattern(const char* name, const char* text) {
     const std::string path = writeFile(name, text);
-    return reply(applyQuery(replaced("pattern", {{"pattern", path}}), "pattern"));
+    return reply(edit("pattern", path));
 }
 
 // Milliseconds a frame: `frames` pictures of the state drawn anew, each waited for.

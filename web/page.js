@@ -69,6 +69,9 @@ function start() {
     picturePNG,
     open: (search) => { history.replaceState(null, '', '?' + search); loadAddress(search); },
     benchmark: (frames) => ll.benchmark(frames),
+    // The panel's edits, as its widgets make them (for the tests): set(name, value), setLights(specs).
+    set: (name, value) => set(name, value),
+    setLights: (specs) => setLights(specs),
   };
 }
 

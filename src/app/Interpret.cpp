@@ -114,15 +114,10 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
         if (o.lights().size() > std::size_t(core::MAX_LIGHTS))
             throw UsageError("--light is given " + std::to_string(o.lights().size()) + " times: a scene has at most " +
                              std::to_string(core::MAX_LIGHTS) + " lights");
-        input.lights.emplace();
-        for (const std::string& spec : o.lights()) {
-            try {
-                input.lights->push_back(core::parseLightSpec(spec, int(input.lights->size())));
-            } catch (const core::ParameterError& e) {
-                const std::string what = e.what();  // where it names the value, not the whole SPEC again
-                throw UsageError("--light " + std::to_string(input.lights->size()) + ": " + what +
-                                 (what.find(", got ") == std::string::npos ? got(spec) : ""));
-            }
+        try {
+            input.lights = core::parseLightSpecs(o.lights());
+        } catch (const core::ParameterError& e) {
+            throw UsageError(e.what());
         }
         input.lightsOrigin = "--light";
     }

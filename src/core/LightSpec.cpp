@@ -106,6 +106,20 @@ LightSource parseLightSpec(const std::string& spec, int index) {
     }
 }
 
+std::vector<LightSource> parseLightSpecs(const std::vector<std::string>& specs) {
+    std::vector<LightSource> lights;
+    for (const std::string& spec : specs) {
+        try {
+            lights.push_back(parseLightSpec(spec, int(lights.size())));
+        } catch (const ParameterError& e) {
+            const std::string what = e.what();  // where it names the value, not the whole SPEC again
+            throw ParameterError("--light " + std::to_string(lights.size()) + ": " + what +
+                                 (what.find(", got ") == std::string::npos ? ", got " + quoted(spec) : std::string()));
+        }
+    }
+    return lights;
+}
+
 LightSource buildLight(const LightValues& given, int index) {
     using P = LightError::Problem;
     const LightField& type = LIGHT_FIELDS[0];

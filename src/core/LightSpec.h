@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lightlab::core {
 
@@ -56,6 +57,9 @@ LightSource buildLight(const LightValues& given, int index);
 // address. The same defaults and checks as a scene file's table (light `index`'s ambient is 0.5
 // for light 0, else 0); throws ParameterError.
 LightSource parseLightSpec(const std::string& spec, int index);
+// Every --light in order, light i from specs[i], with the command line's words for a bad one:
+// "--light 1: 'position' is missing: ..., got 'type:point'". Throws ParameterError.
+std::vector<LightSource> parseLightSpecs(const std::vector<std::string>& specs);
 // Every key the light's kind uses, as parseLightSpec reads it back to the same light.
 std::string formatLightSpec(const LightSource& light);
 std::optional<LightKind> parseLightKind(std::string_view name);

@@ -3,6 +3,7 @@
 #include "core/EggPresets.h"
 #include "core/LightModel.h"
 #include "core/Shapes.h"
+#include "core/Text.h"
 #include "core/ValueCheck.h"
 
 namespace lightlab::core {
@@ -60,6 +61,27 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
         throw ParameterError(origin + ": " + problem->message);
     }
     return s;
+}
+
+void editParameter(SceneState& state, const Parameter& p, const std::string& text, const PatternLoader& loadPattern) {
+    const std::string origin = std::string("--").append(p.name);
+    SceneState next = state;
+    try {
+        if (p.type == T::Path) {
+            PatternChoice pattern = loadPattern(text, origin);
+            next.pattern = std::move(pattern.ornament);
+            next.patternName = std::move(pattern.name);
+            next.patternFile = std::move(pattern.file);
+        } else {
+            p.set(next, parseParameter(p, text));
+        }
+    } catch (const ParameterError& e) {
+        const std::string what = e.what();
+        const bool range = what.starts_with("must be") && p.type != T::Path;
+        throw ParameterError(origin + " " + what + (range ? ", got " + quoted(text) + e.hint : std::string()));
+    }
+    if (auto problem = sceneProblem(next)) throw ParameterError(origin + ": " + problem->message);
+    state = std::move(next);
 }
 
 std::optional<SceneProblem> sceneProblem(const SceneState& s) {

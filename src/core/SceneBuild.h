@@ -47,6 +47,12 @@ struct SceneInput {
 // egg, the lights). Throws ParameterError with the origin in front of each message.
 SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern);
 
+// One parameter given as text (the command line's form) set on the state, as the window's and the
+// page's panels edit it: parsed and checked, set, then the whole state checked (sceneProblem).
+// Throws ParameterError in the command line's words ("--ambient must be a number in [0, 1], got
+// '2'"), the state left as it was.
+void editParameter(SceneState& state, const Parameter& p, const std::string& text, const PatternLoader& loadPattern);
+
 // What only the whole state can say is wrong with it, after every value passed its own check:
 // no valid egg (`parameter` the egg size at fault, "egg-shift"; the message "no valid egg: ..."),
 // or lights the model cannot use (`parameter` empty). buildScene, the panel and --compare ask it.

@@ -189,7 +189,8 @@ def bad_inputs(browser, native):
         cases = json.load(f)
     browser.open('width=320&height=240')
     not_parameters = {'--scene', '--save-scene', '--scene-out', '--panel', '--ui-scale', '-o', '--at', '--scale',
-                      '--turntable', '--fps', '--show-vectors', '--json', '--fovy', '--tolerance'}
+                      '--turntable', '--fps', '--show-vectors', '--json', '--fovy', '--tolerance', '--real-size',
+                      '--gizmos', '--compare'}  # the command line's own: the address refuses them in words of its own
     tried = wrong = 0
     for case in cases:
         args = case['args']
@@ -211,14 +212,17 @@ def bad_inputs(browser, native):
         expected = native.message(query_arguments('&'.join(items)))
         if expected is None:
             continue
-        search = '&'.join(items) + '&width=320&height=240'
+        search = 'width=320&height=240&' + '&'.join(items)  # the case's items last: the last of a name counts
         browser.driver.execute_script('window.lightlab.open(arguments[0])', search)
         shown = browser.messages()
         width = browser.driver.execute_script("return document.getElementById('canvas').width")
         tried += 1
-        if expected not in shown or width != 320:
+        # A refused width of its own replaces the 320 before it: the default's 800 stays.
+        want = 800 if any(item.split('=')[0] == 'width' for item in items) else 320
+        if expected not in shown or width != want:
             wrong += 1
-            check(False, '?%s shows %r, the command line says %r (canvas %d wide)' % (search, shown, expected, width))
+            check(False, '?%s shows %r, the command line says %r (canvas %d wide, %d expected)'
+                  % (search, shown, expected, width, want))
     check(tried >= 55 and wrong == 0,
           '%d of the command line\'s %d bad inputs are query parameters (the rest are files, -o, the window\'s and '
           'the probe\'s options): each shows the command line\'s message on the page, and the rest of the address '
@@ -261,6 +265,34 @@ def scene_files(browser, native):
     check(expected in browser.messages(), 'a bad scene file gives the command line\'s message: %r' % expected)
 
 
+def panel_edits(browser, native):
+    # The panel's edits change the state itself (not a reparse of the address): each is the picture
+    # the command line draws with the same options, a bad value the command line's message, the
+    # state left as it was.
+    base = 'stage=specular&rotate-x=20&rotate-y=30&width=480&height=360'
+    browser.open(base)
+    for name, value in (('shininess', '16'), ('light-color', '1,0.8,0.6'), ('object', 'ellipsoid'), ('gamma', '2.2')):
+        browser.driver.execute_script('window.lightlab.set(arguments[0], arguments[1])', name, value)
+        browser.settle()
+        base_args = query_arguments(base)
+        args = base_args + ['--%s' % name, value]
+        check(not browser.messages(), 'the panel sets %s=%s without a message' % (name, value))
+        base = base + '&%s=%s' % (name, value)
+        compared, left, worst, where = compare(browser.picture(), native.render(query_arguments(base)))
+        check(worst <= 3, 'after the panel sets %s=%s the page draws what lightlab render %s draws (worst %d/255)'
+              % (name, value, ' '.join(args), worst))
+    for name, value in (('ambient', '2'), ('stage', 'pisnka'), ('spot-dir', '0,-1,0')):
+        browser.driver.execute_script('window.lightlab.set(arguments[0], arguments[1])', name, value)
+        expected = native.message(['--%s' % name, value])
+        check(expected in browser.messages(), 'the panel refuses %s=%s with the command line\'s message %r (shown: %r)'
+              % (name, value, expected, browser.messages()))
+    browser.driver.execute_script("window.lightlab.setLights(['type:point;position:0,3,0', 'type:spot'])")
+    expected = native.message(['--light', 'type:point;position:0,3,0', '--light', 'type:spot'])
+    check(expected in browser.messages(), 'the panel refuses a bad light with the command line\'s message %r' % expected)
+    compared, left, worst, where = compare(browser.picture(), native.render(query_arguments(base)))
+    check(worst <= 3, 'after the refused edits the picture is the one before them (worst %d/255)' % worst)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -268,7 +300,7 @@ def main():
     browser = Browser()
     started = time.time()
     try:
-        for test in (whole_pictures, random_states, keys_and_mouse, bad_inputs, scene_files):
+        for test in (whole_pictures, random_states, keys_and_mouse, bad_inputs, scene_files, panel_edits):
             try:
                 test(browser, native)
             except Exception as e:  # a test that cannot finish is a failure, and the others still run
