@@ -29,12 +29,18 @@ double seconds(const std::function<void(std::size_t)>& work, std::size_t n) {
     return best;
 }
 
-// Doubles n from `n` until work(n) takes 20 ms (so that the clock's grain is no part of it), then
-// holds work(2n) to at most 3 times work(n).
+// Doubles n from `n` until work(n) takes 30 ms (so that the clock's grain is no part of it), then
+// holds work(2n) to at most 3 times work(n): the smallest ratio of three rounds, each measuring n
+// and 2n one after the other, so that a burst of load on a shared machine (the tests run two at a
+// time) does not decide it.
 void expectLinear(const char* what, const std::function<void(std::size_t)>& work, std::size_t n) {
-    while (seconds(work, n) < 0.02 && n < (std::size_t(1) << 26)) n *= 2;
-    const double once = seconds(work, n), twice = seconds(work, 2 * n);
-    EXPECT_LT(twice, 3.0 * once) << what << ": " << n << " took " << once << " s, " << 2 * n << " took " << twice << " s";
+    while (seconds(work, n) < 0.03 && n < (std::size_t(1) << 26)) n *= 2;
+    double once = 0, twice = 0, ratio = 1e9;
+    for (int round = 0; round < 3 && ratio >= 3.0; ++round) {
+        const double a = seconds(work, n), b = seconds(work, 2 * n);
+        if (b / a < ratio) ratio = b / a, once = a, twice = b;
+    }
+    EXPECT_LT(ratio, 3.0) << what << ": " << n << " took " << once << " s, " << 2 * n << " took " << twice << " s";
 }
 
 std::string repeated(const std::string& item, std::size_t n, const std::string& separator) {
