@@ -27,6 +27,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Species.cpp
   src/core/Mistake.cpp
   src/core/Check.cpp
+  src/core/CheckMasks.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp
