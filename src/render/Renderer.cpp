@@ -119,7 +119,7 @@ LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
 Renderer::Renderer()
     : mUnlit({"locations.glsl", "unlit.vert"}, {"unlit.frag"}, UNLIT_UNIFORMS),
       mAxes(core::makeAxes(core::AXES_LENGTH)) {
-    litProgram(programKey(core::SceneState{}));  // the default: a broken shader fails at once, not at the first frame
+    litProgram(programKey(core::SceneState{}, core::mistakenView(core::SceneState{})));  // the default: a broken shader fails at once, not at the first frame
 }
 
 std::string Renderer::contextDescription() {
@@ -145,7 +145,7 @@ void Renderer::prepareObject(const core::SceneState& state) {
     mObjectParams = params;
 }
 
-Renderer::ProgramKey Renderer::programKey(const core::SceneState& state) {
+Renderer::ProgramKey Renderer::programKey(const core::SceneState& state, const core::MistakenView& mistaken) {
     const std::size_t count = std::min(state.lights.size(), std::size_t(core::MAX_LIGHTS));
     bool directional = true;
     ProgramKey layout = 0;
@@ -160,7 +160,6 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state) {
     const bool smoothOrnament = state.ornament() && state.ornamentEdges == core::OrnamentEdges::Smooth;
     // A mistake's own arithmetic (core::MistakenView), where it can show: the reflected vector's
     // sign and the back faces' highlight only with a Phong highlight.
-    const core::MistakenView mistaken = core::mistakenView(state);
     const bool phong = specular && !blinn;
     return ProgramKey(state.gamma != 1.0f) | ProgramKey(state.shading == core::Shading::Vertex) << 1 |
            ProgramKey(specular) << 2 | ProgramKey(blinn) << 3 | ProgramKey(state.twoSided) << 4 |
@@ -238,10 +237,10 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
     p.setAt(INVERSE_GAMMA, 1.0f / state.gamma);
 }
 
-DrawnRegion Renderer::screenRegion(const core::SceneState& state, int width, int height,
+DrawnRegion Renderer::screenRegion(const core::SceneState& state, const core::FrameView& frame, int width, int height,
                                    std::span<const glm::vec3> alsoDrawn) const {
-    const glm::mat4 toClip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye);
-    const glm::mat4 objectToClip = toClip * core::mistakenView(state).model;
+    const glm::mat4 toClip = frame.toClip();
+    const glm::mat4 objectToClip = toClip * frame.mistaken.model;
     glm::vec2 lo(1e30f), hi(-1e30f);
     bool behind = false;
     const auto add = [&](const glm::mat4& m, glm::vec3 p) {
@@ -286,7 +285,8 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     std::optional<core::SceneState> withMistake;
     if (given.mistake != core::Mistake::None) withMistake = core::mistakenState(given);
     const core::SceneState& state = withMistake ? *withMistake : given;
-    const core::MistakenView mistaken = core::mistakenView(state);
+    const core::FrameView frame = core::frameView(state, width, height);  // once a frame, handed down
+    const core::MistakenView& mistaken = frame.mistaken;
     prepareObject(state);
 
     glViewport(0, 0, width, height);
@@ -297,7 +297,7 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     if (samples > 1) {
         // Samples cost memory bandwidth per pixel (llvmpipe clears and resolves them at a quarter
         // of the speed of a frame): only where the scene can draw, the rest is the clear colour.
-        mDrawnRegion = screenRegion(state, width, height, alsoDrawn);
+        mDrawnRegion = screenRegion(state, frame, width, height, alsoDrawn);
         glEnable(GL_SCISSOR_TEST);
         glScissor(mDrawnRegion->x, mDrawnRegion->y, mDrawnRegion->width, mDrawnRegion->height);
     }
@@ -306,13 +306,13 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     glEnable(GL_CULL_FACE);  // every object is closed and winds counter-clockwise outward
     glDisable(GL_DITHER);    // exact 8-bit values, the same on every run
 
-    const glm::mat4 projection = core::projectionMatrix(width, height, state.zoom);
-    const glm::mat4 view = core::viewMatrix(state.eye);
+    const glm::mat4& projection = frame.projection;
+    const glm::mat4& view = frame.view;
     const glm::mat4 model = mistaken.model;
 
     const core::Ornament* ornament = state.ornament();
-    const ShaderProgram& lit =
-        ornament ? ornamentProgram(programKey(state), *ornament, state.objectLength()) : litProgram(programKey(state));
+    const ProgramKey key = programKey(state, mistaken);
+    const ShaderProgram& lit = ornament ? ornamentProgram(key, *ornament, state.objectLength()) : litProgram(key);
     lit.use();
     lit.setAt(PROJECTION, projection);
     lit.setAt(MODEL_VIEW, view * model);

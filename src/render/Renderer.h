@@ -6,6 +6,7 @@
 // looks no uniform up, uploads a mesh only when the mesh's parameters changed and builds a
 // program only the first time a program key (see programKey()) is drawn, or when the pisanka's
 // pattern changed.
+#include "core/FrameView.h"
 #include "core/Image.h"
 #include "core/SceneState.h"
 #include "render/Framebuffer.h"
@@ -51,7 +52,7 @@ private:
     // light), bit 4 two-sided, bit 5 the sheet's one light, bit 6 a pisanka's smooth ornament edges; bits 7
     // to 10 the number of lights; from bit 11, two bits a light, its kind (the lights' layout, written into the program).
     using ProgramKey = std::uint32_t;
-    static ProgramKey programKey(const core::SceneState& state);
+    static ProgramKey programKey(const core::SceneState& state, const core::MistakenView& mistaken);
     struct OrnamentProgram {
         std::optional<ShaderProgram> program;  // ORNAMENT defined, the pattern's colours as constants
         std::optional<core::Ornament> ornament;  // the one `program` draws
@@ -61,7 +62,8 @@ private:
     void prepareObject(const core::SceneState& state);
     // The rectangle of the screen that the object (its bounds), the axes, the normals' lines
     // and `alsoDrawn` may cover, with a margin; the whole screen where one lies behind the eye.
-    DrawnRegion screenRegion(const core::SceneState& state, int width, int height, std::span<const glm::vec3> alsoDrawn) const;
+    DrawnRegion screenRegion(const core::SceneState& state, const core::FrameView& frame, int width, int height,
+                             std::span<const glm::vec3> alsoDrawn) const;
     // The plain lit program of a key, built the first time it is drawn.
     const ShaderProgram& litProgram(ProgramKey key);
     // The lit program of this ornament and key, built when the ornament (or the egg's length)
