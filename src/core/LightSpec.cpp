@@ -15,9 +15,6 @@ namespace lightlab::core {
 namespace {
 
 using namespace values;
-using T = ParameterType;
-using Value = ParameterValue;
-constexpr double INF = std::numeric_limits<double>::infinity();
 constexpr std::array<std::string_view, 3> LIGHT_KIND_CHOICES = {"directional", "point", "spot"};
 
 const LightField LIGHT_FIELDS[] = {

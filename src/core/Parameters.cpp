@@ -18,9 +18,6 @@ namespace lightlab::core {
 namespace {
 
 using namespace values;
-using T = ParameterType;
-using Value = ParameterValue;
-constexpr double INF = std::numeric_limits<double>::infinity();
 
 constexpr std::array<std::string_view, 2> SPECULAR_MODEL_CHOICES = {"phong", "blinn-phong"};
 constexpr std::array<std::string_view, 2> SHADING_CHOICES = {"fragment", "vertex"};

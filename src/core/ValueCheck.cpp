@@ -27,10 +27,6 @@ std::string_view typeName(ParameterType type) {
 }  // namespace lightlab::core
 
 namespace lightlab::core::values {
-namespace {
-using T = ParameterType;
-using Value = ParameterValue;
-}  // namespace
 
 double number(const Value& v) { return std::get<double>(v); }
 const std::string& text(const Value& v) { return std::get<std::string>(v); }

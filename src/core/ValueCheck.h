@@ -9,12 +9,17 @@
 #include <array>
 #include <cstddef>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace lightlab::core::values {
+
+using T = ParameterType;
+using Value = ParameterValue;
+inline constexpr double INF = std::numeric_limits<double>::infinity();  // a range without bounds
 
 double number(const ParameterValue& v);
 const std::string& text(const ParameterValue& v);
