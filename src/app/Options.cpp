@@ -253,7 +253,12 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         for (const CLI::Option* option : eggsOptions)
             if (option->count() > 0 && option->as<std::string>().empty())
                 throw UsageError(option->get_name() + " needs a value: " + option->get_type_name() + got(""));
-        return interpretEggs(eggsSearch, eggsSort, eggsFormat, eggsPlot);
+        CommandLine c = interpretEggs(eggsSearch, eggsSort, eggsFormat, eggsPlot);
+        for (const CLI::Option* option : eggsOptions)  // the last counts, and a note says so
+            if (option->count() > 1)
+                c.notes.push_back(option->get_name() + " is given " + std::to_string(option->count()) + " times: the last, " +
+                                  core::quoted(option->as<std::string>()) + ", counts");
+        return c;
     }
     int index = 0;
     for (int i = 0; i < int(COMMANDS); ++i)

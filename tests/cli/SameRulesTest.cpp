@@ -79,6 +79,9 @@ TEST_F(SameRules, ARepeatedOptionIsANoteAndTheLastCounts) {
     const Result scenes = lightlab({"render", "--scene", "a.toml", "--scene", "b.toml"});
     EXPECT_EQ(scenes.status, 2);
     EXPECT_EQ(scenes.err, "lightlab: --scene is given 2 times: a command reads one scene file (options after it override it)\n");
+    const Result eggs = lightlab({"eggs", "--sort", "name", "--sort", "length", "--search", "uria"});
+    ASSERT_EQ(eggs.status, 0) << eggs.err;
+    EXPECT_NE(eggs.err.find("note: --sort is given 2 times: the last, 'length', counts"), std::string::npos) << eggs.err;
     // A second file without its option: not taken for the output.
     const Result stray = lightlab({"render", "--scene", "a.toml", "b.toml"});
     EXPECT_EQ(stray.status, 2);
