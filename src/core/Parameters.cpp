@@ -287,7 +287,7 @@ const Parameter PARAMETERS[] = {
      .set = [](SceneState& s, const Value& v) { s.gamma = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.gamma); }},
     {.name = "mistake", .type = T::Choice, .valueName = "NAME", .choices = MISTAKE_NAMES, .defaultText = "none",
-     .help = "draws a student's mistake on purpose, the ones lightlab check names (README: Checking a screenshot)",
+     .help = "draws a student's mistake on purpose, the ones lightlab check names (docs/check.md)",
      .title = "mistake",
      .set = [](SceneState& s, const Value& v) { s.mistake = Mistake(indexOf(MISTAKE_NAMES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {

@@ -226,7 +226,7 @@ core::SceneInput loadScene(const std::string& path) {
 }
 
 std::string writeScene(const core::SceneState& s, const std::filesystem::path& folder, const core::Comparison* comparison) {
-    std::string out = "# A lightlab scene: lightlab render --scene THIS.toml draws it (docs: README, \"Scene files\").\n";
+    std::string out = "# A lightlab scene: lightlab render --scene THIS.toml draws it (docs/files.md, \"Scene files\").\n";
     for (auto [parameter, value] : core::writtenParameters(s)) {  // light 0's fields: in the [[light]] tables
         const core::Parameter& p = *parameter;
         if (p.type == ParameterType::Path && !s.patternFile.empty()) {
