@@ -28,17 +28,33 @@ void SceneView::picture(const core::SceneState& state, int width, int height, GL
     mOffscreen->copyInto(0);
 }
 
+int SceneView::partAt(int width, int x) const {
+    for (int i = parts() - 1; i > 0; --i)
+        if (x >= part(width, i).x0) return i;
+    return 0;
+}
+
 void SceneView::overlay(const core::SceneState& state, int width, int height, unsigned kinds) {
     if (!mProbe && kinds == 0) return;
-    if (!mOverlay || !(*mOverlayFor == state) || mOverlayKinds != kinds || mOverlayProbe != bool(mProbe)) {
-        core::Mesh lines = core::lightGizmos(state, kinds);
-        if (mProbe) core::append(lines, core::probeArrows(state, *mProbe));
-        mOverlay.emplace(lines);
-        mOverlayFor = state;
-        mOverlayKinds = kinds;
-        mOverlayProbe = bool(mProbe);
+    for (int i = 0; i < parts(); ++i) {
+        const bool probe = mProbe && mProbePart == i;
+        Overlay& o = mOverlay[i];
+        if (!probe && kinds == 0) continue;
+        const PicturePart where = part(width, i);
+        // The whole picture's state as it is (a frame copies nothing), a half's as its side.
+        std::optional<core::SceneState> side;
+        if (parts() > 1) side = partState(state, i);
+        const core::SceneState& shown = side ? *side : state;
+        if (!o.lines || !(*o.madeFor == shown) || o.kinds != kinds || o.probe != probe) {
+            core::Mesh lines = core::lightGizmos(shown, kinds);
+            if (probe) core::append(lines, core::probeArrows(shown, *mProbe));
+            o.lines.emplace(lines);
+            o.madeFor = shown;
+            o.kinds = kinds;
+            o.probe = probe;
+        }
+        mRenderer.drawOverlay(*o.lines, shown, where.width, height, 1.0f, where.x0);
     }
-    mRenderer.drawOverlay(*mOverlay, state, width, height);
 }
 
 const core::Mesh& SceneView::meshOf(const core::SceneState& state) { return mMeshes.get(state); }
@@ -54,24 +70,35 @@ core::SceneState shownAt(const core::SceneState& state, int width, int height) {
 
 std::string SceneView::probeText(const core::SceneState& state, int width, int height, int x, int y) {
     mProbedFor = state;
+    const PicturePart where = part(width, mProbePart);
+    const core::SceneState side = partState(state, mProbePart);
     std::ostringstream text;
-    const auto px = mOffscreen->pixel(x, y);
-    writeProbe(text, shownAt(state, width, height), meshOf(state), x, y, glm::vec3(px[0], px[1], px[2]));
+    if (parts() > 1)
+        text << (mProbePart == 0 ? "the left half, " : "the right half, ") << partName(mProbePart) << " (the window's pixel "
+             << where.x0 + x << ", " << y << "):\n";
+    const auto px = mOffscreen->pixel(where.x0 + x, y);
+    writeProbe(text, shownAt(side, where.width, height), meshOf(side), x, y, glm::vec3(px[0], px[1], px[2]));
     return text.str();
 }
 
 std::string SceneView::click(const core::SceneState& state, int width, int height, int x, int y) {
-    mProbe = core::castPixel(meshOf(state), shownAt(state, width, height), x, y);
-    return probeText(state, width, height, x, y);
+    mProbePart = partAt(width, x);
+    const PicturePart where = part(width, mProbePart);
+    const core::SceneState side = partState(state, mProbePart);
+    mProbe = core::castPixel(meshOf(side), shownAt(side, where.width, height), x - where.x0, y);
+    return probeText(state, width, height, x - where.x0, y);
 }
 
 std::optional<std::string> SceneView::followProbe(const core::SceneState& state, int width, int height) {
     if (!mProbe || (mProbedFor && *mProbedFor == state)) return std::nullopt;
-    const glm::vec4 clip = core::projectionMatrix(width, height, state.zoom) * core::viewMatrix(state.eye) *
-                           glm::vec4(core::surfacePoint(state, *mProbe).position, 1.0f);
-    const int x = int((clip.x / clip.w + 1.0f) * 0.5f * float(width));
+    const PicturePart where = part(width, mProbePart);
+    const core::SceneState side = partState(state, mProbePart);
+    const glm::vec4 clip = core::projectionMatrix(where.width, height, side.zoom) * core::viewMatrix(side.eye) *
+                           glm::vec4(core::surfacePoint(side, *mProbe).position, 1.0f);
+    const int x = int((clip.x / clip.w + 1.0f) * 0.5f * float(where.width));
     const int y = int((1.0f - clip.y / clip.w) * 0.5f * float(height));
-    if (clip.w > 0.0f && x >= 0 && x < width && y >= 0 && y < height) return probeText(state, width, height, x, y);
+    if (clip.w > 0.0f && x >= 0 && x < where.width && y >= 0 && y < height)
+        return probeText(state, width, height, x, y);
     mProbedFor = state;  // out of the picture: the last text stays
     return std::nullopt;
 }

@@ -16,6 +16,12 @@
 
 namespace lightlab::app {
 
+// One part of the picture: the whole of it, or one half of a comparison, `x0` pixels from the
+// left and `width` wide.
+struct PicturePart {
+    int x0 = 0, width = 0;
+};
+
 class SceneView {
 public:
     // Needs a current OpenGL 3.3 core (or WebGL 2) context for its whole life.
@@ -31,12 +37,13 @@ public:
     bool pictureIsFor(const core::SceneState& state) const { return mDrawn && *mDrawn == state; }
     // The next picture() draws anew even for the same state (a benchmark's frames).
     void redraw() { mDrawn.reset(); }
-    // The lines over the picture: the probe's arrows and the lights of these kinds
-    // (core::lightGizmos's bits).
+    // The lines over the picture, in each part seen as that part's camera sees: the lights of
+    // these kinds (core::lightGizmos's bits), and the probe's arrows in the part it was pinned in.
     void overlay(const core::SceneState& state, int width, int height, unsigned kinds);
-    // Ctrl+click on pixel (x, y) from the top-left corner: pins a probe where the ray meets the
-    // object (none on the background) and returns what `lightlab probe --at X,Y` prints there
-    // for the state at this size. The picture must be the state's.
+    // Ctrl+click on pixel (x, y) from the top-left corner: pins a probe where the ray through the
+    // clicked part's own camera meets its object (none on the background) and returns what
+    // `lightlab probe --at X,Y` prints there for that part's state at the part's size (named
+    // first where the picture has two parts). The picture must be the state's.
     std::string click(const core::SceneState& state, int width, int height, int x, int y);
     // After the state changed: the probe's text where its point is now (nothing where there is
     // no probe, the state is the one it was written for, or the point left the picture).
@@ -45,6 +52,14 @@ public:
     void unpin() { mProbe.reset(); }
 
     const render::Framebuffer& offscreen() const { return *mOffscreen; }
+
+    // The parts of the picture (a comparison's two halves), the part that column x of a picture
+    // `width` wide lies in, and what each shows.
+    virtual int parts() const { return 1; }
+    virtual PicturePart part(int width, int) const { return {0, width}; }
+    int partAt(int width, int x) const;
+    virtual core::SceneState partState(const core::SceneState& state, int) const { return state; }
+    virtual std::string partName(int) const { return {}; }
 
 protected:
     // The picture of the state into the bound framebuffer (the window's draws a comparison).
@@ -55,6 +70,7 @@ protected:
 
 private:
     const core::Mesh& meshOf(const core::SceneState& state);
+    // The probe's text for pixel (x, y) of the part mProbePart (x from the part's left edge).
     std::string probeText(const core::SceneState& state, int width, int height, int x, int y);
 
     render::Renderer mRenderer;
@@ -63,13 +79,17 @@ private:
     std::optional<core::SceneState> mDrawn;  // the state the offscreen picture shows
     // The probe: a surface point (kept in object space, so it turns with the object).
     std::optional<core::RayHit> mProbe;
+    int mProbePart = 0;  // the part it was pinned in
     std::optional<core::SceneState> mProbedFor;  // the state its text is for
     core::MeshCache mMeshes;                     // the mesh its ray was cast on
-    // The lines over the picture and what they were made for.
-    std::optional<render::GpuMesh> mOverlay;
-    std::optional<core::SceneState> mOverlayFor;
-    unsigned mOverlayKinds = 0;
-    bool mOverlayProbe = false;
+    // The lines over each part of the picture and what they were made for.
+    struct Overlay {
+        std::optional<render::GpuMesh> lines;
+        std::optional<core::SceneState> madeFor;
+        unsigned kinds = 0;
+        bool probe = false;
+    };
+    Overlay mOverlay[2];
 };
 
 // The state as the window shows it: its size is the framebuffer's (where that is a picture's size).

@@ -64,6 +64,25 @@ void WindowFrame::drawScene(const core::SceneState& state, int width, int height
     }
 }
 
+void WindowFrame::overlay(const core::SceneState& state, int width, int height) {
+    SceneView::overlay(state, width, height, mPanel.lightGizmos);
+    if (mComparison && (probed() || mPanel.lightGizmos)) renderer().drawImageAtTop(labelBand(*mComparison, width, height), height);
+}
+
+PicturePart WindowFrame::part(int width, int i) const {
+    if (!mComparison) return {0, width};
+    return i == 0 ? PicturePart{0, core::leftWidth(width)} : PicturePart{core::leftWidth(width), core::rightWidth(width)};
+}
+
+core::SceneState WindowFrame::partState(const core::SceneState& state, int i) const {
+    if (!mComparison) return state;
+    try {
+        return core::comparedSide(state, *mComparison, i == 1);
+    } catch (const core::ParameterError&) {  // the panel made this side invalid: drawn as the scene alone
+        return state;
+    }
+}
+
 bool WindowFrame::panel(core::SceneState& state, int width, int height, bool panelShown, bool keys, bool fresh) {
     mImGui.beginFrame(width, height);
     const bool changed = panelShown && mPanel.draw(state);

@@ -40,10 +40,9 @@ public:
     // Needs a current OpenGL 3.3 core context for its whole life.
     WindowFrame(std::optional<core::Comparison> comparison, float uiScale);
 
-    // The lines over the picture: the probe's arrows and the lights of the kinds the panel keeps.
-    void overlay(const core::SceneState& state, int width, int height) {
-        SceneView::overlay(state, width, height, mPanel.lightGizmos);
-    }
+    // The lines over the picture: the probe's arrows and the lights of the kinds the panel keeps,
+    // in each half of a comparison, under its labels.
+    void overlay(const core::SceneState& state, int width, int height);
     // The panel and, with `keys`, the list of keys over it all (the window's ImGui input frame
     // begun first), `fresh`: not from an older layer (a screenshot); true when an edit changed the
     // state.
@@ -58,6 +57,12 @@ public:
     void followProbe(const core::SceneState& state, int width, int height);
 
     ui::Panel& panelWidgets() { return mPanel; }
+
+    // A comparison's halves.
+    int parts() const override { return mComparison ? 2 : 1; }
+    PicturePart part(int width, int i) const override;
+    core::SceneState partState(const core::SceneState& state, int i) const override;
+    std::string partName(int i) const override { return mComparison ? mComparison->label(i == 1) : std::string(); }
 
 private:
     void drawScene(const core::SceneState& state, int width, int height) override;

@@ -100,10 +100,13 @@ Mesh lightGizmos(const SceneState& s, unsigned kinds) {
         const glm::vec3 color = visible(light.color);
         switch (light.kind) {
             case LightKind::Directional: {
-                // From outside the object, along L, towards the origin.
+                // From outside the object, along L, towards the origin; beside an axis where it
+                // would lie on one (the sheet's light straight down would hide +Y).
                 const glm::vec3 d = unitOr(light.direction, glm::vec3(0, -1, 0));
-                const glm::vec3 start = -d * 2.6f;
-                out.arrow(start, d, 0.9f, across(d, glm::normalize(s.eye)), color);
+                const glm::vec3 side = across(d, glm::normalize(s.eye));
+                const float onAxis = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+                const glm::vec3 start = -d * 2.6f + (onAxis > 0.96f ? side * 0.45f : glm::vec3(0.0f));
+                out.arrow(start, d, 0.9f, side, color);
                 break;
             }
             case LightKind::Point: {

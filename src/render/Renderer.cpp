@@ -366,8 +366,9 @@ void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
 }
 
-void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, int width, int height, float lineWidth) {
-    glViewport(0, 0, width, height);
+void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, int width, int height, float lineWidth,
+                           int x0) {
+    glViewport(x0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     mUnlit.use();
     mUnlit.set("modelViewMatrix", core::viewMatrix(state.eye));

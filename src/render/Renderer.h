@@ -38,9 +38,10 @@ public:
     void drawImageAtTop(const core::Image& image, int framebufferHeight);
     // Lines (a core::Mesh of Primitive::Lines, uploaded by the caller) over what is drawn, in
     // world space, seen as `state` sees, with no depth test: the window's probe and gizmos, and a
-    // figure's (wider than a pixel, outlined in black).
+    // figure's (wider than a pixel, outlined in black); into the columns from x0 on, where the
+    // picture is one half of a comparison.
     void drawOverlay(const GpuMesh& lines, const core::SceneState& state, int framebufferWidth, int framebufferHeight,
-                     float lineWidth = 1.0f);
+                     float lineWidth = 1.0f, int x0 = 0);
 
     // "GL_RENDERER / GL_VERSION" of the current context.
     static std::string contextDescription();

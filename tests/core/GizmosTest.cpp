@@ -67,6 +67,25 @@ TEST(Gizmos, EachKindOfLightHasItsGizmoAndTheMaskChoosesThem) {
     }
 }
 
+// A directional light along an axis (the sheet's, straight down) would hide that axis's line:
+// its arrow runs beside it, still along L; an arrow off the axes still ends towards the origin.
+TEST(Gizmos, ADirectionalLightsArrowNeverLiesOnAnAxis) {
+    SceneState s;
+    for (glm::vec3 dir : {glm::vec3(0, -1, 0), glm::vec3(0, 1, 0), glm::vec3(-1, 0, 0), glm::vec3(0, 0, -1),
+                          glm::vec3(0.02f, -1, 0.01f)}) {
+        s.lights[0].direction = dir;
+        const Mesh arrow = lightGizmos(s, 1);
+        const glm::vec3 d = glm::normalize(dir);
+        EXPECT_NEAR(glm::dot(direction(arrow, 0), d), 1.0f, 1e-5f);
+        for (const Vertex& v : arrow.vertices)  // off the axis's line by a third of a unit at least
+            EXPECT_GT(glm::length(v.position - glm::dot(v.position, d) * d), 0.3f) << dir.x << "," << dir.y << "," << dir.z;
+    }
+    s.lights[0].direction = glm::vec3(1, -1, -1);
+    const Mesh arrow = lightGizmos(s, 1);
+    const glm::vec3 from = start(arrow, 0);
+    EXPECT_NEAR(glm::length(glm::cross(from, direction(arrow, 0))), 0.0f, 1e-4f);  // on the line through the origin
+}
+
 TEST(Gizmos, NormalLinesFollowEveryVertexsNormal) {
     const Mesh cube = makeObjectMesh(meshParams(SceneState{}));
     const Mesh lines = normalLines(cube, 0.15f);

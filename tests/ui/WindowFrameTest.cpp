@@ -67,3 +67,54 @@ TEST(WindowFrame, TenThousandFramesKeepMemoryAndGlObjectsAfterTheFirstHundred) {
 #endif
     EXPECT_TRUE(frame.probed());
 }
+
+// Side by side, each half is a picture of its own: the light's arrow is drawn in both, seen by
+// that half's camera (the same place in each half, under the labels), and a probe pinned in the
+// right half casts its ray through the right half's camera and draws its arrows there alone.
+TEST(WindowFrame, AComparisonsLinesAndProbeAreEachHalfsOwn) {
+    platform::EglContext context;
+    constexpr int W = 400, H = 200;
+    app::WindowFrame frame(core::parseComparison("shading=vertex,fragment"), 1.0f);
+    render::Framebuffer target(W, H);
+    core::SceneState s;
+    core::applyStage(s, core::Stage::Specular);
+    s.object = core::ObjectKind::Ellipsoid;
+    s.lights[0].color = glm::vec3(1, 0, 1);  // magenta: no lit pixel is exactly its colour
+    s.width = W;
+    s.height = H;
+    const auto magenta = [&](int x0, int x1) {
+        target.bind();
+        const core::Image image = render::readPixels(W, H);
+        std::vector<int> columns;
+        for (int y = 0; y < H; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const std::uint8_t* p = &image.pixels[4 * (std::size_t(y) * W + std::size_t(x))];
+                if (p[0] == 255 && p[1] == 0 && p[2] == 255) columns.push_back(x - x0);
+            }
+        return columns;
+    };
+    frame.picture(s, W, H, target.id());
+    EXPECT_TRUE(magenta(0, W).empty()) << "the picture itself has the light's colour";
+    frame.overlay(s, W, H);
+    const std::vector<int> left = magenta(0, W / 2), right = magenta(W / 2, W);
+    ASSERT_GT(left.size(), 10u) << "no light arrow in the left half";
+    EXPECT_EQ(left, right) << "the right half's arrow is not where the left half's is";
+
+    const std::string text = frame.click(s, W, H, 3 * W / 4, H / 2);
+    ASSERT_TRUE(frame.probed()) << text;
+    EXPECT_EQ(text.rfind("the right half, shading=fragment (the window's pixel 300, 100):\n", 0), 0u) << text;
+    EXPECT_NE(text.find("pixel (100, 100) of 200 x 200"), std::string::npos) << text;
+    EXPECT_EQ(text.find("misses"), std::string::npos) << text;
+    frame.picture(s, W, H, target.id());
+    frame.overlay(s, W, H);
+    target.bind();
+    const core::Image image = render::readPixels(W, H);
+    int leftArrows = 0, rightArrows = 0;  // n is yellow: the probe's, on the lit ellipsoid
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::uint8_t* p = &image.pixels[4 * (std::size_t(y) * W + std::size_t(x))];
+            if (p[0] == 255 && p[1] == 255 && p[2] == 0) ++(x < W / 2 ? leftArrows : rightArrows);
+        }
+    EXPECT_EQ(leftArrows, 0);
+    EXPECT_GT(rightArrows, 5);
+}

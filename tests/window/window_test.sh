@@ -389,6 +389,32 @@ for _ in $(seq 100); do grep -q "saved scene $scene" "$work/app.log" && break; s
 echo "ok: --compare in the window equals lightlab render --compare, before and after the keys turned both halves, and Ctrl+S keeps it"
 quit_window
 
+# Ctrl+click in either half of a comparison probes that half: the ray through the half's own
+# camera (its width, its side of the comparison), what `lightlab probe --at` prints for the half
+# alone, after a line naming it; its colour is the screenshot's pixel there.
+cmp=(--compare shading=vertex,fragment --stage specular --object ellipsoid --stacks 8 --slices 8 --normals smooth --zoom 1.6)
+start_window "${cmp[@]}" --width 1200 --height 600 --screenshot-dir "$work/compare"
+for click in "left 300 300 0 vertex" "right 900 300 600 fragment"; do
+    read -r side x y x0 shading <<<"$click"
+    xdotool mousemove --window "$wid" "$x" "$y" keydown ctrl click 1 keyup ctrl
+    heading="the $side half, shading=$shading (the window's pixel $x, $y):"
+    for _ in $(seq 100); do grep -qF "$heading" "$work/app.log" && break; sleep 0.1; done
+    grep -qF "$heading" "$work/app.log" || fail "Ctrl+click at ($x, $y) did not name the $side half: $(tail -3 "$work/app.log")"
+    for _ in $(seq 100); do sed -n "/^$heading/,/^  rendered  /p" "$work/app.log" | grep -q "rendered  " && break; sleep 0.1; done
+    sed -n "/^$heading/,/^  rendered  /p" "$work/app.log" | tail -n +2 >"$work/compare/$side.txt"
+    grep -q "misses the object" "$work/compare/$side.txt" && fail "Ctrl+click on the $side egg missed it"
+    "$bin" probe "${cmp[@]:2}" --shading "$shading" --width 600 --height 600 --at "$((x - x0)),$y" >"$work/compare/$side-cli.txt" ||
+        fail "lightlab probe of the $side half failed"
+    diff "$work/compare/$side.txt" "$work/compare/$side-cli.txt" >"$work/compare/$side-diff.txt" ||
+        fail "the $side half's probe differs from lightlab probe of that half: $(head -c 600 "$work/compare/$side-diff.txt")"
+    key_shot F12 "$work/compare"
+    pixel=$(convert "$shot" -format "%[fx:int(255*p{$x,$y}.r+0.5)], %[fx:int(255*p{$x,$y}.g+0.5)], %[fx:int(255*p{$x,$y}.b+0.5)]" info:)
+    grep -qF "rendered          ($pixel)" "$work/compare/$side.txt" ||
+        fail "the $side half's probe says $(grep rendered "$work/compare/$side.txt"), the screenshot has ($pixel) at ($x, $y)"
+done
+echo "ok: Ctrl+click in each half of a comparison probes that half, as lightlab probe of the half alone, its colour the screenshot's"
+quit_window
+
 # The panel: Tab shows it, and Shift+F12 saves the window as it looks (the panel's pixels; L has
 # hidden the light gizmos first), where
 # F12 still saves what `lightlab render` draws; typing into one of its fields goes to the field
