@@ -19,6 +19,7 @@ add_executable(lightlab_core_tests
   core/ShaderSourceTest.cpp
   core/SpeciesTest.cpp
   core/MistakeTest.cpp
+  core/TextTest.cpp
 )
 target_include_directories(lightlab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_core_tests PRIVATE lightlab_core lightlab_render GTest::gtest_main)

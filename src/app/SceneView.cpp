@@ -10,7 +10,8 @@ namespace lightlab::app {
 
 void SceneView::drawScene(const core::SceneState& state, int width, int height) { mRenderer.render(state, width, height); }
 
-void SceneView::picture(const core::SceneState& state, int width, int height, GLuint target) {
+void SceneView::picture(const core::SceneState& state, int targetWidth, int height, GLuint target) {
+    const int width = sceneWidth(targetWidth);
     if (!mOffscreen || mOffscreen->width() != width || mOffscreen->height() != height ||
         mOffscreenSamples != offscreenSamples(state)) {
         mOffscreenSamples = offscreenSamples(state);
@@ -25,7 +26,12 @@ void SceneView::picture(const core::SceneState& state, int width, int height, GL
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
     if (target == 0) render::drawToBackBuffer();
-    mOffscreen->copyInto(0);
+    if (mAside > 0) {  // the columns aside in the scene's background (under the panel, and where it is resized)
+        glViewport(0, 0, targetWidth, height);
+        glClearColor(state.background.r, state.background.g, state.background.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    mOffscreen->copyInto(mAside);
 }
 
 int SceneView::partAt(int width, int x) const {
@@ -34,8 +40,9 @@ int SceneView::partAt(int width, int x) const {
     return 0;
 }
 
-void SceneView::overlay(const core::SceneState& state, int width, int height, unsigned kinds) {
+void SceneView::overlay(const core::SceneState& state, int targetWidth, int height, unsigned kinds) {
     if (!mProbe && kinds == 0) return;
+    const int width = sceneWidth(targetWidth);
     for (int i = 0; i < parts(); ++i) {
         const bool probe = mProbe && mProbePart == i;
         Overlay& o = mOverlay[i];
@@ -53,7 +60,7 @@ void SceneView::overlay(const core::SceneState& state, int width, int height, un
             o.kinds = kinds;
             o.probe = probe;
         }
-        mRenderer.drawOverlay(*o.lines, shown, where.width, height, 1.0f, where.x0);
+        mRenderer.drawOverlay(*o.lines, shown, where.width, height, 1.0f, mAside + where.x0);
     }
 }
 
@@ -74,14 +81,17 @@ std::string SceneView::probeText(const core::SceneState& state, int width, int h
     const core::SceneState side = partState(state, mProbePart);
     std::ostringstream text;
     if (parts() > 1)
-        text << (mProbePart == 0 ? "the left half, " : "the right half, ") << partName(mProbePart) << " (the window's pixel "
-             << where.x0 + x << ", " << y << "):\n";
+        text << (mProbePart == 0 ? "the left half, " : "the right half, ") << partName(mProbePart);
+    else if (mAside > 0)
+        text << "the picture beside the panel";
+    if (parts() > 1 || mAside > 0) text << " (the window's pixel " << mAside + where.x0 + x << ", " << y << "):\n";
     const auto px = mOffscreen->pixel(where.x0 + x, y);
     writeProbe(text, shownAt(side, where.width, height), meshOf(side), x, y, glm::vec3(px[0], px[1], px[2]));
     return text.str();
 }
 
-std::string SceneView::click(const core::SceneState& state, int width, int height, int x, int y) {
+std::string SceneView::click(const core::SceneState& state, int targetWidth, int height, int targetX, int y) {
+    const int width = sceneWidth(targetWidth), x = std::clamp(targetX - mAside, 0, width - 1);
     mProbePart = partAt(width, x);
     const PicturePart where = part(width, mProbePart);
     const core::SceneState side = partState(state, mProbePart);
@@ -89,7 +99,8 @@ std::string SceneView::click(const core::SceneState& state, int width, int heigh
     return probeText(state, width, height, x - where.x0, y);
 }
 
-std::optional<std::string> SceneView::followProbe(const core::SceneState& state, int width, int height) {
+std::optional<std::string> SceneView::followProbe(const core::SceneState& state, int targetWidth, int height) {
+    const int width = sceneWidth(targetWidth);
     if (!mProbe || (mProbedFor && *mProbedFor == state)) return std::nullopt;
     const PicturePart where = part(width, mProbePart);
     const core::SceneState side = partState(state, mProbePart);

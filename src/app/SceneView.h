@@ -11,6 +11,7 @@
 #include "render/GpuMesh.h"
 #include "render/Renderer.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -30,8 +31,12 @@ public:
     SceneView(const SceneView&) = delete;
     SceneView& operator=(const SceneView&) = delete;
 
-    // The picture for `state` at this size, copied into the draw framebuffer `target` (0: the
-    // window's back buffer).
+    // Columns at the target's left that a panel takes: the picture (and all below: its lines, the
+    // probe's pixels) lies beside them, a picture of the rest of the width; 0: the whole target.
+    void setAside(int columns) { mAside = std::max(0, columns); }
+    int aside() const { return mAside; }
+    // The picture for `state` at this size (less the columns aside), copied into the draw
+    // framebuffer `target` (0: the window's back buffer), beside the columns aside.
     void picture(const core::SceneState& state, int width, int height, GLuint target);
     // Whether the offscreen picture is the state's (nothing left to draw).
     bool pictureIsFor(const core::SceneState& state) const { return mDrawn && *mDrawn == state; }
@@ -52,6 +57,8 @@ public:
     void unpin() { mProbe.reset(); }
 
     const render::Framebuffer& offscreen() const { return *mOffscreen; }
+    // The width the picture has in a target `width` wide.
+    int sceneWidth(int width) const { return std::max(1, width - mAside); }
 
     // The parts of the picture (a comparison's two halves), the part that column x of a picture
     // `width` wide lies in, and what each shows.
@@ -74,6 +81,7 @@ private:
     std::string probeText(const core::SceneState& state, int width, int height, int x, int y);
 
     render::Renderer mRenderer;
+    int mAside = 0;
     std::optional<render::Framebuffer> mOffscreen;
     int mOffscreenSamples = 1;  // the samples asked of it (it may have fewer)
     std::optional<core::SceneState> mDrawn;  // the state the offscreen picture shows

@@ -44,10 +44,12 @@ int runView(const CommandLine& c) {
             if (frame.reusePanel(x, y)) return;  // the user is elsewhere: the panel as it was drawn
         }
         imguiInput.newFrame();
+        const int aside = frame.aside();
         if (frame.panel(state, width, height, panelShown, keysShown, fresh)) {
             window.setTitle(windowTitle(state));
             panelFrames = 2;
         }
+        if (frame.aside() != aside) panelFrames = std::max(panelFrames, 2);  // the scene moves beside the panel's new edge
     };
     auto saveScreenshot = [&](const core::Image& image) {
         const std::string path = nextNumberedPath(c.screenshotDir, c.output, "screenshot", ".png");
@@ -123,6 +125,7 @@ int runView(const CommandLine& c) {
                 panelFrames = 2;
             } else if (*action == core::Action::TogglePanel) {
                 panelShown = !panelShown;
+                if (!panelShown) frame.setAside(0);  // the scene takes the whole window again
                 imguiInput.discardKeys();  // this Tab is not the panel's (nor a key held before it)
                 dirty = true;
                 panelFrames = 2;
@@ -151,11 +154,15 @@ int runView(const CommandLine& c) {
                 // panel too (Shift+F12: the window as it looks), before the swap.
                 window.framebufferSize(width, height);
                 if (width <= 0 || height <= 0) continue;
+                const int aside = frame.aside();
+                if (*action == core::Action::Screenshot) frame.setAside(0);  // the scene alone, the window's size
                 frame.picture(state, width, height, 0);
                 if (*action == core::Action::ScreenshotWindow) {
                     frame.overlay(state, width, height);
                     drawPanel(width, height, true);  // the panel as it is now
                 }
+                frame.setAside(aside);
+                dirty = true;
                 glReadBuffer(GL_BACK);
                 saveScreenshot(render::readPixels(width, height));
                 window.swapBuffers();

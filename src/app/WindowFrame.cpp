@@ -66,7 +66,8 @@ void WindowFrame::drawScene(const core::SceneState& state, int width, int height
 
 void WindowFrame::overlay(const core::SceneState& state, int width, int height) {
     SceneView::overlay(state, width, height, mPanel.lightGizmos);
-    if (mComparison && (probed() || mPanel.lightGizmos)) renderer().drawImageAtTop(labelBand(*mComparison, width, height), height);
+    if (mComparison && (probed() || mPanel.lightGizmos))
+        renderer().drawImageAtTop(labelBand(*mComparison, sceneWidth(width), height), height, aside());
 }
 
 PicturePart WindowFrame::part(int width, int i) const {
@@ -86,6 +87,7 @@ core::SceneState WindowFrame::partState(const core::SceneState& state, int i) co
 bool WindowFrame::panel(core::SceneState& state, int width, int height, bool panelShown, bool keys, bool fresh) {
     mImGui.beginFrame(width, height);
     const bool changed = panelShown && mPanel.draw(state);
+    setAside(panelShown ? std::min(mPanel.width(), width * 3 / 5) : 0);
     if (keys) ui::drawKeyHelp();
     mImGui.endFrame(fresh);
     return changed;

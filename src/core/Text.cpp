@@ -168,4 +168,80 @@ std::string closest(std::string_view written, std::initializer_list<std::string_
     return closest(written, std::vector<std::string_view>(known));
 }
 
+namespace {
+// One line of wrapText, greedy. A break's level: 0 after a comma outside brackets (between
+// terms), 1 at another space outside them, 2 inside them; the last break that fits is taken,
+// unless one of a lower level fills at least a third as much of the line.
+void wrapLine(std::string_view line, float width, const std::function<float(std::string_view)>& measure,
+              std::size_t more, std::vector<std::string>& out) {
+    const std::size_t indent = std::min(line.find_first_not_of(' '), line.size());
+    const std::string lead(indent + more, ' ');
+    struct Break {
+        std::size_t at, next;  // the piece before ends at `at`, the next starts at `next`
+        int level;
+    };
+    std::vector<Break> breaks;
+    int depth = 0;
+    for (std::size_t i = indent; i < line.size(); ++i) {
+        const char c = line[i];
+        if (c == '(' || c == '[' || c == '{') {
+            ++depth;
+        } else if ((c == ')' || c == ']' || c == '}') && depth > 0) {
+            --depth;
+        } else if (c == ' ') {
+            std::size_t j = i;
+            while (j < line.size() && line[j] == ' ') ++j;
+            if (j < line.size()) breaks.push_back({i, j, depth > 0 ? 2 : i > 0 && line[i - 1] == ',' ? 0 : 1});
+            i = j - 1;
+        }
+    }
+    std::size_t start = 0;
+    bool first = true;
+    while (true) {
+        const std::string prefix = first ? std::string() : lead;
+        const auto fits = [&](std::size_t end) {
+            return measure(prefix + std::string(line.substr(start, end - start))) <= width;
+        };
+        if (fits(line.size())) break;
+        const Break* last[3] = {nullptr, nullptr, nullptr};  // the last that fits, of each level
+        for (const Break& b : breaks) {
+            if (b.at <= start) continue;
+            if (!fits(b.at)) break;  // nor does any after it
+            last[b.level] = &b;
+        }
+        const Break* chosen = nullptr;
+        for (const Break* b : last)
+            if (b && (!chosen || b->at > chosen->at)) chosen = b;
+        for (int level = 1; level >= 0; --level)
+            if (last[level] && chosen && 3 * (last[level]->at - start) >= chosen->at - start) chosen = last[level];
+        if (!chosen)  // nothing fits: the first piece whole
+            for (const Break& b : breaks)
+                if (b.at > start) {
+                    chosen = &b;
+                    break;
+                }
+        if (!chosen) break;
+        out.push_back(prefix + std::string(line.substr(start, chosen->at - start)));
+        start = chosen->next;
+        first = false;
+    }
+    out.push_back((first ? std::string() : lead) + std::string(line.substr(start)));
+}
+}  // namespace
+
+std::vector<std::string> wrapText(std::string_view text, float width,
+                                  const std::function<float(std::string_view)>& measure, std::size_t more) {
+    std::vector<std::string> lines;
+    if (text.empty()) return lines;
+    std::size_t from = 0;
+    while (from <= text.size()) {
+        std::size_t end = text.find('\n', from);
+        if (end == std::string_view::npos) end = text.size();
+        wrapLine(text.substr(from, end - from), width, measure, more, lines);
+        from = end + 1;
+    }
+    if (!text.empty() && text.back() == '\n') lines.pop_back();
+    return lines;
+}
+
 }  // namespace lightlab::core

@@ -3,6 +3,7 @@
 // safe to echo in a one-line message: control characters (newlines, terminal escapes, C1 codes)
 // and bytes that are not UTF-8 are written as escapes, and a long value is cut.
 #include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -53,5 +54,13 @@ std::string closest(std::string_view written, const std::vector<std::string_view
 // " (did you mean 'x'?)" for the closest of `known`, else for those that hold what was written
 // ("normals": 'inward-normals'; at most three, " (did you mean 'a' or 'b'?)"); else empty.
 std::string didYouMean(std::string_view written, const std::vector<std::string_view>& known);
+
+// The lines of `text` laid out no wider than `width` as `measure` measures a piece: its own line
+// breaks kept, a line broken only at a space, first at one outside brackets (between the terms
+// of an equation, "A = 0.5, l = (0, 1, 0)"), then at one inside them, never inside a number or a
+// word (a piece wider than the line stays whole); a continued line starts with the line's own
+// indent and `more` spaces.
+std::vector<std::string> wrapText(std::string_view text, float width,
+                                  const std::function<float(std::string_view)>& measure, std::size_t more = 2);
 
 }  // namespace lightlab::core

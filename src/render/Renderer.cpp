@@ -342,7 +342,7 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight) {
+void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight, int x0) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     glBindTexture(GL_TEXTURE_2D, mImage.id());
@@ -361,7 +361,7 @@ void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, mImageFramebuffer.id());
-    glBlitFramebuffer(0, 0, image.width, image.height, 0, framebufferHeight, image.width, framebufferHeight - image.height,
+    glBlitFramebuffer(0, 0, image.width, image.height, x0, framebufferHeight, x0 + image.width, framebufferHeight - image.height,
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
 }

@@ -34,8 +34,8 @@ public:
     // plain one: the whole picture is drawn).
     const std::optional<DrawnRegion>& drawnRegion() const { return mDrawnRegion; }
     // An image copied pixel for pixel over the top rows of the bound framebuffer (`height` rows
-    // high): the labels of a comparison.
-    void drawImageAtTop(const core::Image& image, int framebufferHeight);
+    // high), from column x0: the labels of a comparison.
+    void drawImageAtTop(const core::Image& image, int framebufferHeight, int x0 = 0);
     // Lines (a core::Mesh of Primitive::Lines, uploaded by the caller) over what is drawn, in
     // world space, seen as `state` sees, with no depth test: the window's probe and gizmos, and a
     // figure's (wider than a pixel, outlined in black); into the columns from x0 on, where the

@@ -7,9 +7,11 @@
 #include "io/PatternFile.h"
 #include "core/LightSpec.h"
 #include "core/SceneBuild.h"
+#include "core/Text.h"
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <imgui.h>
 #include <sstream>
@@ -227,13 +229,30 @@ void Panel::lights(core::SceneState& state, bool& changed) {
     }
 }
 
+namespace {
+// Text laid out to the panel's width (ImGui's own wrapping breaks after a point: "A = 0." and
+// "5" on the next line), between terms and never inside a number, nothing cut at the edge.
+void wrappedText(const std::string& text) {
+    const auto measure = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
+    for (const std::string& line : core::wrapText(text, ImGui::GetContentRegionAvail().x, measure))
+        ImGui::TextUnformatted(line.c_str());
+}
+}  // namespace
+
 bool Panel::draw(core::SceneState& state) {
     mShown.clear();
     bool changed = false;
-    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 26, ImGui::GetIO().DisplaySize.y), ImGuiCond_FirstUseEver);
-    ImGui::Begin("lightlab");
-    ImGui::TextWrapped("%s", core::equationText(state).c_str());
+    // At the window's left, its whole height, 26 characters wide or as the user drags its edge
+    // (up to 60% of the window): the scene is drawn in the rest.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float wide = ImGui::GetFontSize() * 26;
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(wide, display.y), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(wide * 0.5f, display.x * 0.6f), display.y),
+                                        ImVec2(std::max(wide * 0.5f, display.x * 0.6f), display.y));
+    ImGui::Begin("lightlab", nullptr, ImGuiWindowFlags_NoMove);
+    mWidth = ImGui::IsWindowCollapsed() ? 0 : int(std::ceil(ImGui::GetWindowWidth()));
+    wrappedText(core::equationText(state));
     if (!mProblem.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", mProblem.c_str());
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 8);
     std::vector<bool> grouped(core::parameters().size());
@@ -246,7 +265,7 @@ bool Panel::draw(core::SceneState& state) {
         }
     }
     if (!mProbe.empty() && ImGui::CollapsingHeader("Probe (Ctrl+click; on the background: none)", ImGuiTreeNodeFlags_DefaultOpen))
-        ImGui::TextUnformatted(mProbe.c_str());
+        wrappedText(mProbe);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::TextUnformatted("drawn over the picture (L):");
         const char* names[] = {"directional", "point", "spot"};

@@ -21,6 +21,10 @@ public:
     // Draws the panel and applies its edits. True when the state changed.
     bool draw(core::SceneState& state);
 
+    // The columns the last draw's panel took at the window's left (it stays there, the window's
+    // height, as wide as the user drags it): the scene is drawn beside them. 0 when collapsed.
+    int width() const { return mWidth; }
+
     // The parameters the last draw showed a widget for (the table's names; light 0's fields count
     // as the parameters that set them, "ambient", "light-dir", ...), for the test that the panel
     // shows every parameter of the table.
@@ -43,6 +47,7 @@ private:
     std::vector<std::string> mShown;
     std::string mProblem;
     std::string mProbe;
+    int mWidth = 0;
 };
 
 // An ImGui window in the middle of the screen listing every key and mouse action (H).

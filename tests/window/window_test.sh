@@ -433,12 +433,13 @@ key_shot F12 "$work/panel"
 n=$(differing "$with_panel" "$shot")
 [ "$n" -gt 20000 ] || fail "Tab showed no panel: Shift+F12 differs from F12 in only $n pixels"
 echo "ok: Tab shows the panel (Shift+F12 differs from F12 in $n pixels; F12 equals lightlab render)"
-# Beside the panel (which is 26 characters wide, 338 pixels here) the window still shows the picture.
-convert "$with_panel" -crop 440x600+360+0 +repage "$work/panel/right-with.png"
-convert "$shot" -crop 440x600+360+0 +repage "$work/panel/right-without.png"
-n=$(differing "$work/panel/right-with.png" "$work/panel/right-without.png")
-[ "$n" = "0" ] || fail "with the panel shown, the picture beside it differs from F12's in $n pixels (the panel's layer covers it?)"
-echo "ok: beside the panel the window shows the picture, pixel for pixel"
+# Beside the panel (26 characters wide, 338 pixels here) the scene moves aside: the rest of the
+# window is the picture of its own width, the whole cube in it, none of it under the panel.
+convert "$with_panel" -crop 462x600+338+0 +repage "$work/panel/right-with.png"
+"$bin" render --width 462 --height 600 -o "$work/panel/ref-beside.png" >/dev/null || fail "lightlab render --width 462 failed"
+n=$(differing "$work/panel/right-with.png" "$work/panel/ref-beside.png")
+[ "$n" = "0" ] || fail "with the panel shown, the window beside it differs from lightlab render --width 462 in $n pixels"
+echo "ok: with the panel open the scene moves beside it: the window right of it is lightlab render --width 462, pixel for pixel"
 # Ctrl+click on rotate-x's slider makes it a text field: 123 typed there is its value, not the
 # keys 1, 2 and 3 (the stages ambient, diffuse, ellipsoid).
 xdotool mousemove --window "$wid" 110 253 keydown ctrl click 1 keyup ctrl
