@@ -32,7 +32,7 @@ const OptionSpec COMMAND_OPTIONS[] = {
                      "light's cones", RENDER},
     {"--turntable", "N", "an animation of N frames, 2..720, rot_y turning 360/N degrees a frame, into -o's .gif or "
                          ".webp (lossless)", RENDER},
-    {"--fps", "F", "the turntable's frames a second, 1..100 (default 24; a GIF keeps whole hundredths of a second)",
+    {"--fps", "F", "the turntable's frames a second, 1..100 (default 24; a GIF counts in hundredths of a second: 24 alternates 40 and 50 ms, at most 50)",
      RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},

@@ -65,7 +65,10 @@ int runRender(const CommandLine& c) {
     if (c.turntable > 0) {
         writeTurntable(headless, c);
         std::cout << "lightlab: wrote " << absolute(c.output) << " (" << c.turntable << " frames of " << state.width << " x "
-                  << state.height << " at " << c.fps << " fps, rot_y from " << state.rotateY << " degrees in steps of "
+                  << state.height << " at "
+                  << io::frameRateText(io::animationFormatFromPath(c.output).value_or(io::AnimationFormat::Gif), c.fps,
+                                       std::size_t(c.turntable))
+                  << ", rot_y from " << state.rotateY << " degrees in steps of "
                   << 360.0 / c.turntable << ", stage " << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
     } else {
         core::Image picture = headless.draw(state, c.compare, {c.vectorsAt, c.gizmos});

@@ -147,6 +147,41 @@ struct GifFrames {
 };
 
 // Writes the whole GIF into `file`; the frames are freed as they are written.
+// The format's unit of time in milliseconds and the shortest frame in it.
+int unitMs(AnimationFormat format) { return format == AnimationFormat::Gif ? 10 : 1; }
+int shortest(AnimationFormat format) { return format == AnimationFormat::Gif ? 2 : 1; }
+}  // namespace
+
+std::vector<int> frameDurations(AnimationFormat format, double fps, std::size_t frames) {
+    const double units = 1000.0 / unitMs(format) / fps;  // a frame's length in the format's units
+    std::vector<int> out(frames);
+    for (std::size_t i = 0; i < frames; ++i) {
+        const double d = std::round(double(i + 1) * units) - std::round(double(i) * units);
+        out[i] = int(std::clamp(d, double(shortest(format)), 65535.0)) * unitMs(format);
+    }
+    return out;
+}
+
+std::string frameRateText(AnimationFormat format, double fps, std::size_t frames) {
+    const std::vector<int> d = frameDurations(format, fps, std::max<std::size_t>(frames, 1));
+    double total = 0.0;
+    for (int ms : d) total += ms;
+    const double real = double(d.size()) * 1000.0 / total;
+    const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
+    const bool gif = format == AnimationFormat::Gif;
+    std::string text = fpsText(std::round(real * 1000.0) / 1000.0) + " fps";
+    if (*lo == shortest(format) * unitMs(format) && 1000.0 / fps < *lo)
+        return text.append(" (" + fpsText(fps) + " asked: a " + (gif ? "GIF" : "WebP") + "'s frame lasts " +
+                           std::to_string(*lo) + " ms at least)");
+    if (*lo != *hi) {
+        text.append(std::abs(real - fps) < 1e-6 * fps ? " on average (" : " (" + fpsText(fps) + " asked; ");
+        text.append("frames of " + std::to_string(*lo) + " and " + std::to_string(*hi) + " ms");
+        text.append(gif ? ": a GIF counts in hundredths of a second)" : ": WebP counts in milliseconds)");
+    }
+    return text;
+}
+
+namespace {
 void writeGif(std::FILE* file, const std::filesystem::path& path, GifFrames& gif, int width, int height, double fps,
               bool alpha) {
     const Quantised quantised = quantise(gif.colours.cells(), alpha ? 255 : 256);
@@ -191,10 +226,8 @@ void writeGif(std::FILE* file, const std::filesystem::path& path, GifFrames& gif
     // Transparent ones clear their rectangle after they are shown; each then draws where it is opaque.
     control.DisposalMode = alpha ? DISPOSE_BACKGROUND : DISPOSE_DO_NOT;
     control.UserInputFlag = false;
-    control.DelayTime = std::clamp(int(std::lround(100.0 / fps)), 2, 65535);
     control.TransparentColor = alpha ? transparent : NO_TRANSPARENT_COLOR;
-    GifByteType controlBytes[4];
-    const std::size_t controlSize = EGifGCBToExtension(&control, controlBytes);
+    const std::vector<int> durations = frameDurations(AnimationFormat::Gif, fps, gif.frames.size());
 
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     std::vector<GifByteType> previous(pixels), current(pixels);
@@ -203,6 +236,9 @@ void writeGif(std::FILE* file, const std::filesystem::path& path, GifFrames& gif
         gif.frames[f] = core::Image();
         Rect r{0, 0, width, height};
         if (f > 0) r = alpha ? opaque(current, transparent, width, height) : changed(previous, current, width, height);
+        control.DelayTime = durations[f] / 10;
+        GifByteType controlBytes[4];
+        const std::size_t controlSize = EGifGCBToExtension(&control, controlBytes);
         check(EGifPutExtension(out.get(), GRAPHICS_EXT_FUNC_CODE, int(controlSize), controlBytes));
         check(EGifPutImageDesc(out.get(), r.left, r.top, r.width, r.height, false, nullptr));
         for (int y = r.top; y < r.top + r.height; ++y)

@@ -14,9 +14,9 @@
 //          of its pixels and 20 at worst, in a few rare colours; 0.8 over the whole frame.
 //          A two-dimensional gradient of 6144 colours: 1.6 on average, at most 8. Far more colours
 //          than that (every hue at every brightness) cost more: 7 on average.
-//          A frame's delay is whole centiseconds, round(100 / fps), at least 2 (browsers slow 0
-//          and 1 down to 10): 25 fps is exact, 24 fps becomes 4 cs, that is 25 fps, and 30 fps
-//          becomes 3 cs, 33.3 fps. Opaque frames after the first store only the rectangle that
+//          A frame's delay is whole centiseconds: frame i starts at round(i * 100 / fps) cs, so
+//          25 fps is 4 cs a frame, and 24 fps alternates 4 and 5 cs (24 fps on average over 6
+//          frames); each at least 2 cs (browsers slow 0 and 1 down to 10): above 50 fps, 50. Opaque frames after the first store only the rectangle that
 //          changed (disposal "do not dispose"). With alpha, pixels of alpha < 128 are transparent
 //          (one palette index is kept for them, the Graphic Control Extension's transparent
 //          colour) and the others opaque; each frame clears itself away ("restore to
@@ -33,6 +33,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace lightlab::io {
 
@@ -41,6 +43,14 @@ enum class AnimationFormat { Gif, WebP };
 // ".gif" or ".webp", from the file name's last dot (case-insensitive: "spin.GIF", a bare ".gif"
 // too), or nothing ("spin.png", "spin").
 std::optional<AnimationFormat> animationFormatFromPath(const std::filesystem::path& path);
+
+// How long each of `frames` frames lasts in a file of this format at `fps`, in milliseconds (see
+// above: a GIF's in whole hundredths of a second, at least 2).
+std::vector<int> frameDurations(AnimationFormat format, double fps, std::size_t frames);
+// The rate such a file really has, in words: "25 fps", "24 fps on average (frames of 40 and 50
+// ms: a GIF counts in hundredths of a second)", "50 fps (60 asked: a GIF's frame lasts 20 ms at
+// least)".
+std::string frameRateText(AnimationFormat format, double fps, std::size_t frames);
 
 // Writes frames one at a time: frames are handed over as they are rendered, so that the caller
 // can print progress; finish() writes the file atomically (whole or not at all; a writer

@@ -279,19 +279,30 @@ TEST(GifAnimation, StillFramesAreAllThere) {
         EXPECT_EQ(colourDifference(source[f], back.frames[f], always).max, 0) << "frame " << f;
 }
 
-TEST(GifAnimation, DelaysAreWholeCentiseconds) {
+TEST(GifAnimation, DelaysAreWholeCentisecondsThatKeepTheRateOnAverage) {
     const TempDir dir;
-    const std::vector<core::Image> source = frames(fewColoursFrame, 2);
-    // 24 fps: 4.17 cs rounds to 4, that is 25 fps; 100 fps: 1 cs, raised to 2 (browsers slow 0 and
-    // 1 down); 7 fps: 14.29 cs rounds to 14.
-    for (const auto& [fps, ms] : {std::pair{24.0, 40}, std::pair{100.0, 20}, std::pair{7.0, 140}}) {
-        const fs::path file = dir.path() / ("at" + std::to_string(int(fps)) + ".gif");
-        write(file, source, fps, false);
-        const ReadBack back = readBack(file);
-        ASSERT_EQ(back.durations.size(), 2u);
-        EXPECT_EQ(back.durations[0], ms) << fps << " fps";
-        EXPECT_EQ(back.durations[1], ms) << fps << " fps";
+    // Frame i starts at round(i * 100 / fps) cs: 24 fps alternates 4 and 5 cs, 25 cs for 6 frames,
+    // exactly 24 fps; 100 fps: 1 cs, raised to 2 (browsers slow 0 and 1 down); 7 fps: 14.29 cs
+    // a frame, 14 and 15.
+    const struct {
+        double fps;
+        std::vector<int> ms;
+        const char* said;
+    } cases[] = {
+        {24.0, {40, 40, 50, 40, 40, 40}, "24 fps on average (frames of 40 and 50 ms: a GIF counts in hundredths of a second)"},
+        {25.0, {40, 40, 40}, "25 fps"},
+        {100.0, {20, 20}, "50 fps (100 asked: a GIF's frame lasts 20 ms at least)"},
+        {7.0, {140, 150}, "6.897 fps (7 asked; frames of 140 and 150 ms: a GIF counts in hundredths of a second)"},
+    };
+    for (const auto& c : cases) {
+        const fs::path file = dir.path() / ("at" + std::to_string(int(c.fps)) + ".gif");
+        write(file, frames(fewColoursFrame, int(c.ms.size())), c.fps, false);
+        EXPECT_EQ(readBack(file).durations, c.ms) << c.fps << " fps";
+        EXPECT_EQ(frameDurations(AnimationFormat::Gif, c.fps, c.ms.size()), c.ms) << c.fps << " fps";
+        EXPECT_EQ(frameRateText(AnimationFormat::Gif, c.fps, c.ms.size()), c.said);
     }
+    EXPECT_EQ(frameRateText(AnimationFormat::WebP, 24.0, 3), "24 fps on average (frames of 41 and 42 ms: WebP counts in milliseconds)");
+    EXPECT_EQ(frameRateText(AnimationFormat::WebP, 25.0, 36), "25 fps");
 }
 
 // More colours than the quantiser keeps exactly (about 196 000 over the frames): it pools them and
