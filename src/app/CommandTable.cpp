@@ -34,6 +34,10 @@ const OptionSpec COMMAND_OPTIONS[] = {
                          ".webp (lossless)", RENDER},
     {"--fps", "F", "the turntable's frames a second, 1..100 (default 24; a GIF counts in hundredths of a second: 24 alternates 40 and 50 ms, at most 50)",
      RENDER},
+    {"--dpi", "N", "the PNG's resolution for print, 10..10000 dots an inch, written into the file (pHYs); "
+                   "the pixels stay as --width and --height say (default: none written; 300 with --print-size)", RENDER},
+    {"--print-size", "WxH", "the printed size, in mm, cm or in (160x120mm, 6x4.5in): the pixels it takes at --dpi "
+                            "(default 300) instead of --width and --height", RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
     {"--compare", "NAME=A,B", "the picture split in two halves, the left with parameter NAME at A, the right at B, "

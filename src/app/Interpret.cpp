@@ -16,9 +16,11 @@
 #include "io/SceneFile.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <tuple>
@@ -153,6 +155,37 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
 }
 
 
+// --print-size WxH in mm, cm or in: the pixels it takes at `dpi`, each side within the sizes a
+// picture may have.
+std::pair<int, int> printSize(const std::string& text, double dpi) {
+    const std::string allowed = "--print-size must be WxH and a unit, mm, cm or in (160x120mm, 6x4.5in)";
+    double perInch = 0.0;
+    std::string numbers;
+    for (const auto& [unit, inch] : {std::pair{"mm", 25.4}, std::pair{"cm", 2.54}, std::pair{"in", 1.0}})
+        if (text.size() > 2 && text.compare(text.size() - 2, 2, unit) == 0) {
+            perInch = inch;
+            numbers = text.substr(0, text.size() - 2);
+        }
+    const std::size_t x = numbers.find('x');
+    const auto number = [](const std::string& t) -> std::optional<double> {
+        double v = 0.0;
+        const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (t.empty() || error != std::errc() || end != t.data() + t.size() || !(v > 0.0) || !std::isfinite(v)) return std::nullopt;
+        return v;
+    };
+    const auto w = x == std::string::npos ? std::nullopt : number(numbers.substr(0, x));
+    const auto h = x == std::string::npos ? std::nullopt : number(numbers.substr(x + 1));
+    if (!perInch || !w || !h) throw UsageError(allowed + got(text));
+    const double pw = std::round(*w / perInch * dpi), ph = std::round(*h / perInch * dpi);
+    if (pw < core::MIN_SIZE || ph < core::MIN_SIZE || pw > core::MAX_SIZE || ph > core::MAX_SIZE)
+        throw UsageError("--print-size " + core::escaped(text) + " at " + core::shortestNumber(dpi) + " dpi is " +
+                         core::shortestNumber(pw) + " x " + core::shortestNumber(ph) + " pixels; a picture is " +
+                         std::to_string(core::MIN_SIZE) + " to " + std::to_string(core::MAX_SIZE) +
+                         (pw > core::MAX_SIZE || ph > core::MAX_SIZE ? " pixels a side: a smaller size or a lower --dpi"
+                                                                      : " pixels a side: a larger size or a higher --dpi"));
+    return {int(pw), int(ph)};
+}
+
 }  // namespace
 
 std::string got(const std::string& text) { return ", got " + core::quoted(text); }
@@ -170,6 +203,13 @@ CommandLine interpret(Command command, const Given& o) {
     core::SceneInput input;
     c.state = interpretScene(o, c.notes, input);
     c.sceneFile = o["--scene"].value_or("");
+    if (auto v = o["--dpi"]) c.dpi = numberIn("--dpi", *v, 10, 10000);
+    if (auto v = o["--print-size"]) {
+        if (o.has("--width") || o.has("--height"))
+            throw UsageError("--print-size and --width or --height both set the picture's size: give one of them");
+        if (c.dpi == 0.0) c.dpi = 300.0;
+        std::tie(c.state.width, c.state.height) = printSize(*v, c.dpi);
+    }
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (o.commandFlag("--real-size")) {
@@ -222,6 +262,9 @@ CommandLine interpret(Command command, const Given& o) {
         c.fps = numberIn("--fps", *v, 1, 100);
         if (!c.turntable) c.notes.push_back("--fps changes nothing here: it is the --turntable's frame rate");
     }
+    if (c.dpi > 0.0 && c.turntable)
+        c.notes.push_back(std::string(o["--dpi"] ? "--dpi" : "--print-size") +
+                          "'s resolution is not written: a GIF or WebP keeps none (the pixels are as asked)");
     if (auto v = o["-o,--output"]) {
         if (command != Command::Check) checkOutput(command, *v, "-o", c.turntable > 0);
         c.output = *v;

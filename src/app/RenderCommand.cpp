@@ -11,6 +11,7 @@
 #include "platform/MemoryLimit.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -50,6 +51,13 @@ void writeTurntable(Headless& headless, const CommandLine& c) {
     writer.finish();
 }
 
+// ", 300 dpi: 67.7 x 50.8 mm printed" where a resolution is written, else nothing.
+std::string printedSize(int width, int height, double dpi) {
+    if (dpi <= 0.0) return {};
+    char text[96];
+    std::snprintf(text, sizeof text, ", %g dpi: %.1f x %.1f mm printed", dpi, width / dpi * 25.4, height / dpi * 25.4);
+    return text;
+}
 }  // namespace
 
 int runRender(const CommandLine& c) {
@@ -73,8 +81,9 @@ int runRender(const CommandLine& c) {
     } else {
         core::Image picture = headless.draw(state, c.compare, {c.vectorsAt, c.gizmos});
         if (state.transparentBackground) core::unpremultiply(picture);
-        io::writePng(c.output, picture, state.transparentBackground);
-        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height << ", stage "
+        io::writePng(c.output, picture, state.transparentBackground, c.dpi);
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height
+                  << printedSize(state.width, state.height, c.dpi) << ", stage "
                   << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
         if (c.vectorsAt) {
             // The terms at the pixel, as `lightlab probe --at X,Y` prints them (on the picture

@@ -16,7 +16,7 @@
 
 namespace lightlab::io {
 
-std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha) {
+std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha, double dpi) {
     std::vector<std::uint8_t> bytes;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -41,6 +41,10 @@ std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha) {
         nullptr);
     png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (dpi > 0.0) {
+        const auto perMetre = png_uint_32(std::lround(dpi / 0.0254));
+        png_set_pHYs(png, info, perMetre, perMetre, PNG_RESOLUTION_METER);
+    }
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y) {
         const std::uint8_t* src = image.pixels.data() + std::size_t(y) * std::size_t(image.width) * 4;
@@ -53,10 +57,10 @@ std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha) {
     return bytes;
 }
 
-void writePng(const std::filesystem::path& path, const core::Image& image, bool alpha) {
+void writePng(const std::filesystem::path& path, const core::Image& image, bool alpha, double dpi) {
     std::vector<std::uint8_t> bytes;
     try {
-        bytes = encodePng(image, alpha);
+        bytes = encodePng(image, alpha, dpi);
     } catch (const std::exception& e) {
         throw std::runtime_error("cannot write " + core::quoted(path.string()) + ": " + e.what());
     }

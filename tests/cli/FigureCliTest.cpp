@@ -4,6 +4,7 @@
 // frame is `render --rotate-y` at its angle.
 #include "support/BinaryTest.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <gtest/gtest.h>
@@ -195,6 +196,45 @@ TEST_F(FigureCli, TurntableFramesAreTheRendersAtTheirAngles) {
     shifted.push_back(frames.front());
     const nlohmann::json wrong = readAnimation(mDir / "spin.webp", shifted);
     EXPECT_GT(wrong["max"][0].get<int>(), 100);
+}
+
+// --dpi writes the resolution (pHYs) that Pillow reads back, --print-size picks the pixels from
+// the printed size; without them nothing is written; bad values are one line and exit 2.
+TEST_F(FigureCli, DpiIsWrittenAndPrintSizePicksThePixels) {
+    const auto dpiOf = [&](const std::string& name) {
+        const auto r = lightlab::test::run(
+            "/usr/bin/python3",
+            {"-c", "import sys\nfrom PIL import Image\nim = Image.open(sys.argv[1])\n"
+                   "print(im.size[0], im.size[1], round(im.info['dpi'][0], 2) if 'dpi' in im.info else 'none')",
+             (mDir / name).string()},
+            mDir);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return r.out;
+    };
+    auto r = lightlab({"render", "--dpi", "300", "-o", "a.png"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("800 x 600, 300 dpi: 67.7 x 50.8 mm printed"), std::string::npos) << r.out;
+    EXPECT_EQ(dpiOf("a.png"), "800 600 300.0\n");
+    r = lightlab({"render", "--print-size", "100x75mm", "--dpi", "254", "-o", "b.png"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(dpiOf("b.png"), "1000 750 254.0\n");
+    r = lightlab({"render", "--print-size", "4x3in", "-o", "c.png"});  // 300 dpi by default
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(dpiOf("c.png"), "1200 900 300.0\n");
+    r = lightlab({"render", "-o", "d.png"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(dpiOf("d.png"), "800 600 none\n");
+    for (const std::vector<std::string>& bad :
+         {std::vector<std::string>{"--dpi", "0"}, {"--dpi", "many"}, {"--print-size", "100x75"}, {"--print-size", "x75mm"},
+          {"--print-size", "1x1in", "--dpi", "10"}, {"--print-size", "100x100in"}, {"--print-size", "4x3in", "--width", "300"}}) {
+        std::vector<std::string> args{"render", "-o", "bad.png"};
+        args.insert(args.end(), bad.begin(), bad.end());
+        r = lightlab(args);
+        EXPECT_EQ(r.status, 2) << bad[1];
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(bad[0]), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(mDir / "bad.png")) << bad[1];
+    }
 }
 
 TEST_F(FigureCli, TransparentTurntableKeepsItsAlpha) {
