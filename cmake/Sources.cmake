@@ -22,6 +22,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/RayCast.cpp
   src/core/Gizmos.cpp
   src/core/Comparison.cpp
+  src/core/Crop.cpp
   src/core/Text.cpp
   src/core/Presentation.cpp
   src/core/Species.cpp

@@ -38,6 +38,8 @@ const OptionSpec COMMAND_OPTIONS[] = {
                    "the pixels stay as --width and --height say (default: none written; 300 with --print-size)", RENDER},
     {"--print-size", "WxH", "the printed size, in mm, cm or in (160x120mm, 6x4.5in): the pixels it takes at --dpi "
                             "(default 300) instead of --width and --height", RENDER},
+    {"--crop", "PX", "cuts the picture (every turntable frame alike) down to what is drawn, the object with its "
+                     "lines and labels, with PX pixels of the background around it, 0..1000", RENDER},
     {"--at", "X,Y", "the pixel to explain, from the top-left corner (default: the centre)", PROBE},
     {"--screenshot-dir", "DIR", "the folder F12 saves numbered screenshots into (default: the current folder)", VIEW},
     {"--compare", "NAME=A,B", "the picture split in two halves, the left with parameter NAME at A, the right at B, "

@@ -78,10 +78,9 @@ core::Image Headless::draw(const core::SceneState& state, const std::optional<co
                meshAdvice(state), [&] {
                    drawPicture(mRenderer, state, comparison, state.width, state.height, mHalves, linePoints);
                });
-    // A figure's lines: 2 pixels wide at 600 rows, wider on a taller picture, outlined.
+    // A figure's lines: 2 pixels wide at 600 rows, wider on a taller picture (or --line-width), outlined.
     if (!lines.vertices.empty())
-        mRenderer.drawOverlay(render::GpuMesh(lines), state, state.width, state.height,
-                              std::max(2.0f, float(state.height) / 300.0f));
+        mRenderer.drawOverlay(render::GpuMesh(lines), state, state.width, state.height, state.figureLineWidth());
     mFramebuffer.resolve(mRenderer.drawnRegion());
     core::Image image = withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
                                    pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });

@@ -262,6 +262,7 @@ CommandLine interpret(Command command, const Given& o) {
         c.fps = numberIn("--fps", *v, 1, 100);
         if (!c.turntable) c.notes.push_back("--fps changes nothing here: it is the --turntable's frame rate");
     }
+    if (auto v = o["--crop"]) c.crop = int(numberIn("--crop", *v, 0, 1000, true));
     if (c.dpi > 0.0 && c.turntable)
         c.notes.push_back(std::string(o["--dpi"] ? "--dpi" : "--print-size") +
                           "'s resolution is not written: a GIF or WebP keeps none (the pixels are as asked)");

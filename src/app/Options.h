@@ -36,6 +36,7 @@ struct CommandLine {
     bool gizmos = false;
     int turntable = 0;
     double fps = 24.0;
+    std::optional<int> crop;  // render: the margin around what is drawn, cut down to (--crop)
     double dpi = 0.0;  // render: the PNG's resolution (--dpi, or 300 with --print-size); 0: none written
     // check: the screenshots, --json, the tolerance per channel (out of 255), the field of view
     // when it is not to be searched; `output` the differences' picture (one screenshot) or folder.

@@ -2,6 +2,8 @@
 #include "app/CommandSupport.h"
 #include "app/Commands.h"
 #include "app/Headless.h"
+#include "core/Crop.h"
+#include "core/Lighting.h"
 #include "core/Revolution.h"
 #include "core/Text.h"
 #include "io/Animation.h"
@@ -10,6 +12,7 @@
 #include "io/SceneFile.h"
 #include "platform/MemoryLimit.h"
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -36,19 +39,58 @@ void checkTurntableMemory(const CommandLine& c) {
 
 // --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
 // `render --rotate-y` gives at its angle, into a GIF or WebP; a progress line on stderr.
-void writeTurntable(Headless& headless, const CommandLine& c) {
+// The background's RGBA as the picture holds it (alpha 0 where it is transparent).
+std::array<std::uint8_t, 4> backgroundPixel(const core::SceneState& s) {
+    if (s.transparentBackground) return {0, 0, 0, 0};
+    return {core::toUnorm8(s.background.r), core::toUnorm8(s.background.g), core::toUnorm8(s.background.b), 255};
+}
+
+// --crop: what is drawn in the picture, with the margin; the whole picture where nothing is.
+core::PixelRect cropRect(const std::optional<core::PixelRect>& drawn, const core::SceneState& s, int margin) {
+    return drawn ? core::withMargin(*drawn, margin) : core::PixelRect{0, 0, s.width, s.height};
+}
+
+// --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
+// `render --rotate-y` gives at its angle, into a GIF or WebP; a progress line on stderr. With
+// --crop, a first pass finds what every frame draws, and each is cut to that one rectangle.
+// Returns the rectangle of the picture that the frames hold.
+core::PixelRect writeTurntable(Headless& headless, const CommandLine& c) {
     core::SceneState frame = c.state;
-    const io::AnimationFormat format = *io::animationFormatFromPath(c.output);  // checked with the options
-    io::AnimationWriter writer(c.output, format, frame.width, frame.height, c.fps, frame.transparentBackground);
-    const ProgressLine progress(std::size_t(c.turntable), 4);
-    for (int i = 0; i < c.turntable; ++i) {
+    const auto draw = [&](int i) {
         frame.rotateY = float(double(c.state.rotateY) + 360.0 * i / c.turntable);
         core::Image image = headless.draw(frame, c.compare, {std::nullopt, c.gizmos});
         if (frame.transparentBackground) core::unpremultiply(image);
-        writer.add(image);
-        progress.report(std::size_t(i + 1), "turntable frame " + std::to_string(i + 1) + " of " + std::to_string(c.turntable));
+        return image;
+    };
+    const std::size_t passes = c.crop ? 2 : 1;
+    const ProgressLine progress(std::size_t(c.turntable) * passes, 4);
+    core::PixelRect rect{0, 0, frame.width, frame.height};
+    if (c.crop) {
+        std::optional<core::PixelRect> drawn;
+        for (int i = 0; i < c.turntable; ++i) {
+            if (auto r = core::drawnBounds(draw(i), backgroundPixel(frame))) drawn = drawn ? core::united(*drawn, *r) : *r;
+            progress.report(std::size_t(i + 1), "turntable frame " + std::to_string(i + 1) + " of " +
+                                                    std::to_string(c.turntable) + " (finding the crop)");
+        }
+        rect = cropRect(drawn, frame, *c.crop);
+    }
+    const io::AnimationFormat format = *io::animationFormatFromPath(c.output);  // checked with the options
+    io::AnimationWriter writer(c.output, format, rect.width, rect.height, c.fps, frame.transparentBackground);
+    for (int i = 0; i < c.turntable; ++i) {
+        core::Image image = draw(i);
+        writer.add(c.crop ? core::cropped(image, rect, backgroundPixel(frame)) : image);
+        progress.report(std::size_t(c.turntable) * (passes - 1) + std::size_t(i + 1),
+                        "turntable frame " + std::to_string(i + 1) + " of " + std::to_string(c.turntable));
     }
     writer.finish();
+    return rect;
+}
+
+// ", cropped from 800 x 600 at 194,106" where --crop cut the picture.
+std::string croppedText(const CommandLine& c, const core::PixelRect& r) {
+    if (!c.crop) return {};
+    return ", cropped from " + std::to_string(c.state.width) + " x " + std::to_string(c.state.height) + " at " +
+           std::to_string(r.x) + "," + std::to_string(r.y) + " with a margin of " + std::to_string(*c.crop);
 }
 
 // ", 300 dpi: 67.7 x 50.8 mm printed" where a resolution is written, else nothing.
@@ -71,19 +113,24 @@ int runRender(const CommandLine& c) {
     Headless headless(state, c.compare.has_value());
     const std::string driver = render::Renderer::contextDescription();
     if (c.turntable > 0) {
-        writeTurntable(headless, c);
-        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << c.turntable << " frames of " << state.width << " x "
-                  << state.height << " at "
+        const core::PixelRect rect = writeTurntable(headless, c);
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << c.turntable << " frames of " << rect.width << " x "
+                  << rect.height << " at "
                   << io::frameRateText(io::animationFormatFromPath(c.output).value_or(io::AnimationFormat::Gif), c.fps,
                                        std::size_t(c.turntable))
-                  << ", rot_y from " << state.rotateY << " degrees in steps of "
+                  << croppedText(c, rect) << ", rot_y from " << state.rotateY << " degrees in steps of "
                   << 360.0 / c.turntable << ", stage " << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
     } else {
         core::Image picture = headless.draw(state, c.compare, {c.vectorsAt, c.gizmos});
         if (state.transparentBackground) core::unpremultiply(picture);
+        core::PixelRect rect{0, 0, state.width, state.height};
+        if (c.crop) {
+            rect = cropRect(core::drawnBounds(picture, backgroundPixel(state)), state, *c.crop);
+            picture = core::cropped(picture, rect, backgroundPixel(state));
+        }
         io::writePng(c.output, picture, state.transparentBackground, c.dpi);
-        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << state.width << " x " << state.height
-                  << printedSize(state.width, state.height, c.dpi) << ", stage "
+        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << rect.width << " x " << rect.height
+                  << croppedText(c, rect) << printedSize(rect.width, rect.height, c.dpi) << ", stage "
                   << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
         if (c.vectorsAt) {
             // The terms at the pixel, as `lightlab probe --at X,Y` prints them (on the picture

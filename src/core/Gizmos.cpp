@@ -67,29 +67,45 @@ std::vector<ProbeVector> probeVectors(const SceneState& s, const RayHit& hit) {
     const glm::vec3 p = point.position, n = point.normal;
     const glm::vec3 v = unitOr(s.eye - p, n);
     std::vector<ProbeVector> out;
-    out.push_back({"n", p, n, NORMAL_ARROW});
+    out.push_back({"n", p, n, NORMAL_ARROW, s.vectorLength});
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
         const LightSource& light = s.lights[i];
         const glm::vec3 l = light.kind == LightKind::Directional ? unitOr(-light.direction, n)
                                                                   : unitOr(light.position - p, n);
         std::string name("l");  // appended: GCC 12's -Wrestrict misfires on "l" + std::string
         if (s.lights.size() > 1) name += std::to_string(i);
-        out.push_back({name, p, l, visible(light.color)});
+        out.push_back({name, p, l, visible(light.color), s.vectorLength});
     }
-    out.push_back({"v", p, v, VIEW_ARROW});
+    out.push_back({"v", p, v, VIEW_ARROW, s.vectorLength});
     const glm::vec3 l = out[1].direction;  // light 0's
     const bool phong = s.specularModel == SpecularModel::Phong;
     const glm::vec3 mirror = phong ? unitOr(2.0f * glm::dot(n, l) * n - l, n) : unitOr(l + v, n);
-    out.push_back({phong ? "r" : "h", p, mirror, MIRROR_ARROW});
+    out.push_back({phong ? "r" : "h", p, mirror, MIRROR_ARROW, s.vectorLength});
     return out;
 }
 
 Mesh probeArrows(const SceneState& s, const RayHit& hit) {
     const std::vector<ProbeVector> vectors = probeVectors(s, hit);
     const glm::vec3 v = vectors[vectors.size() - 2].direction;  // each head lies in the plane facing the viewer
+    const float endOn = float(std::cos(END_ON_DEGREES * std::numbers::pi / 180.0));
     LineMesh out;
-    for (const ProbeVector& a : vectors)
-        out.arrow(a.from, a.direction, ARROW_LENGTH, across(a.direction, v), a.color);
+    for (const ProbeVector& a : vectors) {
+        const glm::vec3 toEye = unitOr(s.eye - a.tip(), v);
+        const float facing = glm::dot(a.direction, toEye);
+        if (std::abs(facing) < endOn) {
+            out.arrow(a.from, a.direction, a.length, across(a.direction, v), a.color);
+            continue;
+        }
+        // Seen end-on: the shaft, and a ring about the tip facing the eye, a dot in it where the
+        // arrow comes towards the eye (as a head seen from the front), a cross where it goes away.
+        const glm::vec3 side = across(toEye, glm::vec3(0, 1, 0)), up = glm::cross(toEye, side);
+        const float r = a.length * 0.14f;
+        out.line(a.from, a.tip(), a.color);
+        out.circle(a.tip(), side, up, r, a.color, 16);
+        const float mark = facing > 0.0f ? r * 0.25f : r * 0.7f;
+        for (const glm::vec3& d : {side + up, side - up})
+            out.line(a.tip() - glm::normalize(d) * mark, a.tip() + glm::normalize(d) * mark, a.color);
+    }
     return std::move(out.mesh);
 }
 

@@ -15,7 +15,7 @@ namespace lightlab::core {
 inline constexpr glm::vec3 NORMAL_ARROW{1.0f, 1.0f, 0.0f};   // n: yellow
 inline constexpr glm::vec3 VIEW_ARROW{0.0f, 1.0f, 1.0f};     // v: cyan
 inline constexpr glm::vec3 MIRROR_ARROW{1.0f, 0.0f, 1.0f};   // r (Phong) or h (Blinn-Phong) of light 0: magenta
-inline constexpr float ARROW_LENGTH = 0.6f;
+inline constexpr float ARROW_LENGTH = DEFAULT_VECTOR_LENGTH;
 inline constexpr glm::vec3 NORMAL_LINE{1.0f, 0.35f, 0.1f};   // --show-normals: orange
 
 // The surface point of a hit as the object stands now (the hit keeps its object-space point and
@@ -30,13 +30,18 @@ SurfacePoint surfacePoint(const SceneState& state, const RayHit& hit);
 struct ProbeVector {
     std::string name;
     glm::vec3 from{0.0f}, direction{0.0f}, color{0.0f};
-    glm::vec3 tip() const { return from + direction * ARROW_LENGTH; }
+    float length = ARROW_LENGTH;  // the state's --vector-length
+    glm::vec3 tip() const { return from + direction * length; }
 };
+// Within this angle of the line of sight (v itself, r on a face that mirrors the light towards
+// the eye) an arrow is seen nearly end-on: its head is drawn as a ring about its tip facing the
+// viewer, with a dot where it points towards the eye and a cross where it points away.
+inline constexpr float END_ON_DEGREES = 25.0f;
 std::vector<ProbeVector> probeVectors(const SceneState& state, const RayHit& hit);
 
 // World-space arrows from the hit's point: n, l_i for each light (in its colour, grey where it
-// is too dark to see), v, and r or h of light 0 (by the specular model), each ARROW_LENGTH long
-// with a head.
+// is too dark to see), v, and r or h of light 0 (by the specular model), each --vector-length long
+// with a head (seen end-on: a ring, see END_ON_DEGREES).
 Mesh probeArrows(const SceneState& state, const RayHit& hit);
 
 // Which lights lightGizmos draws: bit 0 directional, 1 point, 2 spot (LightKind's order).

@@ -316,6 +316,20 @@ const Parameter PARAMETERS[] = {
          if (s.transparentBackground) return std::string("transparent");
          return of(s.background);
      }},
+    {.name = "line-width", .type = T::Number, .valueName = "PX", .lo = 0, .hi = MAX_LINE_WIDTH,
+     .defaultText = "0: by the height (the axes 1 pixel below 1500 rows, height/750 above; a figure's lines max(2, height/300))",
+     .help = "the width in pixels of the axes, the normals' lines, the gizmos and the vectors, outlined where wider "
+             "than 1 (figures for print)",
+     .set = [](SceneState& s, const Value& v) { s.lineWidth = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (s.lineWidth == 0.0f) return std::nullopt;
+         return double(s.lineWidth);
+     },
+     .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.pictureLineWidth()); }},
+    {.name = "vector-length", .type = T::Number, .valueName = "L", .lo = 0.1, .hi = 5, .defaultText = "0.6",
+     .help = "the length of the probe's and --show-vectors' arrows n, l, v, r, h, in world units (the cube's side is 2)",
+     .set = [](SceneState& s, const Value& v) { s.vectorLength = float(number(v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.vectorLength); }},
     {.name = "samples", .type = T::Integer, .valueName = "N", .lo = 1, .hi = 8, .rangeText = "{1, 2, 4, 8}",
      .defaultText = "1: the exact pixels", .help = "samples a pixel for smooth silhouettes and edges (multisampling)",
      .set = [](SceneState& s, const Value& v) {

@@ -92,6 +92,13 @@ LightSource SceneState::addedLight() {
     return light;
 }
 
+float SceneState::pictureLineWidth() const {
+    if (lineWidth > 0.0f) return lineWidth;
+    return height < 1500 ? 1.0f : std::round(float(height) / 750.0f);
+}
+
+float SceneState::figureLineWidth() const { return lineWidth > 0.0f ? lineWidth : std::max(2.0f, float(height) / 300.0f); }
+
 Terms SceneState::effectiveTerms() const {
     if (stage == Stage::Ambient) return {terms.ambient, false, false};
     return terms;

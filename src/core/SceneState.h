@@ -52,6 +52,8 @@ constexpr float ROTATION_STEP_DEGREES = 5.0f;
 constexpr int MIN_SEGMENTS = 3, MAX_SEGMENTS = 4096;  // --stacks, --slices
 constexpr int MIN_SIZE = 16, MAX_SIZE = 8192;          // --width, --height
 constexpr float MIN_ZOOM = 1.0f, MAX_ZOOM = 10.0f;     // --zoom
+constexpr float DEFAULT_VECTOR_LENGTH = 0.6f;          // the probe's arrows (--vector-length)
+constexpr float MAX_LINE_WIDTH = 64.0f;                // --line-width
 constexpr float AXES_LENGTH = 2.5f;                    // long enough to leave the cube
 
 struct SceneState {
@@ -86,6 +88,8 @@ struct SceneState {
     bool transparentBackground = false;      // cleared to alpha 0 instead (the picture's PNG has alpha)
     int samples = 1;                         // multisampling: 1, 2, 4 or 8 (1: the exact pixels)
     Mistake mistake = Mistake::None;         // a student's mistake drawn on purpose (core/Mistake.h)
+    float lineWidth = 0.0f;                  // the lines' width in pixels (--line-width); 0: by the height
+    float vectorLength = DEFAULT_VECTOR_LENGTH;  // the probe's and --show-vectors' arrows, in world units
 
     // The light the sheet's stages are lit by: directional, white, straight down, A_l 0.5.
     static LightSource sheetLight();
@@ -102,6 +106,13 @@ struct SceneState {
     Light light() const { return {lights[0].color, lights[0].direction, lights[0].ambient}; }
     // The terms the sum keeps: the ambient stage shows eq. 1, its ambient term alone.
     Terms effectiveTerms() const;
+    // The width in pixels of the lines drawn in the picture (the axes, the normals): --line-width,
+    // else 1 (the exact pixels) below 1500 rows and height / 750 from there (3 at 2250 rows: a
+    // quarter of a millimetre at 300 dpi, visible on paper).
+    float pictureLineWidth() const;
+    // ... of the lines drawn over a figure (the lights' gizmos, the vectors): --line-width, else
+    // max(2, height / 300).
+    float figureLineWidth() const;
     // LIGHTING.md's input at a world-space point with unit world normal n and material colour.
     SurfaceInput surfaceInput(glm::dvec3 position, glm::dvec3 normal, glm::dvec3 materialColor) const;
     // The pisanka's decoration, or nullptr for the other objects. Where no layer covers the shell,

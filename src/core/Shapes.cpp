@@ -26,14 +26,16 @@ Mesh makeCube(glm::vec3 color) {
     return mesh;
 }
 
-Mesh makeAxes(float length) {
+Mesh makeAxes(float length, bool light) {
     Mesh mesh;
     mesh.primitive = Primitive::Lines;
     const glm::vec3 dirs[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const glm::vec3 onLight(0.8f, 0.55f, 0.85f);
     for (const glm::vec3& d : dirs) {
         const auto base = std::uint32_t(mesh.vertices.size());
-        mesh.vertices.push_back({glm::vec3(0.0f), d, glm::vec3(0.0f), glm::vec2(0.0f)});
-        mesh.vertices.push_back({d * length, d, glm::vec3(0.0f), glm::vec2(0.0f)});
+        const glm::vec3 color = light ? d * onLight : d;
+        mesh.vertices.push_back({glm::vec3(0.0f), color, glm::vec3(0.0f), glm::vec2(0.0f)});
+        mesh.vertices.push_back({d * length, color, glm::vec3(0.0f), glm::vec2(0.0f)});
         mesh.indices.insert(mesh.indices.end(), {base, base + 1});
     }
     return mesh;

@@ -14,7 +14,9 @@ Mesh makeCube(glm::vec3 color);
 
 // Lines from the origin along +X (red), +Y (green), +Z (blue), `length` long, drawn unlit: their
 // normals are zero and never reach the lighting equations (the sheet's error 3).
-Mesh makeAxes(float length);
+// On a light background (`light`) in darker colours that stay visible on white and on paper:
+// red (0.8, 0, 0), green (0, 0.55, 0), blue (0, 0, 0.85).
+Mesh makeAxes(float length, bool light = false);
 
 // The sheet's MakeEgg ellipsoid (eq. 13-14): x in [-a, a], r(x) = (b / a) sqrt(a^2 - x^2).
 // a = b gives a sphere. a, b > 0.

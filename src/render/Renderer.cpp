@@ -118,7 +118,7 @@ LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
 
 Renderer::Renderer()
     : mUnlit({"locations.glsl", "unlit.vert"}, {"unlit.frag"}, UNLIT_UNIFORMS),
-      mAxes(core::makeAxes(core::AXES_LENGTH)) {
+      mAxes(core::makeAxes(core::AXES_LENGTH)), mAxesOnLight(core::makeAxes(core::AXES_LENGTH, true)) {
     litProgram(programKey(core::SceneState{}, core::mistakenView(core::SceneState{})));  // the default: a broken shader fails at once, not at the first frame
 }
 
@@ -267,7 +267,7 @@ DrawnRegion Renderer::screenRegion(const core::SceneState& state, const core::Fr
     if (behind || lo.x > hi.x) return region;
     // A margin: a multisampled edge reaches into the pixel it ends in, a figure's wide lines and
     // their outlines a few pixels further (drawOverlay).
-    const int margin = 4 + height / 300;
+    const int margin = 4 + height / 300 + int(std::ceil(std::max(state.pictureLineWidth(), state.figureLineWidth())));
     const int x0 = std::max(0, int(std::floor((lo.x * 0.5f + 0.5f) * float(width))) - margin);
     const int y0 = std::max(0, int(std::floor((lo.y * 0.5f + 0.5f) * float(height))) - margin);
     const int x1 = std::min(width, int(std::ceil((hi.x * 0.5f + 0.5f) * float(width))) + margin);
@@ -321,25 +321,42 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     setLighting(lit, state, mistaken.eye);
     mObject->draw();
 
+    const float lineRadius = std::max(0.0f, 0.5f * state.pictureLineWidth() - 0.5f);  // 0: one pixel
     if (state.showNormals) {
         // Normals of the object's own mesh, turning with it, hidden behind it where it hides them.
         if (!mNormals) mNormals.emplace(core::normalLines(core::makeObjectMesh(mObjectParams), NORMAL_LINE_LENGTH));
         mUnlit.use();
         mUnlit.set("colorScale", 1.0f);
-        mUnlit.set("projectionMatrix", projection);
         mUnlit.set("modelViewMatrix", view * model);
-        mNormals->draw();
+        wideLines(*mNormals, projection, width, height, lineRadius);
     }
     if (state.axes) {
-        // The axes stand still in the world (the viewer's frame) while the object turns.
+        // The axes stand still in the world (the viewer's frame) while the object turns; on a
+        // light background in darker colours (a pure green vanishes on white).
+        const glm::vec3 bg = state.background;
+        const bool light = !state.transparentBackground && 0.2126f * bg.r + 0.7152f * bg.g + 0.0722f * bg.b > 0.5f;
         mUnlit.use();
         mUnlit.set("colorScale", 1.0f);
-        mUnlit.set("projectionMatrix", projection);
         mUnlit.set("modelViewMatrix", view);
-        mAxes.draw();
+        wideLines(light ? mAxesOnLight : mAxes, projection, width, height, lineRadius);
     }
     glUseProgram(0);
     glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::wideLines(const GpuMesh& lines, const glm::mat4& projection, int width, int height, float radius) {
+    const int reach = int(std::floor(radius));
+    for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+            if (float(dx * dx + dy * dy) > radius * radius + 0.01f) continue;
+            if (dx == 0 && dy == 0) {
+                mUnlit.set("projectionMatrix", projection);  // the one-pixel line, exactly as it always was
+            } else {
+                const glm::vec3 shift(2.0f * float(dx) / float(width), 2.0f * float(dy) / float(height), 0.0f);
+                mUnlit.set("projectionMatrix", glm::translate(glm::mat4(1.0f), shift) * projection);
+            }
+            lines.draw();
+        }
 }
 
 void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight, int x0) {
@@ -373,18 +390,10 @@ void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, 
     mUnlit.use();
     mUnlit.set("modelViewMatrix", core::viewMatrix(state.eye));
     const glm::mat4 projection = core::projectionMatrix(width, height, state.zoom);
-    // Core profile lines are one pixel wide: a wider line is the line drawn again at every
-    // whole-pixel offset within half its width, over a black outline one pixel wider.
+    // A wider line over a black outline one pixel wider.
     const auto pass = [&](float radius, float colorScale) {
         mUnlit.set("colorScale", colorScale);
-        const int reach = int(std::floor(radius));
-        for (int dy = -reach; dy <= reach; ++dy)
-            for (int dx = -reach; dx <= reach; ++dx) {
-                if (float(dx * dx + dy * dy) > radius * radius + 0.01f) continue;
-                const glm::vec3 shift(2.0f * float(dx) / float(width), 2.0f * float(dy) / float(height), 0.0f);
-                mUnlit.set("projectionMatrix", glm::translate(glm::mat4(1.0f), shift) * projection);
-                lines.draw();
-            }
+        wideLines(lines, projection, width, height, radius);
     };
     if (lineWidth > 1.0f) pass(0.5f * lineWidth + 1.0f, 0.0f);
     pass(std::max(0.0f, 0.5f * lineWidth - 0.5f), 1.0f);

@@ -77,7 +77,12 @@ private:
     std::map<ProgramKey, ShaderProgram> mLit;  // looked up per frame: no allocation
     std::map<ProgramKey, OrnamentProgram> mLitOrnament;
     ShaderProgram mUnlit;
-    GpuMesh mAxes;
+    // Lines `lineWidth` pixels wide through the unlit program (bound, its colorScale and
+    // modelViewMatrix set): core profile lines are one pixel wide, so a wider line is the line
+    // drawn again at every whole-pixel offset within half its width.
+    void wideLines(const GpuMesh& lines, const glm::mat4& projection, int width, int height, float radius);
+
+    GpuMesh mAxes, mAxesOnLight;  // in their colours; darker, on a light background
     std::optional<GpuMesh> mObject;
     std::optional<GpuMesh> mNormals;  // --show-normals: the object's normals as lines, made when first shown
     core::MeshParams mObjectParams;

@@ -12,6 +12,7 @@
 #include <set>
 #include <stb/stb_image.h>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -234,6 +235,116 @@ TEST_F(FigureCli, DpiIsWrittenAndPrintSizePicksThePixels) {
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_NE(r.err.find(bad[0]), std::string::npos) << r.err;
         EXPECT_FALSE(std::filesystem::exists(mDir / "bad.png")) << bad[1];
+    }
+}
+
+namespace {
+// The pixels of row y that are not the background's colour, and the first of them's colour.
+int drawnInRow(const Picture& p, int y, std::array<int, 4> background, std::array<int, 4>* first = nullptr) {
+    int n = 0;
+    for (int x = 0; x < p.width; ++x)
+        if (p.at(x, y) != background) {
+            if (n++ == 0 && first) *first = p.at(x, y);
+        }
+    return n;
+}
+constexpr std::array<int, 4> WHITE{255, 255, 255, 255}, BLACK{0, 0, 0, 255};
+}  // namespace
+
+// The axes' width: 1 pixel (the exact picture) by default, --line-width's where given, and wider
+// by default on a picture tall enough to print; the +Y axis alone crosses a row above the cube,
+// in a green that stays visible on white.
+TEST_F(FigureCli, LineWidthSetsTheAxesWidthAndTheGreenAxisStaysDarkOnWhite) {
+    for (const auto& [args, rows, width] :
+         {std::tuple{std::vector<std::string>{}, 600, 1}, std::tuple{std::vector<std::string>{"--line-width", "5"}, 600, 5},
+          std::tuple{std::vector<std::string>{"--height", "2250", "--width", "3000"}, 2250, 3}}) {
+        std::vector<std::string> all{"render", "--background", "1,1,1", "-o", "axes.png"};
+        all.insert(all.end(), args.begin(), args.end());
+        const auto r = lightlab(all);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const Picture p = load(mDir / "axes.png");
+        ASSERT_EQ(p.height, rows);
+        std::array<int, 4> colour{};
+        EXPECT_EQ(drawnInRow(p, rows * 130 / 600, WHITE, &colour), width) << "rows " << rows;
+        EXPECT_EQ(colour, (std::array<int, 4>{0, 140, 0, 255})) << "the green axis on white";
+    }
+    // On black the axes keep their pure colours, and the default picture its one-pixel lines.
+    ASSERT_EQ(lightlab({"render", "-o", "black.png"}).status, 0);
+    std::array<int, 4> colour{};
+    EXPECT_EQ(drawnInRow(load(mDir / "black.png"), 130, BLACK, &colour), 1);
+    EXPECT_EQ(colour, (std::array<int, 4>{0, 255, 0, 255}));
+}
+
+// --crop leaves exactly the margin asked on every side: the first drawn row and column from each
+// edge is the margin's width in; a turntable's frames are all cut to one rectangle that holds
+// what each frame draws.
+TEST_F(FigureCli, CropLeavesTheMarginAskedOnEverySide) {
+    const auto margins = [](const Picture& p, std::array<int, 4> bg) {
+        std::array<int, 4> m{-1, -1, -1, -1};  // left, top, right, bottom
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x)
+                if (p.at(x, y) != bg) {
+                    m[0] = m[0] < 0 ? x : std::min(m[0], x);
+                    m[1] = m[1] < 0 ? y : std::min(m[1], y);
+                    m[2] = m[2] < 0 ? p.width - 1 - x : std::min(m[2], p.width - 1 - x);
+                    m[3] = p.height - 1 - y;
+                }
+        return m;
+    };
+    for (const std::string margin : {"0", "16", "300"}) {
+        const auto r = lightlab({"render", "--stage", "pisanka", "--samples", "4", "--crop", margin, "-o", "crop.png"});
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_NE(r.out.find("cropped from 800 x 600"), std::string::npos) << r.out;
+        const Picture p = load(mDir / "crop.png");
+        const int m = std::stoi(margin);
+        EXPECT_EQ(margins(p, BLACK), (std::array<int, 4>{m, m, m, m})) << "--crop " << margin;
+        EXPECT_LT(p.width, 800 + 2 * m);
+    }
+    // A transparent background: cut to what has alpha.
+    ASSERT_EQ(lightlab({"render", "--background", "transparent", "--crop", "8", "-o", "clear.png"}).status, 0);
+    EXPECT_EQ(margins(load(mDir / "clear.png"), (std::array<int, 4>{0, 0, 0, 0})), (std::array<int, 4>{8, 8, 8, 8}));
+    // The turntable: one size, each side reached by some frame, none cut.
+    const auto r = lightlab({"render", "--stage", "ellipsoid", "--rotate-x", "30", "--width", "200", "--height", "150",
+                             "--turntable", "6", "--crop", "4", "-o", "spin.webp"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<std::filesystem::path> none;
+    const nlohmann::json got = readAnimation(mDir / "spin.webp", none);
+    ASSERT_EQ(got["frames"], 6) << got.dump();
+    EXPECT_LT(got["size"][0].get<int>(), 200);
+    EXPECT_NE(r.out.find("frames of " + std::to_string(got["size"][0].get<int>()) + " x " +
+                         std::to_string(got["size"][1].get<int>())),
+              std::string::npos)
+        << r.out;
+}
+
+// The vectors' length is --vector-length: the n arrow of a probe on the cube's top face, drawn
+// straight up, is about twice as many rows long at 1.2 as at 0.6; bad values of the new options
+// are one line, exit 2, no file.
+TEST_F(FigureCli, VectorLengthAndTheNewOptionsBadValues) {
+    const auto rowsOfYellow = [&](const std::string& length) {
+        const auto r = lightlab({"render", "--stage", "specular", "--no-axes", "--show-vectors", "400,200", "--vector-length",
+                                 length, "-o", "v.png"});
+        EXPECT_EQ(r.status, 0) << r.err;
+        const Picture p = load(mDir / "v.png");
+        int top = p.height, bottom = -1;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 380; x < 420; ++x)
+                if (p.at(x, y) == (std::array<int, 4>{255, 255, 0, 255})) top = std::min(top, y), bottom = std::max(bottom, y);
+        return bottom - top;
+    };
+    const int shortArrow = rowsOfYellow("0.6"), longArrow = rowsOfYellow("1.2");
+    EXPECT_GT(shortArrow, 10);
+    EXPECT_NEAR(double(longArrow) / shortArrow, 2.0, 0.35) << shortArrow << " and " << longArrow << " rows";
+    for (const std::vector<std::string>& bad :
+         {std::vector<std::string>{"--line-width", "-1"}, {"--line-width", "65"}, {"--line-width", "thick"},
+          {"--crop", "-1"}, {"--crop", "1001"}, {"--crop", "2.5"}, {"--vector-length", "0"}, {"--vector-length", "6"}}) {
+        std::vector<std::string> args{"render", "-o", "bad.png"};
+        args.insert(args.end(), bad.begin(), bad.end());
+        const auto r = lightlab(args);
+        EXPECT_EQ(r.status, 2) << bad[0] << " " << bad[1];
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(bad[0]), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(mDir / "bad.png"));
     }
 }
 
