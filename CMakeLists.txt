@@ -89,6 +89,7 @@ target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_rend
 add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES}
   src/app/CommandSupport.cpp
   src/app/Headless.cpp
+  src/app/VectorLabels.cpp
   src/app/ViewCommand.cpp
   src/app/RenderCommand.cpp
   src/app/ExportCommand.cpp

@@ -47,6 +47,8 @@ const OptionSpec COMMAND_OPTIONS[] = {
      VIEW | RENDER},
     {"--panel", "show|hide", "the parameter panel at the start (default hide; Tab shows and hides it)", VIEW},
     {"--ui-scale", "S", "the panel's size, 0.5..4 (default: the monitor's content scale; 2 for a projector)", VIEW},
+    {"--present", "", "starts in presentation mode (F9): the panel's text 1/40 of the window's height, thick lines, "
+                      "labelled vectors, for a lecture hall", VIEW},
     {"--scene-out", "FILE.toml", "Ctrl+S's first scene file (the next ones are numbered after it; default: "
                                  "lightlab-scene-NNN.toml beside the screenshots)", VIEW},
 };

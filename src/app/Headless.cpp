@@ -1,6 +1,7 @@
 #include "app/Headless.h"
 
 #include "app/CommandSupport.h"
+#include "app/VectorLabels.h"
 #include "core/Gizmos.h"
 #include "core/RayCast.h"
 #include "render/GpuMesh.h"
@@ -13,41 +14,7 @@
 #include <vector>
 
 namespace lightlab::app {
-namespace {
 
-// Each vector's name in its arrow's colour (over a dark shadow) beyond its tip, moved further
-// out where an earlier label is in the way (n, l and r can point the same way).
-void labelVectors(core::Image& image, const core::SceneState& state, const std::vector<core::ProbeVector>& vectors) {
-    const int scale = std::max(1, state.height / 300);
-    const glm::mat4 toClip = core::projectionMatrix(state.width, state.height, state.zoom) * core::viewMatrix(state.eye);
-    const auto toPixel = [&](glm::vec3 world) -> std::optional<glm::vec2> {
-        const glm::vec4 clip = toClip * glm::vec4(world, 1.0f);
-        if (clip.w <= 0.0f) return std::nullopt;
-        return glm::vec2((clip.x / clip.w + 1.0f) * 0.5f * float(state.width), (1.0f - clip.y / clip.w) * 0.5f * float(state.height));
-    };
-    std::vector<glm::ivec4> placed;  // x, y, width, height
-    for (const core::ProbeVector& v : vectors) {
-        const auto tip = toPixel(v.tip()), from = toPixel(v.from);
-        if (!tip || !from) continue;
-        const int w = ui::labelWidth(v.name, scale), h = ui::labelHeight(scale);
-        const glm::vec2 along = glm::length(*tip - *from) > 1.0f ? glm::normalize(*tip - *from) : glm::vec2(0, -1);
-        glm::ivec4 box{};
-        for (int step = 1; step <= 12; ++step) {
-            const glm::vec2 c = *tip + along * (float(step) * 0.6f * float(h)) + glm::vec2(step > 6 ? float(h) : 0.0f, 0.0f);
-            box = {int(c.x) - w / 2, int(c.y) - h / 2, w, h};
-            const bool free = std::none_of(placed.begin(), placed.end(), [&](const glm::ivec4& o) {
-                return box.x < o.x + o.z + scale && o.x < box.x + box.z + scale && box.y < o.y + o.w && o.y < box.y + box.w;
-            });
-            if (free) break;
-        }
-        placed.push_back(box);
-        const std::array<std::uint8_t, 3> color{core::toUnorm8(v.color.r), core::toUnorm8(v.color.g), core::toUnorm8(v.color.b)};
-        ui::drawLabel(image, box.x + scale, box.y + scale, v.name, scale, 0, 1 << 30, {0, 0, 0});
-        ui::drawLabel(image, box.x, box.y, v.name, scale, 0, 1 << 30, color);
-    }
-}
-
-}  // namespace
 
 std::string fewerSamples(int asked, int offered) {
     return "lightlab: the driver offers at most " + std::to_string(offered) + " samples a pixel: " +
@@ -84,7 +51,8 @@ core::Image Headless::draw(const core::SceneState& state, const std::optional<co
     mFramebuffer.resolve(mRenderer.drawnRegion());
     core::Image image = withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
                                    pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
-    labelVectors(image, state, vectors);
+    const int scale = std::max(1, state.height / 300);
+    drawVectorLabels(image, placeVectorLabels(state, state.width, state.height, vectors, scale), scale);
     return image;
 }
 

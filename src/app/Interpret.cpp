@@ -274,6 +274,7 @@ CommandLine interpret(Command command, const Given& o) {
     }
     if (command == Command::Export) exportNotes(c, o.commandFlag("--real-size"), [&](const std::string& n) { return o.has(n); });
     c.gizmos = o.commandFlag("--gizmos");
+    c.present = o.commandFlag("--present");
     c.json = o.commandFlag("--json");
     if (auto v = o["--tolerance"]) c.tolerance = int(numberIn("--tolerance", *v, 0, 64, true));
     if (auto v = o["--fovy"]) c.fovy = numberIn("--fovy", *v, 10, 120);

@@ -29,6 +29,7 @@ struct CommandLine {
     bool panel = false;         // view: the panel shown at the start (--panel show)
     std::optional<core::Comparison> compare;  // view, render: the halves' parameter and values (--compare)
     float uiScale = 0.0f;       // view: the panel's scale (--ui-scale); 0: the monitor's
+    bool present = false;       // view: presentation mode at the start (--present)
     int probeX = 0, probeY = 0; // probe: the pixel, from the top-left corner
     // render: the vectors drawn at a pixel (--show-vectors), the lights' gizmos (--gizmos), an
     // animation of this many frames turning about Y (--turntable) at `fps`.

@@ -40,7 +40,7 @@ int SceneView::partAt(int width, int x) const {
     return 0;
 }
 
-void SceneView::overlay(const core::SceneState& state, int targetWidth, int height, unsigned kinds) {
+void SceneView::overlay(const core::SceneState& state, int targetWidth, int height, unsigned kinds, float lineWidth) {
     if (!mProbe && kinds == 0) return;
     const int width = sceneWidth(targetWidth);
     for (int i = 0; i < parts(); ++i) {
@@ -60,7 +60,7 @@ void SceneView::overlay(const core::SceneState& state, int targetWidth, int heig
             o.kinds = kinds;
             o.probe = probe;
         }
-        mRenderer.drawOverlay(*o.lines, shown, where.width, height, 1.0f, mAside + where.x0);
+        mRenderer.drawOverlay(*o.lines, shown, where.width, height, lineWidth, mAside + where.x0);
     }
 }
 

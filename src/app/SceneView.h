@@ -44,7 +44,7 @@ public:
     void redraw() { mDrawn.reset(); }
     // The lines over the picture, in each part seen as that part's camera sees: the lights of
     // these kinds (core::lightGizmos's bits), and the probe's arrows in the part it was pinned in.
-    void overlay(const core::SceneState& state, int width, int height, unsigned kinds);
+    void overlay(const core::SceneState& state, int width, int height, unsigned kinds, float lineWidth = 1.0f);
     // Ctrl+click on pixel (x, y) from the top-left corner: pins a probe where the ray through the
     // clicked part's own camera meets its object (none on the background) and returns what
     // `lightlab probe --at X,Y` prints there for that part's state at the part's size (named
@@ -54,6 +54,9 @@ public:
     // no probe, the state is the one it was written for, or the point left the picture).
     std::optional<std::string> followProbe(const core::SceneState& state, int width, int height);
     bool probed() const { return mProbe.has_value(); }
+    // The probe's point and the part of the picture it was pinned in.
+    const std::optional<core::RayHit>& probeHit() const { return mProbe; }
+    int probePart() const { return mProbePart; }
     void unpin() { mProbe.reset(); }
 
     const render::Framebuffer& offscreen() const { return *mOffscreen; }

@@ -30,6 +30,25 @@ int runView(const CommandLine& c) {
     WindowFrame frame(c.compare, c.uiScale > 0.0f ? c.uiScale : window.contentScale());
     platform::GlfwImGui imguiInput(window);
     bool panelShown = c.panel, keysShown = false;
+    // Presentation mode's lines in the picture (the axes, the normals) thick where the state
+    // leaves their width to the height, and the probe's vectors twice as long where they are as
+    // they start: as they were again when it ends (unless changed meanwhile).
+    float presentedLineWidth = 0.0f, presentedLength = 0.0f;
+    const auto present = [&](bool on) {
+        int width = 0, height = 0;
+        window.framebufferSize(width, height);
+        frame.setPresenting(on);
+        if (on && state.lineWidth == 0.0f) state.lineWidth = presentedLineWidth = WindowFrame::presentLineWidth(height);
+        if (on && state.vectorLength == core::DEFAULT_VECTOR_LENGTH)
+            state.vectorLength = presentedLength = 2.0f * core::DEFAULT_VECTOR_LENGTH;
+        if (!on && presentedLineWidth > 0.0f && state.lineWidth == presentedLineWidth) state.lineWidth = 0.0f;
+        if (!on && presentedLength > 0.0f && state.vectorLength == presentedLength)
+            state.vectorLength = core::DEFAULT_VECTOR_LENGTH;
+        if (!on) presentedLineWidth = presentedLength = 0.0f;
+        std::cout << "lightlab: presentation mode " << (on ? "on" : "off") << " (interface scale "
+                  << frame.interfaceScale(height) << ")" << std::endl;
+    };
+    if (c.present) present(true);
     std::cout << "lightlab: " << render::Renderer::contextDescription() << "\nkeys and mouse:";
     for (const core::KeyHelp& k : core::keyHelp()) std::cout << (&k == core::keyHelp().data() ? " " : ", ") << k.keys << " " << k.does;
     std::cout << std::endl;
@@ -43,6 +62,7 @@ int runView(const CommandLine& c) {
             const auto [x, y] = window.cursor();
             if (frame.reusePanel(x, y)) return;  // the user is elsewhere: the panel as it was drawn
         }
+        frame.fitInterface(height);  // between ImGui's frames: its font at the scale for this height
         imguiInput.newFrame();
         const int aside = frame.aside();
         if (frame.panel(state, width, height, panelShown, keysShown, fresh)) {
@@ -133,6 +153,16 @@ int runView(const CommandLine& c) {
                 io::nextPatternPreset(state);
                 window.setTitle(windowTitle(state));
                 dirty = true;
+            } else if (*action == core::Action::TogglePresentation) {
+                present(!frame.presenting());
+                dirty = true;
+                panelFrames = 2;
+            } else if (*action == core::Action::InterfaceSmaller || *action == core::Action::InterfaceLarger) {
+                frame.scaleInterface(*action == core::Action::InterfaceLarger);
+                window.framebufferSize(width, height);
+                std::cout << "lightlab: interface scale " << frame.interfaceScale(height) << std::endl;
+                dirty = true;
+                panelFrames = 2;
             } else if (*action == core::Action::ToggleFullScreen) {
                 window.toggleFullScreen();
                 dirty = true;

@@ -1,5 +1,7 @@
 #include "app/WindowFrame.h"
 
+#include "app/VectorLabels.h"
+#include "core/Gizmos.h"
 #include "core/Text.h"
 #include "ui/Label.h"
 
@@ -48,12 +50,34 @@ void drawPicture(render::Renderer& renderer, const core::SceneState& state,
         glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
         half->copyInto(right ? core::leftWidth(width) : 0);
     }
-    renderer.drawImageAtTop(labelBand(*comparison, width, height), height);
+    renderer.drawImage(labelBand(*comparison, width, height), height);
 }
 
 
 WindowFrame::WindowFrame(std::optional<core::Comparison> comparison, float uiScale)
-    : mComparison(std::move(comparison)), mImGui(uiScale) {}
+    : mComparison(std::move(comparison)), mBaseScale(uiScale), mImGui(uiScale) {}
+
+void WindowFrame::scaleInterface(bool larger) {
+    mFactor = std::clamp(larger ? mFactor * INTERFACE_STEP : mFactor / INTERFACE_STEP, 0.4f, 4.0f);
+}
+
+float WindowFrame::interfaceScale(int height) const {
+    // ImGui's font is 13 pixels at scale 1.
+    const float room = mPresenting ? std::max(mBaseScale, float(height) * PRESENT_TEXT_SHARE / 13.0f) : mBaseScale;
+    return std::clamp(room * mFactor, 0.5f, 8.0f);
+}
+
+void WindowFrame::fitInterface(int height) {
+    const float scale = interfaceScale(height);
+    if (std::abs(scale - mImGui.scale()) < 1e-3f * scale) return;
+    mImGui.setScale(scale);
+    mPanel.rescaled();
+}
+
+float WindowFrame::overlayLineWidth(const core::SceneState& state, int height) const {
+    const float figure = state.figureLineWidth();
+    return mPresenting ? std::max(figure, presentLineWidth(height)) * std::min(mFactor, 2.0f) : figure;
+}
 
 void WindowFrame::drawScene(const core::SceneState& state, int width, int height) {
     try {
@@ -65,9 +89,26 @@ void WindowFrame::drawScene(const core::SceneState& state, int width, int height
 }
 
 void WindowFrame::overlay(const core::SceneState& state, int width, int height) {
-    SceneView::overlay(state, width, height, mPanel.lightGizmos);
+    SceneView::overlay(state, width, height, mPanel.lightGizmos, overlayLineWidth(state, height));
+    if (const auto& hit = probeHit()) {
+        // The vectors' names beside their tips, as `render --show-vectors` writes them, larger
+        // in presentation mode.
+        const PicturePart where = part(sceneWidth(width), probePart());
+        const core::SceneState side = partState(state, probePart());
+        const int scale = std::max(mPresenting ? 2 : 1, int(std::lround(float(height) / (mPresenting ? 270.0f : 300.0f))));
+        for (const VectorLabel& label :
+             placeVectorLabels(side, where.width, height, core::probeVectors(side, *hit), scale)) {
+            const core::Image image = vectorLabelImage(label, scale);
+            const int x = aside() + where.x0 + label.box.x - scale, top = label.box.y - scale;
+            // Whole inside the part (a blit has no clipping of its own).
+            if (x < aside() + where.x0 || top < 0 || x + image.width > aside() + where.x0 + where.width ||
+                top + image.height > height)
+                continue;
+            renderer().drawImage(image, height, x, top);
+        }
+    }
     if (mComparison && (probed() || mPanel.lightGizmos))
-        renderer().drawImageAtTop(labelBand(*mComparison, sceneWidth(width), height), height, aside());
+        renderer().drawImage(labelBand(*mComparison, sceneWidth(width), height), height, aside());
 }
 
 PicturePart WindowFrame::part(int width, int i) const {

@@ -11,6 +11,8 @@
 #include "ui/ImGuiLayer.h"
 #include "ui/Panel.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -37,11 +39,29 @@ void drawPicture(render::Renderer& renderer, const core::SceneState& state,
 // panel with the probe's text.
 class WindowFrame : public SceneView {
 public:
-    // Needs a current OpenGL 3.3 core context for its whole life.
+    // Needs a current OpenGL 3.3 core context for its whole life. `uiScale`: the interface's
+    // scale outside presentation mode (--ui-scale, or the monitor's content scale).
     WindowFrame(std::optional<core::Comparison> comparison, float uiScale);
 
+    // Presentation mode (F9, --present): the interface scaled for a room, so that the panel's
+    // text is at least 1/40 of the window's height (PRESENT_TEXT_SHARE; 27 pixels at 1080 rows)
+    // and never smaller than the monitor's scale gives; the lines over the picture thick
+    // (presentLineWidth) and the probe's vectors labelled large. [ and ] scale the interface by
+    // INTERFACE_STEP in either mode; leaving the mode restores the scale it had.
+    void setPresenting(bool on) { mPresenting = on; }
+    bool presenting() const { return mPresenting; }
+    void scaleInterface(bool larger);
+    // The interface's scale for a window `height` rows high, applied before the panel is drawn.
+    float interfaceScale(int height) const;
+    void fitInterface(int height);
+    // The width of the lines over the picture: a figure's (2 pixels at 600 rows, --line-width),
+    // in presentation mode at least presentLineWidth.
+    float overlayLineWidth(const core::SceneState& state, int height) const;
+    static float presentLineWidth(int height) { return std::max(4.0f, std::round(float(height) / 180.0f)); }
+    static constexpr float PRESENT_TEXT_SHARE = 1.0f / 40.0f, INTERFACE_STEP = 1.25f;
+
     // The lines over the picture: the probe's arrows and the lights of the kinds the panel keeps,
-    // in each half of a comparison, under its labels.
+    // in each half of a comparison, under its labels; the probe's vectors named at their tips.
     void overlay(const core::SceneState& state, int width, int height);
     // The panel and, with `keys`, the list of keys over it all (the window's ImGui input frame
     // begun first), `fresh`: not from an older layer (a screenshot); true when an edit changed the
@@ -70,6 +90,8 @@ private:
     int offscreenSamples(const core::SceneState& state) const override { return mComparison ? 1 : state.samples; }
 
     std::optional<core::Comparison> mComparison;
+    float mBaseScale = 1.0f, mFactor = 1.0f;  // the scale outside presentation mode, and [ and ]'s
+    bool mPresenting = false;
     ui::ImGuiLayer mImGui;
     ui::Panel mPanel;
     Halves mHalves;

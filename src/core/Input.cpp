@@ -70,6 +70,9 @@ std::optional<Action> actionForKey(Key key) {
         case Key::T: return Action::ToggleTwoSided;
         case Key::A: return Action::ToggleAxes;
         case Key::F11: return Action::ToggleFullScreen;
+        case Key::F9: return Action::TogglePresentation;
+        case Key::BracketLeft: return Action::InterfaceSmaller;
+        case Key::BracketRight: return Action::InterfaceLarger;
         case Key::CtrlS: return Action::SaveScene;
         case Key::Tab: return Action::TogglePanel;
         case Key::K: return Action::ToggleNormalLines;
@@ -146,6 +149,9 @@ bool applyAction(SceneState& s, Action action) {
         case Action::ToggleNormalLines: s.showNormals = !s.showNormals; return true;
         case Action::NextPattern:
         case Action::ToggleFullScreen:
+        case Action::TogglePresentation:
+        case Action::InterfaceSmaller:
+        case Action::InterfaceLarger:
         case Action::SaveScene:
         case Action::TogglePanel:
         case Action::ToggleLightGizmos:
@@ -211,6 +217,8 @@ std::span<const KeyHelp> keyHelp() {
         {"Tab", "the parameter panel"},
         {"H", "this list"},
         {"F11", "full screen"},
+        {"F9", "presentation mode: large panel text, thick lines, labelled vectors"},
+        {"[ / ]", "interface smaller / larger"},
         {"F12", "screenshot (what render draws)"},
         {"Shift+F12", "screenshot of the window, panel included"},
         {"Ctrl+S", "save the scene"},

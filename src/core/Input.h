@@ -18,7 +18,7 @@ enum class Key {
     Up, Down, Left, Right, F1, F2, F3, F4, F5, F6, F7,
     Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8,
     N, O, E, P, M, V, G, F12, Escape,
-    Home, Plus, Minus, T, A, F11, Tab, L, K, H,
+    Home, Plus, Minus, T, A, F11, Tab, L, K, H, F9, BracketLeft, BracketRight,
     CtrlS,    // S with Control held
     ShiftF12  // F12 with Shift held
 };
@@ -59,6 +59,9 @@ enum class Action {
     ToggleLightGizmos,    // L (the app's: the lights drawn over the picture, or not)
     ToggleKeyHelp,        // H (the app's: the overlay of every key and mouse action)
     ToggleFullScreen,     // F11 (the app's: the window fills its monitor or comes back)
+    TogglePresentation,   // F9 (the app's: presentation mode, the interface scaled for a room, lines thick)
+    InterfaceSmaller,     // [ (the app's: the panel's text and the lines 1.25 times smaller)
+    InterfaceLarger,      // ] (the app's: 1.25 times larger)
     SaveScene,            // Ctrl+S (the app writes the state as a scene file)
     TogglePanel,          // Tab (the app's: the parameter panel shown or hidden)
     ScreenshotWindow,     // Shift+F12 (the app saves the window as it looks, panel included)
@@ -76,7 +79,8 @@ struct KeyHelp {
 std::span<const KeyHelp> keyHelp();
 
 // Applies a state-changing action; NextPattern, ToggleFullScreen, SaveScene, TogglePanel,
-// ToggleLightGizmos, ToggleKeyHelp, the screenshots and Quit are the app's and leave the state as
+// ToggleLightGizmos, ToggleKeyHelp, the presentation's and the interface's, the screenshots and
+// Quit are the app's and leave the state as
 // it is.
 // Returns true when the state changed (the picture must be redrawn).
 bool applyAction(SceneState& state, Action action);

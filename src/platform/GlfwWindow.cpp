@@ -53,6 +53,9 @@ std::optional<core::Key> translate(int key, int mods) {
         case GLFW_KEY_T: return core::Key::T;
         case GLFW_KEY_A: return core::Key::A;
         case GLFW_KEY_F11: return core::Key::F11;
+        case GLFW_KEY_F9: return core::Key::F9;
+        case GLFW_KEY_LEFT_BRACKET: return core::Key::BracketLeft;
+        case GLFW_KEY_RIGHT_BRACKET: return core::Key::BracketRight;
         case GLFW_KEY_TAB: return core::Key::Tab;
         case GLFW_KEY_L: return core::Key::L;
         case GLFW_KEY_K: return core::Key::K;

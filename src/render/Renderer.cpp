@@ -359,7 +359,7 @@ void Renderer::wideLines(const GpuMesh& lines, const glm::mat4& projection, int 
         }
 }
 
-void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight, int x0) {
+void Renderer::drawImage(const core::Image& image, int framebufferHeight, int x0, int top) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     glBindTexture(GL_TEXTURE_2D, mImage.id());
@@ -378,7 +378,8 @@ void Renderer::drawImageAtTop(const core::Image& image, int framebufferHeight, i
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, mImageFramebuffer.id());
-    glBlitFramebuffer(0, 0, image.width, image.height, x0, framebufferHeight, x0 + image.width, framebufferHeight - image.height,
+    glBlitFramebuffer(0, 0, image.width, image.height, x0, framebufferHeight - top, x0 + image.width,
+                      framebufferHeight - top - image.height,
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
 }

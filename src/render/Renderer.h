@@ -33,9 +33,10 @@ public:
     // Where the last render() into a multisampled framebuffer drew (nothing after one into a
     // plain one: the whole picture is drawn).
     const std::optional<DrawnRegion>& drawnRegion() const { return mDrawnRegion; }
-    // An image copied pixel for pixel over the top rows of the bound framebuffer (`height` rows
-    // high), from column x0: the labels of a comparison.
-    void drawImageAtTop(const core::Image& image, int framebufferHeight, int x0 = 0);
+    // An image copied pixel for pixel into the bound framebuffer (`height` rows high), its
+    // top-left corner at column x0, row `top` from the top: the labels of a comparison, the
+    // window's labels of the vectors.
+    void drawImage(const core::Image& image, int framebufferHeight, int x0 = 0, int top = 0);
     // Lines (a core::Mesh of Primitive::Lines, uploaded by the caller) over what is drawn, in
     // world space, seen as `state` sees, with no depth test: the window's probe and gizmos, and a
     // figure's (wider than a pixel, outlined in black); into the columns from x0 on, where the
@@ -88,7 +89,7 @@ private:
     core::MeshParams mObjectParams;
     glm::vec3 mObjectMin{0.0f}, mObjectMax{0.0f};  // the object's bounds in object space
     std::optional<DrawnRegion> mDrawnRegion;
-    Texture mImage;  // drawImageAtTop's, through mImageFramebuffer
+    Texture mImage;  // drawImage's, through mImageFramebuffer
     FramebufferObject mImageFramebuffer;
     int mImageWidth = 0, mImageHeight = 0;
 };

@@ -19,18 +19,34 @@ ImGuiLayer::ImGuiLayer(float scale) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
     io.LogFilename = nullptr;
-    ImFontConfig font;
-    font.SizePixels = 13.0f * scale;
-    io.Fonts->AddFontDefault(&font);
-    ImGui::StyleColorsDark();
-    ImGuiStyle& style = ImGui::GetStyle();
-    style.ScaleAllSizes(scale);
-    style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque: the layer's panel is copied, not blended
-    style.WindowRounding = 0.0f;
+    applyScale(scale);
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
         ImGui::DestroyContext();
         throw std::runtime_error("cannot start the panel's OpenGL renderer (Dear ImGui)");
     }
+}
+
+void ImGuiLayer::applyScale(float scale) {
+    mScale = scale;
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    ImFontConfig font;
+    font.SizePixels = std::round(13.0f * scale);
+    io.Fonts->AddFontDefault(&font);
+    ImGuiStyle& style = ImGui::GetStyle();
+    style = ImGuiStyle();
+    ImGui::StyleColorsDark();
+    style.ScaleAllSizes(scale);
+    style.Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque: the layer's panel is copied, not blended
+    style.WindowRounding = 0.0f;
+}
+
+void ImGuiLayer::setScale(float scale) {
+    if (scale == mScale) return;
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    applyScale(scale);
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    mLayerValid = false;
 }
 
 ImGuiLayer::~ImGuiLayer() {

@@ -23,6 +23,10 @@ public:
     ImGuiLayer(const ImGuiLayer&) = delete;
     ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
+    // The font and every size at another scale, between frames (presentation mode, [ and ]).
+    void setScale(float scale);
+    float scale() const { return mScale; }
+
     // Starts a frame of the given size in pixels (the window's platform layer sets it too, with
     // the input; headless, this is all there is), then the panel draws.
     void beginFrame(int width, int height);
@@ -47,7 +51,9 @@ public:
 
 private:
     std::optional<render::Framebuffer> mLayer;
+    float mScale = 1.0f;
     void copyLayer() const;
+    void applyScale(float scale);  // the font atlas's and the style's, before the renderer's font texture
 
     bool mLayerValid = false, mStale = false, mWorking = false;
     int mRect[4] = {0, 0, 0, 0};  // x, y from the bottom, width, height of the panel in the layer

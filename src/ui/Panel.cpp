@@ -247,7 +247,8 @@ bool Panel::draw(core::SceneState& state) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     const float wide = ImGui::GetFontSize() * 26;
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(wide, display.y), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(wide, display.y), mResize ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+    mResize = false;
     ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(wide * 0.5f, display.x * 0.6f), display.y),
                                         ImVec2(std::max(wide * 0.5f, display.x * 0.6f), display.y));
     ImGui::Begin("lightlab", nullptr, ImGuiWindowFlags_NoMove);

@@ -24,6 +24,8 @@ public:
     // The columns the last draw's panel took at the window's left (it stays there, the window's
     // height, as wide as the user drags it): the scene is drawn beside them. 0 when collapsed.
     int width() const { return mWidth; }
+    // The interface's scale changed: the next draw sizes the panel afresh (26 characters wide).
+    void rescaled() { mResize = true; }
 
     // The parameters the last draw showed a widget for (the table's names; light 0's fields count
     // as the parameters that set them, "ambient", "light-dir", ...), for the test that the panel
@@ -48,6 +50,7 @@ private:
     std::string mProblem;
     std::string mProbe;
     int mWidth = 0;
+    bool mResize = false;
 };
 
 // An ImGui window in the middle of the screen listing every key and mouse action (H).

@@ -1,11 +1,16 @@
 // The window's frame (app::WindowFrame) on the headless context, 10,000 frames of a turning
 // cube under three kinds of light, with the panel open, the lights' gizmos and a probe: after the
 // first 100 frames neither the process's resident memory nor the number of live GL objects grows.
+#include "app/VectorLabels.h"
 #include "app/WindowFrame.h"
+#include "core/Gizmos.h"
+#include "core/Lighting.h"
+#include "io/Png.h"
 #include "platform/EglContext.h"
 #include "support/GlObjects.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -117,4 +122,71 @@ TEST(WindowFrame, AComparisonsLinesAndProbeAreEachHalfsOwn) {
         }
     EXPECT_EQ(leftArrows, 0);
     EXPECT_GT(rightArrows, 5);
+}
+
+// Presentation mode: the probe's arrows thick (n, straight up from the cube's top face, at least 3
+// pixels of yellow across where it is 1 outside the mode) and each vector's name drawn in its
+// colour on a black box where placeVectorLabels puts it; the interface's scale makes the text
+// 1/40 of the height.
+TEST(WindowFrame, PresentationModeDrawsThickArrowsAndLabelsTheVectors) {
+    platform::EglContext context;
+    constexpr int W = 400, H = 300;
+    app::WindowFrame frame(std::nullopt, 1.0f);
+    render::Framebuffer target(W, H);
+    core::SceneState s;
+    core::applyStage(s, core::Stage::Specular);
+    s.width = W;
+    s.height = H;
+    frame.picture(s, W, H, target.id());
+    const std::string text = frame.click(s, W, H, W / 2, H / 3);  // the top face
+    ASSERT_TRUE(frame.probed()) << text;
+    // n's shaft, straight up from the probed point, below its head and its label: its widest
+    // yellow row.
+    const auto widestYellow = [&](const core::Image& image) {
+        int widest = 0;
+        for (int y = H / 3 - 14; y <= H / 3 - 4; ++y) {
+            int yellow = 0;
+            for (int x = W / 2 - 6; x <= W / 2 + 6; ++x) {
+                const std::uint8_t* p = &image.pixels[4 * (std::size_t(y) * W + std::size_t(x))];
+                yellow += p[0] == 255 && p[1] == 255 && p[2] == 0;
+            }
+            widest = std::max(widest, yellow);
+        }
+        return widest;
+    };
+    const auto draw = [&](bool presenting) {
+        frame.setPresenting(presenting);
+        frame.picture(s, W, H, target.id());
+        frame.overlay(s, W, H);
+        target.bind();
+        return render::readPixels(W, H);
+    };
+    // readPixels gives rows top to bottom, as the labels' boxes count them.
+    const core::Image plain = draw(false), presented = draw(true);
+    if (const char* dump = std::getenv("LIGHTLAB_DUMP")) io::writePng(dump, presented);
+    EXPECT_LE(widestYellow(plain), 2) << "outside presentation mode the window's arrows are a figure's, 2 pixels";
+    EXPECT_GE(widestYellow(presented), 3);
+    const int scale = 2;
+    const auto labels = app::placeVectorLabels(s, W, H, core::probeVectors(s, *frame.probeHit()), scale);
+    ASSERT_EQ(labels.size(), 4u);  // n, l, v, r
+    int found = 0;
+    for (const app::VectorLabel& l : labels) {
+        const auto at = [&](int x, int y) { return &presented.pixels[4 * (std::size_t(y) * W + std::size_t(x))]; };
+        const int x0 = l.box.x - scale, y0 = l.box.y - scale;
+        if (x0 < 0 || y0 < 0 || x0 + l.box.z + 2 * scale > W || y0 + l.box.w + 2 * scale > H) continue;
+        ++found;
+        EXPECT_EQ(at(x0, y0)[0] + at(x0, y0)[1] + at(x0, y0)[2], 0) << l.name << ": the box's corner is black";
+        int coloured = 0;
+        const std::array<std::uint8_t, 3> c{core::toUnorm8(l.color.r), core::toUnorm8(l.color.g), core::toUnorm8(l.color.b)};
+        for (int y = y0; y < y0 + l.box.w + 2 * scale; ++y)
+            for (int x = x0; x < x0 + l.box.z + 2 * scale; ++x) coloured += at(x, y)[0] == c[0] && at(x, y)[1] == c[1] && at(x, y)[2] == c[2];
+        EXPECT_GT(coloured, 8) << l.name << " is not written in its colour";
+    }
+    EXPECT_GE(found, 3);
+    EXPECT_NEAR(frame.interfaceScale(1080) * 13.0f, 1080.0f / 40.0f, 0.01f);
+    EXPECT_FLOAT_EQ(frame.interfaceScale(300), 1.0f) << "never below the monitor's scale";
+    frame.setPresenting(false);
+    EXPECT_FLOAT_EQ(frame.interfaceScale(1080), 1.0f);
+    frame.scaleInterface(true);
+    EXPECT_FLOAT_EQ(frame.interfaceScale(1080), 1.25f);
 }

@@ -489,4 +489,55 @@ for _ in $(seq 50); do [ "$(size)" = "800x600" ] && break; sleep 0.1; done
 echo "ok: F11 fills the screen and comes back"
 quit_window
 
+# Presentation mode (--present, F9): the panel's text 1/40 of the window's height at least (its
+# lines of text measured on Shift+F12's screenshot), the picture's lines thick (F12 is then
+# lightlab render --line-width 6, the mode's width at 1000 rows); F9 leaves it and the text is
+# as before; ] makes it 1.25 times larger.
+mkdir "$work/present"
+# line_pitch SHOT: the rows from the first line of the panel's equation to the second (bands of
+# bright text in the panel's first 300 columns; the first is the title bar's).
+line_pitch() {
+    /usr/bin/python3 - "$1" <<'PY'
+import sys
+from PIL import Image
+im = Image.open(sys.argv[1]).convert("RGB")
+px = im.load()
+ink = [any(sum(px[x, y]) > 600 for x in range(8, 300)) for y in range(im.size[1])] + [False]
+bands, y = [], 0
+while y < len(ink) - 1:
+    if ink[y]:
+        start = y
+        while ink[y]:
+            y += 1
+        if y - start >= 5:  # a line of text, not an edge's row of anti-aliasing
+            bands.append(start)
+    y += 1
+print(bands[2] - bands[1] if len(bands) > 2 else 0)
+PY
+}
+start_window --present --panel show --width 1280 --height 1000 --screenshot-dir "$work/present"
+grep -q "presentation mode on" "$work/app.log" || fail "--present did not start presentation mode: $(cat "$work/app.log")"
+sleep 1
+key_shot shift+F12 "$work/present"
+presented=$(line_pitch "$shot")
+[ "$presented" -ge 25 ] || fail "in presentation mode the panel's lines of text are $presented rows apart, under 1/40 of 1000 rows"
+key_shot F12 "$work/present"
+"$bin" render --width 1280 --height 1000 --line-width 6 -o "$work/present/ref.png" >/dev/null || fail "lightlab render --line-width 6 failed"
+[ "$(differing "$shot" "$work/present/ref.png")" = "0" ] || fail "in presentation mode F12 is not lightlab render --line-width 6"
+press F9
+sleep 1
+key_shot shift+F12 "$work/present"
+plain=$(line_pitch "$shot")
+[ "$plain" -lt "$presented" ] && [ "$plain" -lt 25 ] || fail "after F9 the panel's lines are $plain rows apart, as large as in presentation mode ($presented)"
+key_shot F12 "$work/present"
+"$bin" render --width 1280 --height 1000 -o "$work/present/ref-plain.png" >/dev/null || fail "lightlab render failed"
+[ "$(differing "$shot" "$work/present/ref-plain.png")" = "0" ] || fail "after F9 F12 is not lightlab render: the lines were not restored"
+press bracketright
+sleep 1
+key_shot shift+F12 "$work/present"
+larger=$(line_pitch "$shot")
+[ "$larger" -gt "$plain" ] || fail "] did not make the panel's text larger ($larger rows apart, $plain before)"
+echo "ok: presentation mode: the panel's lines $presented rows apart at 1000 rows, F12 lightlab render --line-width 6; F9 back to $plain, ] to $larger"
+quit_window
+
 echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, $saves Ctrl+S scenes equal to F12's screenshots, and the panel"
