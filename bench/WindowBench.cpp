@@ -2,7 +2,9 @@
 // ImGui draw lists rendered offscreen): the picture of a turning object copied into the target,
 // the lights drawn over it, and with the panel open the panel too. Required: the frame with the
 // panel within 20% of the frame without it. Two scenes: the window's start (the diffuse cube) and
-// BM_RenderFrameSpecular's 14,280-triangle ellipsoid.
+// BM_RenderFrameSpecular's 14,280-triangle ellipsoid. BM_WindowFramePresenting: the cube with the
+// panel in presentation mode (F9), a probe pinned, its arrows thick and labelled; required:
+// within 1.2 x BM_WindowFrameWithPanel.
 #include "app/WindowFrame.h"
 #include "platform/EglContext.h"
 
@@ -13,15 +15,26 @@ using namespace lightlab;
 
 namespace {
 
-void windowFrames(benchmark::State& state, core::SceneState s, bool panel) {
+void windowFrames(benchmark::State& state, core::SceneState s, bool panel, bool presenting = false) {
     platform::EglContext context;  // before any GL object
     app::WindowFrame frame(std::nullopt, 1.0f);
     render::Framebuffer target(800, 600);
+    if (presenting) {  // as F9 makes it: the interface scaled, the lines thick, a probe pinned and labelled
+        frame.setPresenting(true);
+        s.lineWidth = app::WindowFrame::presentLineWidth(600);
+        s.vectorLength = 2.0f * core::DEFAULT_VECTOR_LENGTH;
+        frame.picture(s, 800, 600, target.id());
+        frame.click(s, 800, 600, 400, 200);
+    }
     const auto once = [&] {
         s.rotateY += 1.0f;  // a turning object: the picture is drawn again every frame
         frame.picture(s, 800, 600, target.id());
+        frame.followProbe(s, 800, 600);
         frame.overlay(s, 800, 600);
-        if (panel && !frame.reusePanel(-1, -1)) frame.panel(s, 800, 600);  // the cursor elsewhere
+        if (panel && !frame.reusePanel(-1, -1)) {  // the cursor elsewhere
+            frame.fitInterface(600);
+            frame.panel(s, 800, 600);
+        }
         glFinish();
     };
     for (int i = 0; i < 3; ++i) once();  // programs built, the panel laid out
@@ -43,10 +56,12 @@ core::SceneState ellipsoid() {
 
 void BM_WindowFrame(benchmark::State& state) { windowFrames(state, core::SceneState{}, false); }
 void BM_WindowFrameWithPanel(benchmark::State& state) { windowFrames(state, core::SceneState{}, true); }
+void BM_WindowFramePresenting(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, true); }
 void BM_WindowFrameEllipsoid(benchmark::State& state) { windowFrames(state, ellipsoid(), false); }
 void BM_WindowFrameEllipsoidWithPanel(benchmark::State& state) { windowFrames(state, ellipsoid(), true); }
 BENCHMARK(BM_WindowFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFramePresenting)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameEllipsoid)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameEllipsoidWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
 

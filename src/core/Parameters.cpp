@@ -329,7 +329,11 @@ const Parameter PARAMETERS[] = {
     {.name = "vector-length", .type = T::Number, .valueName = "L", .lo = 0.1, .hi = 5, .defaultText = "0.6",
      .help = "the length of the probe's and --show-vectors' arrows n, l, v, r, h, in world units (the cube's side is 2)",
      .set = [](SceneState& s, const Value& v) { s.vectorLength = float(number(v)); },
-     .get = [](const SceneState& s) -> std::optional<Value> { return double(s.vectorLength); }},
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (s.vectorLength == DEFAULT_VECTOR_LENGTH) return std::nullopt;  // scene files keep their lines
+         return double(s.vectorLength);
+     },
+     .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.vectorLength); }},
     {.name = "samples", .type = T::Integer, .valueName = "N", .lo = 1, .hi = 8, .rangeText = "{1, 2, 4, 8}",
      .defaultText = "1: the exact pixels", .help = "samples a pixel for smooth silhouettes and edges (multisampling)",
      .set = [](SceneState& s, const Value& v) {

@@ -3,7 +3,9 @@
 #include "core/Gizmos.h"
 #include "core/Shapes.h"
 
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 using namespace lightlab::core;
@@ -26,26 +28,48 @@ TEST(Gizmos, ProbeArrowsStartAtTheSurfaceAndPointAlongTheEquationsVectors) {
     hit.objectNormal = glm::normalize(glm::vec3(0.1f, 1.0f, 0.0f));
     const Mesh arrows = probeArrows(s, hit);
     ASSERT_EQ(arrows.primitive, Primitive::Lines);
-    // n, one l per light, v, r: each a shaft and two strokes of a head.
-    ASSERT_EQ(arrows.indices.size(), 2 * 3 * (3 + s.lights.size()));
+    // n, one l per light, v, r: each a shaft and two strokes of a head, or, seen end-on (v always:
+    // it points at the eye), a shaft, a ring of 16 strokes about the tip and a dot of two.
+    const std::vector<ProbeVector> vectors = probeVectors(s, hit);
+    ASSERT_EQ(vectors.size(), 3 + s.lights.size());
     const SurfacePoint p = surfacePoint(s, hit);
-    for (std::size_t arrow = 0; arrow < 3 + s.lights.size(); ++arrow)
-        EXPECT_LT(glm::length(start(arrows, 3 * arrow) - p.position), 1e-6f) << "arrow " << arrow;
-    EXPECT_GT(glm::dot(direction(arrows, 0), p.normal), 0.9999f);  // n, turned with the object
-    EXPECT_EQ(colour(arrows, 0), NORMAL_ARROW);
+    std::size_t line = 0;
+    for (const ProbeVector& v : vectors) {
+        const glm::vec3 toEye = glm::normalize(s.eye - v.tip());
+        const bool endOn = std::abs(glm::dot(v.direction, toEye)) >= std::cos(glm::radians(END_ON_DEGREES));
+        EXPECT_LT(glm::length(start(arrows, line) - p.position), 1e-6f) << v.name;
+        EXPECT_GT(glm::dot(direction(arrows, line), v.direction), 0.9999f) << v.name;
+        EXPECT_EQ(colour(arrows, line), v.color) << v.name;
+        if (v.name == "v") {
+            EXPECT_TRUE(endOn);
+        }
+        if (endOn)  // the ring's strokes end at the ring's radius from the tip, across the line of sight
+            for (std::size_t k = 1; k <= 16; ++k) {
+                const glm::vec3 a = start(arrows, line + k);
+                EXPECT_NEAR(glm::length(a - v.tip()), v.length * 0.14f, 1e-4f) << v.name;
+                EXPECT_NEAR(glm::dot(a - v.tip(), toEye), 0.0f, 1e-4f) << v.name;
+            }
+        line += endOn ? 19 : 3;
+    }
+    EXPECT_EQ(arrows.indices.size(), 2 * line);
+    EXPECT_GT(glm::dot(vectors[0].direction, p.normal), 0.9999f);  // n, turned with the object
+    EXPECT_EQ(vectors[0].color, NORMAL_ARROW);
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
         const LightSource& light = s.lights[i];
         const glm::vec3 l = light.kind == LightKind::Directional ? glm::normalize(-light.direction)
                                                                  : glm::normalize(light.position - p.position);
-        EXPECT_GT(glm::dot(direction(arrows, 3 * (1 + i)), l), 0.9999f) << "light " << i;
-        EXPECT_EQ(colour(arrows, 3 * (1 + i)), light.color) << "light " << i;
+        EXPECT_GT(glm::dot(vectors[1 + i].direction, l), 0.9999f) << "light " << i;
+        EXPECT_EQ(vectors[1 + i].color, light.color) << "light " << i;
     }
-    const std::size_t v = 3 * (1 + s.lights.size());
-    EXPECT_GT(glm::dot(direction(arrows, v), glm::normalize(s.eye - p.position)), 0.9999f);
-    EXPECT_EQ(colour(arrows, v), VIEW_ARROW);
-    EXPECT_EQ(colour(arrows, v + 3), MIRROR_ARROW);
+    const ProbeVector& v = vectors[1 + s.lights.size()];
+    EXPECT_GT(glm::dot(v.direction, glm::normalize(s.eye - p.position)), 0.9999f);
+    EXPECT_EQ(v.color, VIEW_ARROW);
+    EXPECT_EQ(vectors.back().color, MIRROR_ARROW);
     const glm::vec3 l0 = glm::normalize(-s.lights[0].direction);
-    EXPECT_GT(glm::dot(direction(arrows, v + 3), glm::reflect(-l0, p.normal)), 0.9999f);  // r = 2 (n.l) n - l
+    EXPECT_GT(glm::dot(vectors.back().direction, glm::reflect(-l0, p.normal)), 0.9999f);  // r = 2 (n.l) n - l
+    // --vector-length: every arrow that long.
+    s.vectorLength = 1.5f;
+    for (const ProbeVector& w : probeVectors(s, hit)) EXPECT_NEAR(glm::length(w.tip() - w.from), 1.5f, 1e-5f) << w.name;
 }
 
 TEST(Gizmos, EachKindOfLightHasItsGizmoAndTheMaskChoosesThem) {

@@ -442,7 +442,7 @@ n=$(differing "$work/panel/right-with.png" "$work/panel/ref-beside.png")
 echo "ok: with the panel open the scene moves beside it: the window right of it is lightlab render --width 462, pixel for pixel"
 # Ctrl+click on rotate-x's slider makes it a text field: 123 typed there is its value, not the
 # keys 1, 2 and 3 (the stages ambient, diffuse, ellipsoid).
-xdotool mousemove --window "$wid" 110 253 keydown ctrl click 1 keyup ctrl
+xdotool mousemove --window "$wid" 110 266 keydown ctrl click 1 keyup ctrl
 sleep 0.5
 xdotool type --delay 80 123
 # Return pressed and released between two frames of the window (it is stopped meanwhile, as a
