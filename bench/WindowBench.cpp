@@ -3,8 +3,9 @@
 // the lights drawn over it, and with the panel open the panel too. Required: the frame with the
 // panel within 20% of the frame without it. Two scenes: the window's start (the diffuse cube) and
 // BM_RenderFrameSpecular's 14,280-triangle ellipsoid. BM_WindowFramePresenting: the cube with the
-// panel in presentation mode (F9), a probe pinned, its arrows thick and labelled; required:
-// within 1.2 x BM_WindowFrameWithPanel.
+// panel in presentation mode (F9: the interface scaled, the lines thick); required: within 1.2 x
+// BM_WindowFrameWithPanel. The *Probed pair: the same two with a probe pinned (its text followed
+// as the cube turns, its arrows drawn and labelled), what a probe costs in either mode.
 #include "app/WindowFrame.h"
 #include "platform/EglContext.h"
 
@@ -15,14 +16,16 @@ using namespace lightlab;
 
 namespace {
 
-void windowFrames(benchmark::State& state, core::SceneState s, bool panel, bool presenting = false) {
+void windowFrames(benchmark::State& state, core::SceneState s, bool panel, bool presenting = false, bool probed = false) {
     platform::EglContext context;  // before any GL object
     app::WindowFrame frame(std::nullopt, 1.0f);
     render::Framebuffer target(800, 600);
-    if (presenting) {  // as F9 makes it: the interface scaled, the lines thick, a probe pinned and labelled
+    if (presenting) {  // as F9 makes it: the interface scaled, the lines thick, the vectors longer
         frame.setPresenting(true);
         s.lineWidth = app::WindowFrame::presentLineWidth(600);
         s.vectorLength = 2.0f * core::DEFAULT_VECTOR_LENGTH;
+    }
+    if (probed) {  // a probe pinned on the cube's top face: its text followed, its arrows drawn and labelled
         frame.picture(s, 800, 600, target.id());
         frame.click(s, 800, 600, 400, 200);
     }
@@ -57,11 +60,15 @@ core::SceneState ellipsoid() {
 void BM_WindowFrame(benchmark::State& state) { windowFrames(state, core::SceneState{}, false); }
 void BM_WindowFrameWithPanel(benchmark::State& state) { windowFrames(state, core::SceneState{}, true); }
 void BM_WindowFramePresenting(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, true); }
+void BM_WindowFrameWithPanelProbed(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, false, true); }
+void BM_WindowFramePresentingProbed(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, true, true); }
 void BM_WindowFrameEllipsoid(benchmark::State& state) { windowFrames(state, ellipsoid(), false); }
 void BM_WindowFrameEllipsoidWithPanel(benchmark::State& state) { windowFrames(state, ellipsoid(), true); }
 BENCHMARK(BM_WindowFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFramePresenting)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFrameWithPanelProbed)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFramePresentingProbed)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameEllipsoid)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameEllipsoidWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -344,11 +344,13 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::wideLines(const GpuMesh& lines, const glm::mat4& projection, int width, int height, float radius) {
+void Renderer::wideLines(const GpuMesh& lines, const glm::mat4& projection, int width, int height, float radius,
+                         float skipWithin) {
     const int reach = int(std::floor(radius));
     for (int dy = -reach; dy <= reach; ++dy)
         for (int dx = -reach; dx <= reach; ++dx) {
-            if (float(dx * dx + dy * dy) > radius * radius + 0.01f) continue;
+            const float d2 = float(dx * dx + dy * dy);
+            if (d2 > radius * radius + 0.01f || (skipWithin >= 0.0f && d2 <= skipWithin * skipWithin + 0.01f)) continue;
             if (dx == 0 && dy == 0) {
                 mUnlit.set("projectionMatrix", projection);  // the one-pixel line, exactly as it always was
             } else {
@@ -362,25 +364,34 @@ void Renderer::wideLines(const GpuMesh& lines, const glm::mat4& projection, int 
 void Renderer::drawImage(const core::Image& image, int framebufferHeight, int x0, int top) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    glBindTexture(GL_TEXTURE_2D, mImage.id());
-    if (image.width != mImageWidth || image.height != mImageHeight) {
+    ++mImageCalls;
+    auto found = std::find_if(mImages.begin(), mImages.end(), [&](const UploadedImage& u) {
+        return u.image.width == image.width && u.image.height == image.height && u.image.pixels == image.pixels;
+    });
+    if (found == mImages.end()) {
+        if (mImages.size() < KEPT_IMAGES) {
+            found = mImages.emplace(mImages.end());
+        } else {  // the least recently used one, uploaded again
+            found = std::min_element(mImages.begin(), mImages.end(),
+                                     [](const UploadedImage& a, const UploadedImage& b) { return a.used < b.used; });
+        }
+        found->image = image;
+        glBindTexture(GL_TEXTURE_2D, found->texture.id());
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, mImageFramebuffer.id());
-        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, mImage.id(), 0);
-        mImageWidth = image.width;
-        mImageHeight = image.height;
+        // Rows top to bottom, as the image stores them: uploaded as they are, the texture is
+        // upside down for GL, so the blit turns it back.
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     image.pixels.data());
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, found->framebuffer.id());
+        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, found->texture.id(), 0);
     }
-    // Rows top to bottom, as the image stores them: uploaded as they are, the texture is upside
-    // down for GL, so the blit turns it back.
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, mImageFramebuffer.id());
+    found->used = mImageCalls;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, found->framebuffer.id());
     glBlitFramebuffer(0, 0, image.width, image.height, x0, framebufferHeight - top, x0 + image.width,
-                      framebufferHeight - top - image.height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+                      framebufferHeight - top - image.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target));
 }
 
@@ -391,13 +402,15 @@ void Renderer::drawOverlay(const GpuMesh& lines, const core::SceneState& state, 
     mUnlit.use();
     mUnlit.set("modelViewMatrix", core::viewMatrix(state.eye));
     const glm::mat4 projection = core::projectionMatrix(width, height, state.zoom);
-    // A wider line over a black outline one pixel wider.
-    const auto pass = [&](float radius, float colorScale) {
-        mUnlit.set("colorScale", colorScale);
-        wideLines(lines, projection, width, height, radius);
-    };
-    if (lineWidth > 1.0f) pass(0.5f * lineWidth + 1.0f, 0.0f);
-    pass(std::max(0.0f, 0.5f * lineWidth - 0.5f), 1.0f);
+    // A wider line over a black outline one pixel wider (its offsets that the line's own cover
+    // left out: drawn over anyway).
+    const float radius = std::max(0.0f, 0.5f * lineWidth - 0.5f);
+    if (lineWidth > 1.0f) {
+        mUnlit.set("colorScale", 0.0f);
+        wideLines(lines, projection, width, height, 0.5f * lineWidth + 1.0f, radius);
+    }
+    mUnlit.set("colorScale", 1.0f);
+    wideLines(lines, projection, width, height, radius);
     glUseProgram(0);
     glEnable(GL_DEPTH_TEST);
 }

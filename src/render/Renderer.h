@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace lightlab::render {
 
@@ -80,8 +81,10 @@ private:
     ShaderProgram mUnlit;
     // Lines `lineWidth` pixels wide through the unlit program (bound, its colorScale and
     // modelViewMatrix set): core profile lines are one pixel wide, so a wider line is the line
-    // drawn again at every whole-pixel offset within half its width.
-    void wideLines(const GpuMesh& lines, const glm::mat4& projection, int width, int height, float radius);
+    // drawn again at every whole-pixel offset within `radius` (half its width less half a pixel),
+    // but those within `skipWithin` where that is not negative.
+    void wideLines(const GpuMesh& lines, const glm::mat4& projection, int width, int height, float radius,
+                   float skipWithin = -1.0f);
 
     GpuMesh mAxes, mAxesOnLight;  // in their colours; darker, on a light background
     std::optional<GpuMesh> mObject;
@@ -89,9 +92,18 @@ private:
     core::MeshParams mObjectParams;
     glm::vec3 mObjectMin{0.0f}, mObjectMax{0.0f};  // the object's bounds in object space
     std::optional<DrawnRegion> mDrawnRegion;
-    Texture mImage;  // drawImage's, through mImageFramebuffer
-    FramebufferObject mImageFramebuffer;
-    int mImageWidth = 0, mImageHeight = 0;
+    // drawImage's images, each in a texture read through a framebuffer of its own, kept for the
+    // next frames: a texture uploaded again while an earlier blit from it is still being drawn
+    // makes llvmpipe wait for that blit (the window's labels are the same few images every frame).
+    struct UploadedImage {
+        Texture texture;
+        FramebufferObject framebuffer;
+        core::Image image;
+        std::uint64_t used = 0;  // the drawImage call that last used it
+    };
+    static constexpr std::size_t KEPT_IMAGES = 16;
+    std::vector<UploadedImage> mImages;
+    std::uint64_t mImageCalls = 0;
 };
 
 }  // namespace lightlab::render
