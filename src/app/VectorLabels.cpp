@@ -23,10 +23,14 @@ std::vector<VectorLabel> placeVectorLabels(const core::SceneState& state, int wi
         const auto tip = toPixel(v.tip()), from = toPixel(v.from);
         if (!tip || !from) continue;
         const int w = ui::labelWidth(v.name, scale), h = ui::labelHeight(scale);
-        const glm::vec2 along = glm::length(*tip - *from) > 1.0f ? glm::normalize(*tip - *from) : glm::vec2(0, -1);
+        // Beyond the tip along the arrow; beside it, to the right, where the arrow is seen nearly
+        // end-on (v always): above, the name would cover the other arrows' feet.
+        const bool endOn = glm::length(*tip - *from) <= 1.5f * float(h);
+        const glm::vec2 along = endOn ? glm::vec2(1, 0) : glm::normalize(*tip - *from);
+        const float clear = endOn ? 0.5f * float(w) + float(h) : 0.0f;  // past the ring about the tip
         glm::ivec4 box{};
         for (int step = 1; step <= 12; ++step) {
-            const glm::vec2 c = *tip + along * (float(step) * 0.6f * float(h)) + glm::vec2(step > 6 ? float(h) : 0.0f, 0.0f);
+            const glm::vec2 c = *tip + along * (clear + float(step) * 0.6f * float(h)) + glm::vec2(step > 6 ? float(h) : 0.0f, 0.0f);
             box = {int(c.x) - w / 2, int(c.y) - h / 2, w, h};
             const bool free = std::none_of(placed.begin(), placed.end(), [&](const VectorLabel& o) {
                 const glm::ivec4& b = o.box;

@@ -313,9 +313,16 @@ TEST(Input, PresentersKeys) {
     EXPECT_EQ(s.zoom, 1.0f);
     EXPECT_TRUE(s.twoSided);  // the view only
     EXPECT_FALSE(applyAction(s, Action::ResetView));
-    for (Key k : {Key::F11, Key::CtrlS, Key::Tab, Key::L, Key::ShiftF12}) {
+    for (Key k : {Key::F11, Key::CtrlS, Key::Tab, Key::L, Key::ShiftF12, Key::F9, Key::BracketLeft, Key::BracketRight}) {
         const SceneState before = s;
         EXPECT_FALSE(applyAction(s, *actionForKey(k)));
         EXPECT_EQ(s, before);
     }
+    // The presenter's keys are the app's: F9 presentation mode, [ and ] the interface's size.
+    EXPECT_EQ(actionForKey(Key::F9), Action::TogglePresentation);
+    EXPECT_EQ(actionForKey(Key::BracketLeft), Action::InterfaceSmaller);
+    EXPECT_EQ(actionForKey(Key::BracketRight), Action::InterfaceLarger);
+    bool listed = false;
+    for (const KeyHelp& k : keyHelp()) listed = listed || std::string_view(k.keys) == "F9";
+    EXPECT_TRUE(listed) << "H's list names F9";
 }

@@ -515,14 +515,40 @@ while y < len(ink) - 1:
 print(bands[2] - bands[1] if len(bands) > 2 else 0)
 PY
 }
-start_window --present --panel show --width 1280 --height 1000 --screenshot-dir "$work/present"
+start_window --present --panel show --stage specular --width 1280 --height 1000 --screenshot-dir "$work/present"
 grep -q "presentation mode on" "$work/app.log" || fail "--present did not start presentation mode: $(cat "$work/app.log")"
 sleep 1
 key_shot shift+F12 "$work/present"
 presented=$(line_pitch "$shot")
 [ "$presented" -ge 25 ] || fail "in presentation mode the panel's lines of text are $presented rows apart, under 1/40 of 1000 rows"
+# A probe pinned on the cube's top face: its n arrow (yellow, straight up) thick in Shift+F12's
+# screenshot, named on a black box above its tip; none of it in F12's.
+xdotool mousemove --window "$wid" 960 330 keydown ctrl click 1 keyup ctrl
+for _ in $(seq 100); do grep -q "rendered  " "$work/app.log" && break; sleep 0.1; done
+sleep 0.5
+key_shot shift+F12 "$work/present"
+yellow_width() {  # the widest run of pure yellow in the rows 65 to 120 above the probed point (the shaft)
+    /usr/bin/python3 - "$1" <<'PY'
+import sys
+from PIL import Image
+im = Image.open(sys.argv[1]).convert("RGB")
+px = im.load()
+best = 0
+for y in range(210, 266):
+    run = 0
+    for x in range(900, 1021):
+        run = run + 1 if px[x, y] == (255, 255, 0) else 0
+        best = max(best, run)
+print(best)
+PY
+}
+thick=$(yellow_width "$shot")
+[ "$thick" -ge 4 ] || fail "in presentation mode the probe's n arrow is $thick pixels wide on Shift+F12's screenshot"
 key_shot F12 "$work/present"
-"$bin" render --width 1280 --height 1000 --line-width 6 -o "$work/present/ref.png" >/dev/null || fail "lightlab render --line-width 6 failed"
+[ "$(yellow_width "$shot")" = 0 ] || fail "F12 shows the probe's arrow: it is the window's, not the picture's"
+xdotool mousemove --window "$wid" 1250 980 keydown ctrl click 1 keyup ctrl  # the background: no probe
+sleep 0.5
+"$bin" render --stage specular --width 1280 --height 1000 --line-width 6 -o "$work/present/ref.png" >/dev/null || fail "lightlab render --line-width 6 failed"
 [ "$(differing "$shot" "$work/present/ref.png")" = "0" ] || fail "in presentation mode F12 is not lightlab render --line-width 6"
 press F9
 sleep 1
@@ -530,14 +556,14 @@ key_shot shift+F12 "$work/present"
 plain=$(line_pitch "$shot")
 [ "$plain" -lt "$presented" ] && [ "$plain" -lt 25 ] || fail "after F9 the panel's lines are $plain rows apart, as large as in presentation mode ($presented)"
 key_shot F12 "$work/present"
-"$bin" render --width 1280 --height 1000 -o "$work/present/ref-plain.png" >/dev/null || fail "lightlab render failed"
+"$bin" render --stage specular --width 1280 --height 1000 -o "$work/present/ref-plain.png" >/dev/null || fail "lightlab render failed"
 [ "$(differing "$shot" "$work/present/ref-plain.png")" = "0" ] || fail "after F9 F12 is not lightlab render: the lines were not restored"
 press bracketright
 sleep 1
 key_shot shift+F12 "$work/present"
 larger=$(line_pitch "$shot")
 [ "$larger" -gt "$plain" ] || fail "] did not make the panel's text larger ($larger rows apart, $plain before)"
-echo "ok: presentation mode: the panel's lines $presented rows apart at 1000 rows, F12 lightlab render --line-width 6; F9 back to $plain, ] to $larger"
+echo "ok: presentation mode: the panel's lines $presented rows apart at 1000 rows, the probe's arrow $thick pixels wide, F12 lightlab render --line-width 6; F9 back to $plain, ] to $larger"
 quit_window
 
 echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, $saves Ctrl+S scenes equal to F12's screenshots, and the panel"
