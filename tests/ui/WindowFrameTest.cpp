@@ -25,6 +25,15 @@ long residentKilobytes() {
     return resident * 4;  // pages of 4 KiB
 }
 
+// A stage's state at the frame's size.
+core::SceneState sized(core::Stage stage, int width, int height) {
+    core::SceneState s;
+    core::applyStage(s, stage);
+    s.width = width;
+    s.height = height;
+    return s;
+}
+
 }  // namespace
 
 TEST(WindowFrame, TenThousandFramesKeepMemoryAndGlObjectsAfterTheFirstHundred) {
@@ -32,11 +41,8 @@ TEST(WindowFrame, TenThousandFramesKeepMemoryAndGlObjectsAfterTheFirstHundred) {
     constexpr int W = 160, H = 120;
     app::WindowFrame frame(std::nullopt, 1.0f);
     render::Framebuffer target(W, H);
-    core::SceneState s;
-    core::applyStage(s, core::Stage::Lights);  // a directional, a point and a spot light: every gizmo
-    s.object = core::ObjectKind::Cube;          // light to draw: 10,000 frames in seconds
-    s.width = W;
-    s.height = H;
+    core::SceneState s = sized(core::Stage::Lights, W, H);  // a directional, a point and a spot light: every gizmo
+    s.object = core::ObjectKind::Cube;                       // light to draw: 10,000 frames in seconds
     frame.picture(s, W, H, target.id());
     const std::string text = frame.click(s, W, H, W / 2, H / 2);
     ASSERT_TRUE(frame.probed()) << text;
@@ -81,12 +87,9 @@ TEST(WindowFrame, AComparisonsLinesAndProbeAreEachHalfsOwn) {
     constexpr int W = 400, H = 200;
     app::WindowFrame frame(core::parseComparison("shading=vertex,fragment"), 1.0f);
     render::Framebuffer target(W, H);
-    core::SceneState s;
-    core::applyStage(s, core::Stage::Specular);
+    core::SceneState s = sized(core::Stage::Specular, W, H);
     s.object = core::ObjectKind::Ellipsoid;
     s.lights[0].color = glm::vec3(1, 0, 1);  // magenta: no lit pixel is exactly its colour
-    s.width = W;
-    s.height = H;
     const auto magenta = [&](int x0, int x1) {
         target.bind();
         const core::Image image = render::readPixels(W, H);
@@ -133,10 +136,7 @@ TEST(WindowFrame, PresentationModeDrawsThickArrowsAndLabelsTheVectors) {
     constexpr int W = 400, H = 300;
     app::WindowFrame frame(std::nullopt, 1.0f);
     render::Framebuffer target(W, H);
-    core::SceneState s;
-    core::applyStage(s, core::Stage::Specular);
-    s.width = W;
-    s.height = H;
+    const core::SceneState s = sized(core::Stage::Specular, W, H);
     frame.picture(s, W, H, target.id());
     const std::string text = frame.click(s, W, H, W / 2, H / 3);  // the top face
     ASSERT_TRUE(frame.probed()) << text;
