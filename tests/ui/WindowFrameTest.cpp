@@ -5,12 +5,10 @@
 #include "app/WindowFrame.h"
 #include "core/Gizmos.h"
 #include "core/Lighting.h"
-#include "io/Png.h"
 #include "platform/EglContext.h"
 #include "support/GlObjects.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -163,7 +161,6 @@ TEST(WindowFrame, PresentationModeDrawsThickArrowsAndLabelsTheVectors) {
     };
     // readPixels gives rows top to bottom, as the labels' boxes count them.
     const core::Image plain = draw(false), presented = draw(true);
-    if (const char* dump = std::getenv("LIGHTLAB_DUMP")) io::writePng(dump, presented);
     EXPECT_LE(widestYellow(plain), 2) << "outside presentation mode the window's arrows are a figure's, 2 pixels";
     EXPECT_GE(widestYellow(presented), 3);
     const int scale = 2;
