@@ -365,16 +365,22 @@ void Renderer::drawImage(const core::Image& image, int framebufferHeight, int x0
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     ++mImageCalls;
-    auto found = std::find_if(mImages.begin(), mImages.end(), [&](const UploadedImage& u) {
-        return u.image.width == image.width && u.image.height == image.height && u.image.pixels == image.pixels;
-    });
-    if (found == mImages.end()) {
-        if (mImages.size() < KEPT_IMAGES) {
-            found = mImages.emplace(mImages.end());
-        } else {  // the least recently used one, uploaded again
-            found = std::min_element(mImages.begin(), mImages.end(),
-                                     [](const UploadedImage& a, const UploadedImage& b) { return a.used < b.used; });
+    // All the textures at the first image (each bound once: a name is an object from then on),
+    // so that the number of GL objects stays as it is after.
+    if (mImages.empty()) {
+        mImages.resize(KEPT_IMAGES);
+        for (const UploadedImage& u : mImages) {
+            glBindTexture(GL_TEXTURE_2D, u.texture.id());
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, u.framebuffer.id());
         }
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    auto found = std::find_if(mImages.begin(), mImages.end(), [&](const UploadedImage& u) {
+        return u.used > 0 && u.image.width == image.width && u.image.height == image.height && u.image.pixels == image.pixels;
+    });
+    if (found == mImages.end()) {  // an unused one, or the least recently used, uploaded again
+        found = std::min_element(mImages.begin(), mImages.end(),
+                                 [](const UploadedImage& a, const UploadedImage& b) { return a.used < b.used; });
         found->image = image;
         glBindTexture(GL_TEXTURE_2D, found->texture.id());
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
