@@ -16,7 +16,6 @@
 #include "io/SceneFile.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -168,9 +167,8 @@ std::pair<int, int> printSize(const std::string& text, double dpi) {
         }
     const std::size_t x = numbers.find('x');
     const auto number = [](const std::string& t) -> std::optional<double> {
-        double v = 0.0;
-        const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
-        if (t.empty() || error != std::errc() || end != t.data() + t.size() || !(v > 0.0) || !std::isfinite(v)) return std::nullopt;
+        const std::optional<double> v = core::decimalNumber(t);
+        if (!v || !(*v > 0.0) || !std::isfinite(*v)) return std::nullopt;
         return v;
     };
     const auto w = x == std::string::npos ? std::nullopt : number(numbers.substr(0, x));
