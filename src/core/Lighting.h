@@ -28,5 +28,8 @@ glm::vec3 shade(LightingModel model, const Light& light, glm::vec3 materialColor
 
 // The 8-bit value a UNORM framebuffer stores for c in [0, 1]: round(c * 255).
 std::uint8_t toUnorm8(float c);
+// Relative luminance of stored values (Rec. 709 weights): enough to order dyes, or to tell a light
+// background from a dark one.
+inline float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 }  // namespace lightlab::core

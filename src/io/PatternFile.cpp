@@ -3,6 +3,7 @@
 #include "io/EmbeddedPatterns.h"
 #include "io/Toml.h"
 
+#include "core/Lighting.h"
 #include "core/Text.h"
 
 #include <algorithm>
@@ -240,14 +241,11 @@ public:
 
 constexpr std::string_view SUFFIX = ".toml";
 
-// Relative luminance of the stored values (Rec. 709 weights), enough to order dyes.
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-
 // `layers`: each [[layer]]'s colour, in the file's order (numbered as the file numbers them).
 void noteDyeOrder(Pattern& p, std::vector<glm::vec3> dyes) {
     dyes.push_back(p.ornament.background);
     for (std::size_t i = 1; i < dyes.size(); ++i)
-        if (luminance(dyes[i]) > luminance(dyes[i - 1]) + 0.02f)
+        if (core::luminance(dyes[i]) > core::luminance(dyes[i - 1]) + 0.02f)
             p.notes.push_back((i + 1 == dyes.size() ? std::string("the background") : "layer " + std::to_string(i + 1)) +
                               " is lighter than layer " + std::to_string(i) +
                               ": in wax resist each dye is darker than the one before (lightest first)");

@@ -333,8 +333,7 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     if (state.axes) {
         // The axes stand still in the world (the viewer's frame) while the object turns; on a
         // light background in darker colours (a pure green vanishes on white).
-        const glm::vec3 bg = state.background;
-        const bool light = !state.transparentBackground && 0.2126f * bg.r + 0.7152f * bg.g + 0.0722f * bg.b > 0.5f;
+        const bool light = !state.transparentBackground && core::luminance(state.background) > 0.5f;
         mUnlit.use();
         mUnlit.set("colorScale", 1.0f);
         mUnlit.set("modelViewMatrix", view);
