@@ -59,6 +59,7 @@ target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_E
 # ---- io: PNG, GIF and WebP animations, mesh files (no GL) ----------------------------------
 add_library(lightlab_io STATIC ${LIGHTLAB_IO_SOURCES}
   src/io/Png.cpp
+  src/io/Jpeg.cpp
   src/io/Animation.cpp
   src/io/MeshFile.cpp
   ${LIGHTLAB_PATTERN_CPP}

@@ -28,6 +28,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Species.cpp
   src/core/Mistake.cpp
   src/core/Check.cpp
+  src/core/CheckHidden.cpp
   src/core/CheckMasks.cpp
 )
 set(LIGHTLAB_IO_SOURCES

@@ -6,6 +6,7 @@
 #include "app/Outputs.h"
 #include "core/Check.h"
 #include "core/Text.h"
+#include "io/Jpeg.h"
 #include "io/Png.h"
 #include "ui/Label.h"
 
@@ -50,7 +51,7 @@ int runCheck(const CommandLine& c) {
         const std::string& file = c.checkFiles[i];
         core::Image picture;
         try {
-            picture = io::readPng(file);
+            picture = io::readPicture(file, &options.lossy);
         } catch (const std::runtime_error& e) {
             // A file that is not a PNG: said, and the others still checked; the exit status says 2.
             if (c.json) std::cout << checkErrorJson(file, e.what()) << "\n";
@@ -65,7 +66,7 @@ int runCheck(const CommandLine& c) {
             labelCheckPanels(result.diff, result);
             io::writePng(diffPath, result.diff);
         }
-        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, c.tolerance, diffPath, options.diffImage))
+        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, diffPath, options.diffImage))
                   << std::flush;
         if (result.verdict != core::Verdict::Correct && status == 0) status = 1;
         if (several)

@@ -1,5 +1,6 @@
 #include "core/Check.h"
 
+#include "core/CheckHidden.h"
 #include "core/CheckMasks.h"
 
 #include <algorithm>
@@ -112,6 +113,29 @@ double fovyOfZoom(float zoom) {
 
 namespace {
 
+// The object colour C_m that draws the student's picture best in a hypothesis's state: the state
+// drawn in white, and for each channel the least-squares factor from that picture to the
+// student's over the object's pixels where neither is clamped (a channel the picture never shows
+// unclamped keeps the stage's value). Rounded to a thousandth.
+glm::vec3 fittedColour(const std::vector<std::uint8_t>& student, SceneState s, const Mask& pixels, const CheckRender& render,
+                       glm::vec3 stageColour) {
+    s.objectColor = glm::vec3(1.0f);
+    const Image& white = render(s);
+    glm::vec3 out = stageColour;
+    for (int c = 0; c < 3; ++c) {
+        double num = 0.0, den = 0.0;
+        for (std::size_t i = 0; i < pixels.size(); ++i) {
+            const std::uint8_t* w = &white.pixels[i * 4];
+            const int sc = student[i * 3 + std::size_t(c)], wc = w[c];
+            if (!pixels[i] || w[3] == 0 || wc < 8 || wc > 247 || sc > 250) continue;
+            num += double(wc) * double(sc);
+            den += double(wc) * double(wc);
+        }
+        if (den > 0.0) out[c] = float(std::round(std::clamp(num / den, 0.0, 1.0) * 1000.0) / 1000.0);
+    }
+    return out;
+}
+
 // The check of one drawable area of the picture (checkPicture: which area).
 CheckResult checkArea(const Image& picture, const Area& area, const SceneState& scene, const CheckRender& render,
                       const CheckOptions& options) {
@@ -127,6 +151,15 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     const int width = area.width, height = area.height;
     const std::size_t pixelCount = std::size_t(width) * std::size_t(height);
     const Rgb& background = area.background;
+    const int drawnTolerance = options.lossy ? LOSSY_DRAWN_TOLERANCE : DRAWN_TOLERANCE;
+    const int tolerance = options.lossy ? std::max(options.tolerance, LOSSY_TOLERANCE) : options.tolerance;
+    found.tolerance = tolerance;
+    found.rotateX = scene.rotateX;
+    found.rotateY = scene.rotateY;
+    found.fovyGiven = options.fovy.has_value();
+    found.scale = scene.scale;
+    found.scaleGiven = scene.scale != 1.0f;
+    found.lossy = options.lossy;
 
     SceneState base = scene;
     base.width = width;
@@ -144,7 +177,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     // The outline: every hypothesis drawn at the widest field of view; a narrower one is that
     // picture scaled about its centre by tan(widest / 2) / tan(fovy / 2), so the search samples it.
     const std::vector<std::uint8_t> upright = aligned(picture, area, false, 0, 0);
-    const Mask drawnUpright = drawnMask(upright, background);
+    const Mask drawnUpright = drawnMask(upright, background, drawnTolerance);
     // Nothing drawn on the background (a blank picture, of any size): turned away before any
     // picture is drawn to compare it with.
     if (std::find(drawnUpright.begin(), drawnUpright.end(), std::uint8_t(1)) == drawnUpright.end()) {
@@ -152,7 +185,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         return result;
     }
     const std::vector<std::uint8_t> turned = aligned(picture, area, true, 0, 0);
-    const Mask drawnTurned = drawnMask(turned, background);
+    const Mask drawnTurned = drawnMask(turned, background, drawnTolerance);
     // The scene's own field of view (45 degrees, or --zoom's) is tried exactly as well, and
     // preferred where it agrees as well as another.
     const double own = fovyOfZoom(scene.zoom);
@@ -180,7 +213,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         s.width = std::max(MIN_SIZE, int(std::lround(width * shrink)));
         s.height = std::max(MIN_SIZE, int(std::lround(height * shrink)));
         s.zoom = zoomForFovy(widest);
-        least = std::min(least, share(drawnMask(render(s), background)));
+        least = std::min(least, share(drawnMask(render(s), background, drawnTolerance)));
     }
     if (const double drawn = share(drawnUpright); shrink <= 0.25 && drawn < least * 0.2) {
         char shares[128];
@@ -226,7 +259,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     double bestAgreement = -1.0;
     std::vector<Mask> searched;  // masks already searched: many hypotheses draw the same outline
     for (std::size_t h = 0; h < tried.size(); ++h) {
-        Mask reference = drawnMask(render(wide(tried[h].state)), background);
+        Mask reference = drawnMask(render(wide(tried[h].state)), background, drawnTolerance);
         const std::size_t group = std::size_t(tried[h].group);
         if (bestOfGroup.size() <= group) bestOfGroup.resize(group + 1);
         if (tried[h].group == 0 && std::find(searched.begin(), searched.end(), reference) != searched.end()) continue;
@@ -266,7 +299,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         std::size_t bestDrawn = 0;
         const auto attempt = [&](double f) {
             f = std::clamp(f, narrowest, widest);
-            Mask drawn = drawnMask(render(at(outlined.state, f)), background);
+            Mask drawn = drawnMask(render(at(outlined.state, f)), background, drawnTolerance);
             const double agreement = outlineAgreement(student, drawn, width, height, false, dx, dy);
             if (agreement > best + 1e-9 || (agreement >= best - 1e-4 && (f == own || f == 45.0))) {
                 best = agreement;
@@ -283,7 +316,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         attempt(own);
         if (std::abs(fovy - 45.0) <= 0.5) attempt(45.0);
     };
-    if (options.fovy) reference = drawnMask(render(at(outlined.state, fovy)), background);
+    if (options.fovy) reference = drawnMask(render(at(outlined.state, fovy)), background, drawnTolerance);
     else refine(0, 0);
     {
         double best = -1.0;
@@ -304,12 +337,15 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     fovyOfGroup[std::size_t(outlined.group)] = fovy;
     found.fovy = fovy;
     const std::vector<std::uint8_t> student3 = aligned(picture, area, found.flipped, found.shiftX, found.shiftY);
-    const Mask studentDrawn = drawnMask(student3, background);
+    const Mask studentDrawn = drawnMask(student3, background, drawnTolerance);
     if (found.outline < SCENE_OUTLINE) {
-        result.reason = "its outline agrees with the scene's in " + std::to_string(int(std::lround(found.outline * 100))) +
-                        "% at best (a picture of the scene agrees in more than " +
+        char overlap[32];
+        std::snprintf(overlap, sizeof overlap, "%.1f%%", std::floor(found.outline * 1000.0) / 10.0);
+        result.reason = std::string("what it draws does not have the scene's outline (it overlaps lightlab's drawing in ") +
+                        overlap + "; a screenshot of this scene overlaps in at least " +
                         std::to_string(int(std::lround(SCENE_OUTLINE * 100))) +
-                        "%): is it this stage, object and rotation, and does it draw the axes as the scene says?";
+                        "%): check that the stage, the object and the rotations you gave (--rotate-x, --rotate-y) are "
+                        "those your program drew, and whether it draws the axes (--no-axes if not)";
         return result;
     }
 
@@ -341,38 +377,94 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
             drawnAll = object;
         }
         Mask pixels = morph(object, width, height, false);
-        const Mask near = morph(drawnAll, width, height, true);
+        Mask near = morph(drawnAll, width, height, true);
+        if (options.lossy) {
+            // A JPEG's ringing: the pixels near every change of colour left out, and near the
+            // outline on the background's side too.
+            bare.axes = scene.axes;
+            Mask ringing = edgeMask(render(bare));
+            for (int k = 0; k < LOSSY_EDGE_BAND; ++k) {
+                ringing = morph(ringing, width, height, true);
+                near = morph(near, width, height, true);
+            }
+            for (std::size_t i = 0; i < pixelCount; ++i) pixels[i] = pixels[i] && !ringing[i];
+        }
         for (std::size_t i = 0; i < pixelCount; ++i) pixels[i] = pixels[i] || (studentDrawn[i] && !near[i]);
         g = std::move(pixels);
         return *g;
     };
-    std::vector<Fit> fits(tried.size());
-    Image correctPicture, mistakePicture;
-    for (std::size_t h = 0; h < tried.size(); ++h) {
-        const Mask& pixels = pixelsOf(tried[h]);
-        const Image& drawn = render(at(tried[h].state, fovyOfGroup[std::size_t(tried[h].group)]));
-        fits[h] = fitOf(student3, drawn, pixels, background, options.tolerance);
-        if (h == 0 && options.diffImage) correctPicture = drawn;
-    }
-    result.correct = fits[0];
-    std::size_t best = 0;
-    for (std::size_t h = 1; h < tried.size(); ++h)
-        if (fits[h].meanError < fits[best].meanError) best = h;
-    const bool correctAsGood = explainsAsWell(fits[0], fits[best]);
-    if (!correctAsGood) {
-        result.mistake = tried[best].mistake;
-        result.variant = tried[best].variant;
-        result.mistakeFit = fits[best];
-        for (std::size_t h = 1; h < tried.size(); ++h)
-            if (h != best && tried[h].mistake != tried[best].mistake && explainsAsWell(fits[h], fits[best]) &&
-                std::find(result.alsoFits.begin(), result.alsoFits.end(), tried[h].mistake) == result.alsoFits.end())
-                result.alsoFits.push_back(tried[h].mistake);
+    // Each hypothesis's fit, and the verdict they give.
+    const auto judge = [&](const std::vector<Hypothesis>& hs, CheckResult& r) {
+        std::vector<Fit> fits(hs.size());
+        for (std::size_t h = 0; h < hs.size(); ++h)
+            fits[h] = fitOf(student3, render(at(hs[h].state, fovyOfGroup[std::size_t(hs[h].group)])), pixelsOf(hs[h]),
+                            background, tolerance);
+        r.correct = fits[0];
+        r.mistake = Mistake::None;
+        r.variant.clear();
+        r.mistakeFit = {};
+        r.alsoFits.clear();
+        std::size_t best = 0;
+        for (std::size_t h = 1; h < hs.size(); ++h)
+            if (fits[h].meanError < fits[best].meanError) best = h;
+        if (explainsAsWell(fits[0], fits[best])) {
+            r.verdict = fits[0].within >= CORRECT_SHARE ? Verdict::Correct : Verdict::Unexplained;
+            return std::size_t(0);
+        }
+        r.mistake = hs[best].mistake;
+        r.variant = hs[best].variant;
+        r.mistakeFit = fits[best];
+        for (std::size_t h = 1; h < hs.size(); ++h)
+            if (h != best && hs[h].mistake != hs[best].mistake && explainsAsWell(fits[h], fits[best]) &&
+                std::find(r.alsoFits.begin(), r.alsoFits.end(), hs[h].mistake) == r.alsoFits.end())
+                r.alsoFits.push_back(hs[h].mistake);
         const bool explained = fits[best].within >= EXPLAINED_SHARE || fits[best].meanError < 0.25 * fits[0].meanError;
-        result.verdict = explained ? Verdict::Mistake : Verdict::Unexplained;
-        if (options.diffImage)
+        r.verdict = explained ? Verdict::Mistake : Verdict::Unexplained;
+        return best;
+    };
+    std::size_t best = judge(tried, result);
+    // Nothing explains it in the stage's colour, and the scene gives none: the student's own
+    // colour (the sheet names none for the ellipsoid; a green of 0.8) found from the picture, for
+    // each hypothesis in turn, and kept where it explains the picture.
+    found.sceneObjectColor = scene.effectiveObjectColor();
+    if (result.verdict == Verdict::Unexplained && !scene.objectColor) {
+        std::vector<Hypothesis> coloured = tried;
+        for (Hypothesis& h : coloured)
+            h.state.objectColor = fittedColour(student3, at(h.state, fovyOfGroup[std::size_t(h.group)]), pixelsOf(h), render,
+                                               found.sceneObjectColor);
+        CheckResult again = result;
+        const std::size_t colouredBest = judge(coloured, again);
+        if (again.verdict != Verdict::Unexplained) {
+            result = std::move(again);
+            tried = std::move(coloured);
+            best = colouredBest;
+        }
+    }
+    if (tried[best].state.objectColor) found.objectColor = *tried[best].state.objectColor;
+    else found.objectColor = found.sceneObjectColor;
+    found.objectColorGiven = scene.objectColor.has_value();
+    Image correctPicture, mistakePicture;
+    if (options.diffImage) {
+        correctPicture = render(at(tried[0].state, fovyOfGroup[0]));
+        if (result.mistake != Mistake::None)
             mistakePicture = render(at(tried[best].state, fovyOfGroup[std::size_t(tried[best].group)]));
-    } else {
-        result.verdict = fits[0].within >= CORRECT_SHARE ? Verdict::Correct : Verdict::Unexplained;
+    }
+
+    // The mistakes that draw exactly the correct picture here, where another state shows them.
+    {
+        std::vector<Mistake> identical;
+        const Image correct = render(at(tried[0].state, fovyOfGroup[0]));
+        for (std::size_t h = 1; h < tried.size(); ++h) {
+            if (!tried[h].variant.empty()) continue;
+            const Image& drawn = render(at(tried[h].state, fovyOfGroup[std::size_t(tried[h].group)]));
+            if (drawn.pixels == correct.pixels) identical.push_back(tried[h].mistake);
+        }
+        for (Mistake m : {Mistake::Radians, Mistake::RotationOrder})  // tried only where they turn the object otherwise
+            if (std::none_of(tried.begin(), tried.end(), [&](const Hypothesis& h) { return h.mistake == m; }))
+                identical.push_back(m);
+        Hidden h = hiddenMistakes(at(tried[0].state, fovyOfGroup[0]), render, identical);
+        result.hidden = std::move(h.mistakes);
+        result.reveal = h.reveal;
     }
 
     if (options.diffImage) {
@@ -394,7 +486,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
                 const int e = channelDifference(&student3[i * 3], reference);
                 std::uint8_t* d = out(panels - 1);
                 const int grey = (int(student3[i * 3]) + int(student3[i * 3 + 1]) + int(student3[i * 3 + 2])) / 9;
-                if (pixels[i] && e > options.tolerance) {
+                if (pixels[i] && e > tolerance) {
                     d[0] = std::uint8_t(std::min(255, 128 + 2 * e));
                     d[1] = d[2] = std::uint8_t(grey / 2);
                 } else {
@@ -404,6 +496,39 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
             }
     }
     return result;
+}
+
+}  // namespace
+
+namespace {
+
+// The sheet gives no size: an object of another size than lightlab's looks to the field of
+// view's search like a picture of another field of view, which explains it badly. Where nothing
+// explained it, the size that field of view suggests (rounded to a quarter, then to a twentieth,
+// then as it is) is tried at the scene's own field of view, and kept where it explains the picture.
+std::optional<CheckResult> checkSized(const Image& picture, const Area& area, const SceneState& scene, const CheckRender& render,
+                                      const CheckOptions& options, const Found& unsized) {
+    const double own = fovyOfZoom(scene.zoom);
+    const double k = std::tan(radians(own) / 2.0) / std::tan(radians(unsized.fovy) / 2.0);
+    std::vector<float> sizes;
+    for (double step : {0.25, 0.05, 0.0}) {
+        const float size = float(step > 0.0 ? std::round(k / step) * step : std::round(k * 1000.0) / 1000.0);
+        if (size >= 0.01f && std::abs(size - 1.0f) > 1e-3f && std::find(sizes.begin(), sizes.end(), size) == sizes.end())
+            sizes.push_back(size);
+    }
+    CheckOptions atOwn = options;
+    atOwn.fovy = own;
+    for (float size : sizes) {
+        SceneState sized = scene;
+        sized.scale = size;
+        CheckResult r = checkArea(picture, area, sized, render, atOwn);
+        if (r.verdict == Verdict::Correct || r.verdict == Verdict::Mistake) {
+            r.found.fovyGiven = false;
+            r.found.scaleGiven = false;
+            return r;
+        }
+    }
+    return std::nullopt;
 }
 
 }  // namespace
@@ -424,6 +549,8 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
             continue;
         }
         CheckResult r = checkArea(picture, *area, scene, render, options);
+        if (r.verdict == Verdict::Unexplained && scene.scale == 1.0f && !options.fovy)
+            if (std::optional<CheckResult> sized = checkSized(picture, *area, scene, render, options, r.found)) return *sized;
         if (r.verdict != Verdict::NotTheScene) return r;
         if (best.found.width == 0 || r.found.outline > best.found.outline) best = std::move(r);
     }

@@ -12,6 +12,8 @@
 #include "core/Mistake.h"
 #include "core/SceneState.h"
 
+#include <glm/vec3.hpp>
+
 #include <functional>
 #include <optional>
 #include <string>
@@ -27,9 +29,14 @@ constexpr double MIN_FOVY = 30.0, MAX_FOVY = 90.0;  // the field-of-view search,
 constexpr double CORRECT_SHARE = 0.95;  // a right picture: this share of the object's pixels within tolerance
 
 struct CheckOptions {
+    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's)
+    bool fovyGiven = false;          // --fovy given: not searched
+    float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
+    bool scaleGiven = false;         // --object-scale given (not 1): not searched
     int tolerance = 3;            // per channel, out of 255
     std::optional<double> fovy;   // given: not searched
     bool diffImage = false;       // make CheckResult::diff
+    bool lossy = false;           // a JPEG: compression's noise tolerated (core/CheckMasks.h's LOSSY_*)
 };
 
 // How well a picture fits the student's over the object's pixels (those of the reference's
@@ -49,6 +56,20 @@ struct Found {
     bool flipped = false;            // rows bottom to top (a glReadPixels written without the flip)
     int shiftX = 0, shiftY = 0;      // the student's picture is the reference moved by this (pixels, right and down)
     double outline = 0.0;            // how well the outlines agree: intersection over union
+    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's)
+    bool fovyGiven = false;          // --fovy given: not searched
+    float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
+    bool scaleGiven = false;         // --object-scale given (not 1): not searched
+    int tolerance = 3;               // the fit's, out of 255 (a JPEG's at least LOSSY_TOLERANCE)
+    bool lossy = false;              // a JPEG
+    glm::vec3 objectColor{0.0f};     // C_m: the scene's, or the student's own found from the picture
+    glm::vec3 sceneObjectColor{0.0f};  // the stage's (or --object-color's)
+    bool objectColorGiven = false;   // --object-color given: not searched
+};
+
+// A state the sheet's arrow keys reach from the start: rotations on their 5-degree steps.
+struct Reveal {
+    float rotateX = 0.0f, rotateY = 0.0f;  // degrees
 };
 
 enum class Verdict { Correct, Mistake, Unexplained, NotTheScene };
@@ -62,6 +83,8 @@ struct CheckResult {
     std::string variant;             // "converted twice" for radians the other way
     Fit mistakeFit;
     std::vector<Mistake> alsoFits;   // other mistakes that give the same picture here
+    std::vector<Mistake> hidden;     // mistakes that draw exactly the correct picture here (core/CheckHidden.h)
+    std::optional<Reveal> reveal;    // a state that shows each of them
     Image diff;                      // the student's area | lightlab's | (the mistake's |) the differences
 };
 

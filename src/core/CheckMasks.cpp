@@ -3,6 +3,7 @@
 #include "core/SceneState.h"
 
 #include <cmath>
+#include <iterator>
 
 namespace lightlab::core::checking {
 
@@ -26,7 +27,8 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     for (int r = 0; r <= rank; ++r) {
         mode = unsigned(std::max_element(unpicked.begin(), unpicked.end()) - unpicked.begin());
         if (unpicked[mode] == 0) {
-            why = "no background: no colour fills the rows and columns around a drawing";
+            why = "no plain background shows around a drawing: give a screenshot of your program's window (or of its "
+                  "drawing, read with glReadPixels)";
             return std::nullopt;
         }
         const int mr = int(mode >> 10), mg = int(mode >> 5 & 31), mb = int(mode & 31);
@@ -48,29 +50,97 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
         return channelDifference(&p.pixels[(std::size_t(y) * std::size_t(p.width) + std::size_t(x)) * 4], seed) <=
                BACKGROUND_TOLERANCE;
     };
-    int top = -1, bottom = -1;
+    // The rows that hold enough of the colour, in runs; the longest run is the area's, joined
+    // across a gap where the gap's rows are of that colour at both of the area's side columns (the
+    // object crossing the rows of a close-up), not where they are not (a window's title bar
+    // between the area and a frame's border line of the same colour).
+    const auto runs = [](const std::vector<bool>& q) {
+        std::vector<std::pair<int, int>> out;
+        for (int i = 0; i < int(q.size()); ++i)
+            if (q[std::size_t(i)]) {
+                if (out.empty() || out.back().second != i - 1) out.push_back({i, i});
+                else out.back().second = i;
+            }
+        return out;
+    };
+    const auto longest = [](const std::vector<std::pair<int, int>>& r) {
+        return std::max_element(r.begin(), r.end(), [](auto a, auto b) { return a.second - a.first < b.second - b.first; });
+    };
+    std::vector<bool> rowQualifies(std::size_t(p.height));
     for (int y = 0; y < p.height; ++y) {
         int n = 0;
         for (int x = 0; x < p.width; ++x) n += isBackground(x, y);
-        if (n >= BACKGROUND_ROW_SHARE * p.width) {
-            if (top < 0) top = y;
-            bottom = y;
-        }
+        rowQualifies[std::size_t(y)] = n >= BACKGROUND_ROW_SHARE * p.width;
     }
-    int left = -1, right = -1;
-    for (int x = 0; top >= 0 && x < p.width; ++x) {
-        int n = 0;
-        for (int y = top; y <= bottom; ++y) n += isBackground(x, y);
-        if (n >= BACKGROUND_ROW_SHARE * (bottom - top + 1)) {
-            if (left < 0) left = x;
-            right = x;
+    const std::vector<std::pair<int, int>> rowRuns = runs(rowQualifies);
+    int top = -1, bottom = -1, left = -1, right = -1;
+    if (!rowRuns.empty()) {
+        const auto main = longest(rowRuns);
+        top = main->first;
+        bottom = main->second;
+        std::vector<bool> columnQualifies(std::size_t(p.width));
+        for (int x = 0; x < p.width; ++x) {
+            int n = 0;
+            for (int y = top; y <= bottom; ++y) n += isBackground(x, y);
+            columnQualifies[std::size_t(x)] = n >= BACKGROUND_ROW_SHARE * (bottom - top + 1);
         }
+        const std::vector<std::pair<int, int>> columnRuns = runs(columnQualifies);
+        const auto columns = longest(columnRuns);
+        left = columns->first;
+        right = columns->second;
+        // Columns joined the same way, across a gap whose columns are of the colour at the top
+        // and bottom rows.
+        const auto sidesOfColour = [&](int from, int to, bool rows) {
+            int n = 0;
+            for (int i = from; i <= to; ++i)
+                n += rows ? isBackground(left, i) && isBackground(right, i) : isBackground(i, top) && isBackground(i, bottom);
+            return n >= 0.9 * (to - from + 1);
+        };
+        // A run beyond a gap joins where it is long itself (a close-up's background on both sides
+        // of the object) or the gap is of the colour at the area's sides; a line or two beyond a
+        // title bar (a frame's border) does not.
+        const auto joins = [&](std::pair<int, int> run, int from, int to, bool rows) {
+            return run.second - run.first + 1 >= MIN_SIZE || sidesOfColour(from, to, rows);
+        };
+        for (auto c = columns; c != columnRuns.begin() && joins(*std::prev(c), std::prev(c)->second + 1, left - 1, false);)
+            left = (--c)->first;
+        for (auto c = columns; std::next(c) != columnRuns.end() && joins(*std::next(c), right + 1, std::next(c)->first - 1, false);)
+            right = (++c)->second;
+        for (auto r = main; r != rowRuns.begin() && joins(*std::prev(r), std::prev(r)->second + 1, top - 1, true);)
+            top = (--r)->first;
+        for (auto r = main; std::next(r) != rowRuns.end() && joins(*std::next(r), bottom + 1, std::next(r)->first - 1, true);)
+            bottom = (++r)->second;
+    }
+    // A window manager's border drawn in a pattern (twm's: black and white by turns) holds the
+    // colour in half its pixels, as many as a row of the area does: the area's edge lines are
+    // trimmed where one holds far less of it than a line just inside (a line of the area's own, a
+    // close-up's object included, changes little from the next).
+    if (top >= 0 && left >= 0) {
+        const auto lineShare = [&](bool row, int at, int from, int to) {
+            int n = 0;
+            for (int i = from; i <= to; ++i) n += row ? isBackground(i, at) : isBackground(at, i);
+            return double(n) / double(std::max(1, to - from + 1));
+        };
+        const auto trimmed = [&](int& edge, int inward, bool row, int from, int to, int other) {
+            for (int k = 0; k < MAX_BORDER_TRIM && (edge - other) * -inward > MIN_SIZE; ++k) {
+                const double here = lineShare(row, edge, from, to);
+                double inside = 0.0;
+                for (int d = 1; d <= MAX_BORDER_TRIM; ++d) inside = std::max(inside, lineShare(row, edge + d * inward, from, to));
+                if (here >= 0.9 || inside < here + 0.3) break;
+                edge += inward;
+            }
+        };
+        trimmed(top, +1, true, left, right, bottom);
+        trimmed(bottom, -1, true, left, right, top);
+        trimmed(left, +1, false, top, bottom, right);
+        trimmed(right, -1, false, top, bottom, left);
     }
     const auto share = [](double part) { return std::to_string(int(std::lround(part * 100))) + "%"; };
     if (top < 0 || left < 0 || bottom - top + 1 < MIN_SIZE || right - left + 1 < MIN_SIZE ||
         double(bottom - top + 1) * double(right - left + 1) < 0.2 * double(count)) {
-        why = "no background: no colour fills the rows and columns around a drawing (the commonest covers " +
-              share(double(histogram[mode]) / double(count)) + " of the picture)";
+        why = "no plain background shows around a drawing (no one colour fills a window's worth of rows and columns; the "
+              "commonest covers " + share(double(histogram[mode]) / double(count)) +
+              " of the picture): give a screenshot of your program's window (or of its drawing, read with glReadPixels)";
         return std::nullopt;
     }
     Area a{left, top, right - left + 1, bottom - top + 1, seed};
@@ -85,8 +155,9 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     for (int x = left; x <= right; ++x) visit(x, top), visit(x, bottom);
     for (int y = top + 1; y < bottom; ++y) visit(left, y), visit(right, y);
     if (double(matching) < BORDER_SHARE * double(border)) {
-        why = "no background: the border of the picture has no one colour (the commonest covers " +
-              share(double(matching) / double(border)) + " of it)";
+        why = "no plain background shows at the drawing's edge (the commonest colour covers " +
+              share(double(matching) / double(border)) +
+              " of it): give a screenshot in which some background shows all round the object";
         return std::nullopt;
     }
     for (int c = 0; c < 3; ++c) a.background[std::size_t(c)] = std::uint8_t(std::lround(mean[std::size_t(c)] / double(matching)));
@@ -110,16 +181,33 @@ std::vector<std::uint8_t> aligned(const Image& p, const Area& a, bool flip, int 
     return out;
 }
 
-Mask drawnMask(const std::vector<std::uint8_t>& rgb, const Rgb& background) {
+Mask drawnMask(const std::vector<std::uint8_t>& rgb, const Rgb& background, int tolerance) {
     Mask m(rgb.size() / 3);
-    for (std::size_t i = 0; i < m.size(); ++i) m[i] = channelDifference(&rgb[i * 3], background) > DRAWN_TOLERANCE;
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = channelDifference(&rgb[i * 3], background) > tolerance;
     return m;
 }
 
-Mask drawnMask(const Image& reference, const Rgb& background) {
+Mask drawnMask(const Image& reference, const Rgb& background, int tolerance) {
     Mask m(std::size_t(reference.width) * std::size_t(reference.height));
     for (std::size_t i = 0; i < m.size(); ++i)
-        m[i] = reference.pixels[i * 4 + 3] > 0 && channelDifference(&reference.pixels[i * 4], background) > DRAWN_TOLERANCE;
+        m[i] = reference.pixels[i * 4 + 3] > 0 && channelDifference(&reference.pixels[i * 4], background) > tolerance;
+    return m;
+}
+
+Mask edgeMask(const Image& picture) {
+    const int w = picture.width, h = picture.height;
+    Mask m(std::size_t(w) * std::size_t(h));
+    const auto differs = [&](std::size_t a, std::size_t b) {
+        const std::uint8_t* p = &picture.pixels[a * 4];
+        const std::uint8_t* q = &picture.pixels[b * 4];
+        return channelDifference(p, q) > DRAWN_TOLERANCE || std::abs(int(p[3]) - int(q[3])) > DRAWN_TOLERANCE;
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+            if (x + 1 < w && differs(i, i + 1)) m[i] = m[i + 1] = 1;
+            if (y + 1 < h && differs(i, i + std::size_t(w))) m[i] = m[i + std::size_t(w)] = 1;
+        }
     return m;
 }
 

@@ -16,7 +16,13 @@ namespace lightlab::core::checking {
 
 inline constexpr int BACKGROUND_TOLERANCE = 8;       // a pixel of the background: each channel within this of its colour
 inline constexpr int DRAWN_TOLERANCE = 10;           // drawn: a channel farther than this from the background
+// A lossy screenshot (JPEG): its compression rings about every edge for a few pixels and blurs
+// flat colours by a few levels; what is drawn, and the fit, are judged with these instead.
+inline constexpr int LOSSY_DRAWN_TOLERANCE = 32;
+inline constexpr int LOSSY_TOLERANCE = 12;   // the fit's tolerance at least this (JPEG quality 75: 99% of pixels)
+inline constexpr int LOSSY_EDGE_BAND = 4;    // pixels this near a change of colour left out of the fit
 inline constexpr double BACKGROUND_ROW_SHARE = 0.3;  // rows and columns of the drawable area: this much background
+inline constexpr int MAX_BORDER_TRIM = 4;            // a window manager's border: at most this many lines trimmed a side
 inline constexpr double BORDER_SHARE = 0.5;          // the area's border: this much one colour, or there is no background
 
 using Rgb = std::array<std::uint8_t, 3>;
@@ -44,9 +50,12 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank);
 // picture's (x + dx, y + dy), the background outside it. RGB, 3 bytes a pixel.
 std::vector<std::uint8_t> aligned(const Image& p, const Area& a, bool flip, int dx, int dy);
 // What is drawn (not the background) in an RGB picture.
-Mask drawnMask(const std::vector<std::uint8_t>& rgb, const Rgb& background);
+Mask drawnMask(const std::vector<std::uint8_t>& rgb, const Rgb& background, int tolerance = DRAWN_TOLERANCE);
 // What a reference (RGBA over a transparent background) draws that shows against the background.
-Mask drawnMask(const Image& reference, const Rgb& background);
+Mask drawnMask(const Image& reference, const Rgb& background, int tolerance = DRAWN_TOLERANCE);
+// The pixels of a picture (RGBA) next to a change of colour: a channel or alpha differs by more
+// than DRAWN_TOLERANCE from the pixel to its right or below (both of the pair marked).
+Mask edgeMask(const Image& picture);
 // Pixels all of whose 8 neighbours (and itself) are in the mask; or any of them (grow). Outside
 // the picture counts as not in it. Separable: along the rows, then along the columns.
 Mask morph(const Mask& m, int width, int height, bool grow);

@@ -40,6 +40,12 @@ constexpr int MAX_LIGHTS = 8;  // GL_MAX_LIGHTS of the fixed-function model
 
 enum class LightKind { Directional, Point, Spot };
 
+// How far an ambient value and a light's colour may go: a student's program that does not clamp
+// them (the sheet's F1/F2 do not) reaches 1.1 with six presses of F2; the picture is drawn as a
+// GPU draws it, the colour clamped to [0, 1].
+constexpr double AMBIENT_REACH = 10.0;      // ambient in [-10, 10]
+constexpr double LIGHT_COLOR_REACH = 10.0;  // each part of a light's colour in [0, 10]
+
 // One light as a scene gives it (single precision, like SceneState); validateLight says whether
 // the model can use it. Only the fields of its kind are read.
 struct LightSource {

@@ -19,6 +19,7 @@ struct LightField {
     std::string_view name;        // "position"
     ParameterType type;           // Choice (type), Number, Triple or Pair
     double lo = 0.0, hi = 0.0;
+    double sliderLo = 0.0, sliderHi = 0.0;  // the panel's slider where narrower (Parameter's); 0, 0: [lo, hi]
     std::span<const std::string_view> choices = {};
     std::string_view help = {};
     bool nonZero = false, ordered = false, upperOpen = false;

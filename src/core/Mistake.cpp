@@ -16,62 +16,76 @@ constexpr MistakeText TEXTS[MISTAKES] = {
      "each face is lit as if the cube had not turned",
      "sheet 1.2, eq. 5: normalMatrix = transpose(inverse(mTransform)), and in the vertex shader vNormal = normalMatrix "
      "* normal",
-     "set the normalMatrix uniform from mTransform each frame and multiply the normal by it in the vertex shader"},
+     "set the normalMatrix uniform from mTransform each frame and multiply the normal by it in the vertex shader",
+     "the vertex shader's vNormal = ... line, and where the normalMatrix uniform is set"},
     {"the light's direction has the wrong sign: dot(n, L) instead of dot(n, -L), so the faces turned away from the "
      "light are lit and those facing it are dark",
      "sheet 1.2, eq. 3: A_d = max(0, dot(normalize(n), -L)); L = LightDirection is where the light travels, -L points "
      "to the light",
-     "write dot(normalize(vNormal), -LightDirection)"},
+     "write dot(normalize(vNormal), -LightDirection)",
+     "the dot product in the fragment shader: the sign in front of LightDirection"},
     {"the lighting is done in eye space while the light stays in world space: the light turns with the camera",
      "sheet 1.2: normalMatrix = transpose(inverse(mTransform)) is built from mTransform alone (the model), not from "
      "the model-view, so that n and LightDirection are both in world space",
      "build the normal matrix from mTransform, not from view * mTransform (or turn LightDirection into eye space "
-     "as well)"},
+     "as well)",
+     "where the normal matrix is built: from mTransform, or from the model-view"},
     {"the interpolated normal is not normalised again in the fragment shader: between the vertices it is shorter "
      "than 1, so the surface is darker there (a pattern of the mesh's faces shows)",
      "sheet 1.2, eq. 3: A_d = max(0, dot(normalize(n), -L)): normalize(n) in the fragment shader",
-     "write normalize(vNormal) in the fragment shader, not vNormal"},
+     "write normalize(vNormal) in the fragment shader, not vNormal",
+     "the fragment shader: normalize(vNormal) before the dot product"},
     {"abs where max was meant, or the reverse: with abs a face turned away from the light is lit as brightly as "
      "one facing it; with max it is dark",
      "sheet 1.2, eq. 3 writes |A_d|, the shader max(0, A_d): one-sided max is lightlab's default (--two-sided for "
      "|A_d|)",
-     "use max(0.0, dot(...)) (or, if you meant |A_d|, check with --two-sided)"},
+     "use max(0.0, dot(...)) (or, if you meant |A_d|, check with --two-sided)",
+     "the fragment shader: max(0.0, ...) or abs(...) around the dot product"},
     {"the ambient term is left out: what the light does not reach is black",
      "sheet 1.1, eq. 1-2 and 1.2, eq. 3: C_f = C_m * C_l * (A_l + A_d), with A_l = LightAmbient inside the bracket",
-     "add LightAmbient to A_d (and check that the LightAmbient uniform is set)"},
+     "add LightAmbient to A_d (and check that the LightAmbient uniform is set)",
+     "the fragment shader's sum: LightAmbient inside the bracket, and where its uniform is set"},
     {"only the ambient term is drawn: every face has the same colour, as if the diffuse term were 0",
      "sheet 1.2, eq. 3: C_f = C_m * C_l * (A_l + A_d), A_d = max(0, dot(normalize(n), -L))",
-     "add A_d (and check that the normal attribute, location 2, and LightDirection reach the shader)"},
+     "add A_d (and check that the normal attribute, location 2, and LightDirection reach the shader)",
+     "the fragment shader's sum, and the normal attribute's location (2) in glVertexAttribPointer"},
     {"the normals point into the object: the cross product is taken the wrong way round, so faces are lit from "
      "inside",
      "sheet 1.3-1.4, eq. 7-10: U = A - B, V = B - C, N = U x V, for the vertices in counter-clockwise order seen from "
      "outside",
-     "swap the operands of the cross product (V x U is -N), or take the vertices in the other order"},
+     "swap the operands of the cross product (V x U is -N), or take the vertices in the other order",
+     "where the normals are made: the cross product's order (U x V, not V x U), or the signs of the normals your SetNormal calls give"},
     {"the angles are in the wrong unit: degrees given where radians are expected (or converted to radians twice), "
      "so the object is turned by another angle",
      "sheet 1.1: mTransform = rotate(I, rot_x, X) * rotate(.., rot_y, Y); glm::rotate takes radians",
-     "pass glm::radians(rot_x) to glm::rotate, converting once"},
+     "pass glm::radians(rot_x) to glm::rotate, converting once",
+     "the glm::rotate calls: glm::radians(...) once around each angle"},
     {"the two rotations are multiplied the other way round",
      "sheet 1.1: mTransform = rotate(I, rot_x, X) * rotate(.., rot_y, Y), the rotation about X on the left",
-     "write rotate(rotate(I, rot_x, X), rot_y, Y): X first, then Y, as the sheet does"},
+     "write rotate(rotate(I, rot_x, X), rot_y, Y): X first, then Y, as the sheet does",
+     "the order of the two rotate calls that make mTransform"},
     {"a gamma correction is applied where none is meant (or the scene's is left out): the colours are lighter (or "
      "darker) than the equations give",
      "the conventions (docs/lab.md): the output colour is written clamped, without gamma correction, unless the scene "
      "asks for one (--gamma)",
-     "remove the pow(color, 1/2.2) or GL_FRAMEBUFFER_SRGB (or apply the scene's --gamma)"},
+     "remove the pow(color, 1/2.2) or GL_FRAMEBUFFER_SRGB (or apply the scene's --gamma)",
+     "the end of the fragment shader (a pow) and glEnable(GL_FRAMEBUFFER_SRGB)"},
     {"the reflected vector has the wrong sign: reflect(l, n) instead of reflect(-l, n), so the highlight is where "
      "the light would not mirror to the eye",
      "LIGHTING.md, terms of one light: r = 2 dot(n, l) n - l, that is reflect(-l, n): reflect takes the incoming "
      "direction",
-     "write reflect(-l, n) (l points to the light; reflect wants the light's direction of travel)"},
+     "write reflect(-l, n) (l points to the light; reflect wants the light's direction of travel)",
+     "the reflect call: its first argument"},
     {"a highlight is drawn on faces turned away from the light",
      "LIGHTING.md, terms of one light: the specular term only where dot(n, l) > 0",
-     "add the specular term only where dot(n, l) > 0"},
+     "add the specular term only where dot(n, l) > 0",
+     "the specular term's condition: dot(n, l) > 0"},
     {"the eye is taken at the origin of world space: v = normalize(-p) instead of normalize(e - p), so the highlight "
      "moves",
      "LIGHTING.md: v = normalize(e - p), e the camera's position (5, 5, 5) in world space; (0, 0, 0) is the eye only "
      "in eye space",
-     "pass the camera's world position as a uniform and use it for v"},
+     "pass the camera's world position as a uniform and use it for v",
+     "the view vector v: the camera's position uniform"},
 };
 
 // rotation-order's rotate(I, y, Y) * rotate(.., x, X), radians.
@@ -107,10 +121,12 @@ SceneState mistakenState(const SceneState& s) {
 MistakenView mistakenView(const SceneState& s) {
     MistakenView v;
     v.model = modelMatrix(s);
-    if (s.mistake == Mistake::Radians) v.model = rotationMatrix(s.rotateX, s.rotateY);
-    if (s.mistake == Mistake::RotationOrder) v.model = rotationYThenX(glm::radians(s.rotateX), glm::radians(s.rotateY));
+    if (s.mistake == Mistake::Radians) v.model = scaledModel(rotationMatrix(s.rotateX, s.rotateY), s.scale);
+    if (s.mistake == Mistake::RotationOrder)
+        v.model = scaledModel(rotationYThenX(glm::radians(s.rotateX), glm::radians(s.rotateY)), s.scale);
     v.lightingModel = v.model;
-    v.normalMatrix = normalMatrix(v.model);
+    // Unit length under the object's scale too (eq. 5's matrix divides by it; the shader normalises).
+    v.normalMatrix = s.scale == 1.0f ? normalMatrix(v.model) : normalMatrix(v.model) * s.scale;
     v.eye = s.eye;
     switch (s.mistake) {
         case Mistake::NormalMatrix: v.normalMatrix = glm::mat3(1.0f); break;

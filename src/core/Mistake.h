@@ -49,6 +49,7 @@ struct MistakeText {
     std::string_view what;
     std::string_view sheet;
     std::string_view fix;
+    std::string_view look = {};  // where in the program to look: what tells it from another that draws the same
 };
 const MistakeText& mistakeText(Mistake m);
 

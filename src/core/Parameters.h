@@ -26,6 +26,9 @@ struct Parameter {
     ParameterType type;
     std::string_view valueName = {};  // for --help: "A", "R,G,B"
     double lo = 0.0, hi = 0.0;
+    // The panel's and the page's slider, where it is narrower than what is allowed (ambient: [0, 1]
+    // of [-10, 10], the values a program without lightlab's clamp reaches); 0, 0: [lo, hi].
+    double sliderLo = 0.0, sliderHi = 0.0;
     std::string_view rangeText = {};  // the range in words where it depends on another ("[0, L/2)")
     std::span<const std::string_view> choices = {};
     std::string_view defaultText = {};  // "0.5", "the stage's"; empty: none shown

@@ -221,7 +221,13 @@ glm::mat4 rotationMatrix(float xRadians, float yRadians) {
     return glm::rotate(rx, yRadians, glm::vec3(0, 1, 0));
 }
 
-glm::mat4 modelMatrix(const SceneState& s) { return rotationMatrix(glm::radians(s.rotateX), glm::radians(s.rotateY)); }
+glm::mat4 modelMatrix(const SceneState& s) {
+    return scaledModel(rotationMatrix(glm::radians(s.rotateX), glm::radians(s.rotateY)), s.scale);
+}
+
+glm::mat4 scaledModel(const glm::mat4& rotation, float scale) {
+    return scale == 1.0f ? rotation : glm::scale(rotation, glm::vec3(scale));
+}
 
 glm::mat3 normalMatrix(const glm::mat4& model) { return glm::transpose(glm::inverse(glm::mat3(model))); }
 

@@ -63,6 +63,7 @@ struct SceneState {
     std::vector<LightSource> lights{sheetLight()};
     std::optional<glm::vec3> objectColor;    // C_m, overrides the stage's
     float rotateX = 0.0f, rotateY = 0.0f;    // degrees
+    float scale = 1.0f;                      // the object scaled about its centre (the sheet gives no size; the cube is 2 * scale wide)
     double eggA = 1.3, eggB = 0.7;           // MakeEgg(a, b, ...)
     EggParams egg;                           // hugelschaffer, universal-egg, pisanka
     std::string eggPreset;                   // the preset egg came from, for the title ("" if none)
@@ -130,6 +131,8 @@ glm::mat4 projectionMatrix(int width, int height, float zoom = 1.0f);
 // The camera at `eye` looking at the origin, up (0, 1, 0); (0, 0, -1) where the eye lies on the Y axis.
 glm::mat4 viewMatrix(glm::vec3 eye = {5, 5, 5});
 glm::mat4 modelMatrix(const SceneState& s);
+// A rotation followed by the object's scale (exactly the rotation at 1).
+glm::mat4 scaledModel(const glm::mat4& rotation, float scale);
 // The sheet's rotate(I, x, X) * rotate(.., y, Y), angles in radians (modelMatrix's, and the radians
 // mistake's with the degrees taken as radians).
 glm::mat4 rotationMatrix(float xRadians, float yRadians);

@@ -47,6 +47,12 @@ bool numbers(const char* label, double* values, int count, double lo, double hi,
                               ImGuiSliderFlags_AlwaysClamp);
 }
 
+// The slider's range of a row (or a light's field): its own where it has one, else what it allows.
+template <class Row>
+std::pair<double, double> sliderRange(const Row& r) {
+    return r.sliderLo == 0.0 && r.sliderHi == 0.0 ? std::pair{r.lo, r.hi} : std::pair{r.sliderLo, r.sliderHi};
+}
+
 // The widget of a value of this shape; true when the user changed it (value updated).
 bool valueWidget(const char* label, ParameterType type, std::span<const std::string_view> choices, double lo,
                  double hi, bool colour, const std::string& unset, ParameterValue& value) {
@@ -159,7 +165,7 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
         }
         if (word) return;
     }
-    if (!valueWidget(label.c_str(), p->type, choices, p->lo, p->hi, isColour(name), "the stage's", value)) {
+    if (!valueWidget(label.c_str(), p->type, choices, sliderRange(*p).first, sliderRange(*p).second, isColour(name), "the stage's", value)) {
         if (ImGui::IsItemHovered() && !p->help.empty()) ImGui::SetTooltip("%s", std::string(p->help).c_str());
         return;
     }
@@ -208,7 +214,7 @@ void Panel::lights(core::SceneState& state, bool& changed) {
                     if (const core::Parameter* p = core::lightZeroParameter(f.name, light.kind)) mShown.emplace_back(p->name);
                 ParameterValue value = f.get(light);
                 const std::string label(f.name);
-                if (!valueWidget(label.c_str(), f.type, f.choices, f.lo, f.hi, f.name == "color", "", value)) continue;
+                if (!valueWidget(label.c_str(), f.type, f.choices, sliderRange(f).first, sliderRange(f).second, f.name == "color", "", value)) continue;
                 changed |= tryEdit(state, "light " + std::to_string(i) + " " + label, [&](core::SceneState& next) {
                     core::checkLightField(f, value);
                     f.set(next.lights[i], value);

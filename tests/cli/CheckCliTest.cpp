@@ -301,7 +301,7 @@ TEST_F(CheckCli, PicturesThatAreNotOfTheSceneAreSaidToBeSo) {
     // In words: one line saying so.
     const auto r = lightlab({"check", "gradient.png"});
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.out.find("gradient.png: not a picture of this scene: no background"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("gradient.png: not a picture of this scene: no plain background shows"), std::string::npos) << r.out;
 }
 
 TEST_F(CheckCli, AWholeWindowsScreenshotAndOneUpsideDownAreFound) {

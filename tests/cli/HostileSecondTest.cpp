@@ -155,7 +155,7 @@ TEST_F(HostileSecond, OneBadFileInAClassIsARecordOfItsOwnAndTheOthersAreChecked)
         {"fifo.png", "it is a FIFO (named pipe), not a picture"}, {"/dev/zero", "it is a device, not a picture"},
         {"/dev/null", "it is a device, not a picture"},          {"zero.png", "it is a device, not a picture"},
         {"folder.png", "it is a folder, not a picture"},         {"missing.png", "there is no such file"},
-        {"text.png", "it is not a PNG file"}};
+        {"text.png", "it is neither a PNG nor a JPEG file"}};
     std::vector<std::string> args{"check", "--json"};
     for (const auto& [file, why] : bad) args.push_back(file);
     args.push_back("good.png");

@@ -123,7 +123,8 @@ TEST(Check, APictureWithoutABackgroundIsNotOfTheSceneAndNothingIsDrawn) {
         return none;
     });
     EXPECT_EQ(r.verdict, Verdict::NotTheScene);
-    EXPECT_NE(r.reason.find("no background"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("no plain background shows around a drawing"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("give a screenshot of your program's window"), std::string::npos) << r.reason;
     EXPECT_EQ(renders, 0);
     EXPECT_EQ(r.found.pictureWidth, 64);
 }

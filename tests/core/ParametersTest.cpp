@@ -79,10 +79,13 @@ TEST(Parameters, RangesAreCheckedWithTheirWords) {
     };
     EXPECT_EQ(error("stacks", "2"), "must be an integer in [3, 4096]");
     EXPECT_EQ(error("stacks", "3.0"), "must be an integer in [3, 4096]");
-    EXPECT_EQ(error("ambient", "1.0000001"), "must be a number in [0, 1]");
-    EXPECT_EQ(error("ambient", "0x1"), "must be a number in [0, 1]");
-    EXPECT_EQ(error("ambient", "nan"), "must be a number in [0, 1]");
-    EXPECT_EQ(error("light-color", "1,1"), "must be R,G,B with each a number in [0, 1]");
+    EXPECT_EQ(error("ambient", "10.001"), "must be a number in [-10, 10]");
+    EXPECT_EQ(error("ambient", "1.1"), "accepted");  // six presses of F2 without a clamp
+    EXPECT_EQ(error("ambient", "-0.3"), "accepted");
+    EXPECT_EQ(error("ambient", "0x1"), "must be a number in [-10, 10]");
+    EXPECT_EQ(error("ambient", "nan"), "must be a number in [-10, 10]");
+    EXPECT_EQ(error("light-color", "1,1"), "must be R,G,B with each a number in [0, 10]");
+    EXPECT_EQ(error("light-color", "1.5,1,1"), "accepted");
     EXPECT_EQ(error("light-dir", "0,0,0"), "must be X,Y,Z, three numbers not all zero");
     EXPECT_EQ(error("attenuation", "0,0,0"), "must be C,L,Q, three numbers in [0, 1000], not all zero");
     EXPECT_EQ(error("spot-angles", "30,20"), "must be INNER,OUTER, two numbers in [0, 90), the first <= the second");

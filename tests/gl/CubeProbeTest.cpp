@@ -2,7 +2,9 @@
 // points of its faces with the program's own matrices.
 #include "support/GlFixture.h"
 
+#include <algorithm>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <random>
 
 using namespace lightlab;
@@ -76,6 +78,37 @@ TEST_F(CubeProbe, RandomStatesMatchTheReference) {
         }
     }
     EXPECT_GT(probes, 60 * 25);  // at least one face's full grid per state
+}
+
+// What a student's program reaches without a clamp: an ambient above 1 or below 0 (F2 or F1
+// pressed on), a light brighter than 1. The sum is drawn clamped, as a GPU writes it.
+TEST_F(CubeProbe, AmbientAndLightColourBeyondOneAreDrawnClamped) {
+    std::mt19937 random(20261222);
+    std::uniform_real_distribution<float> ambient(-0.6f, 1.8f), colour(0.0f, 1.6f), unit(0.0f, 1.0f),
+        angle(-180.0f, 180.0f);
+    int probes = 0, clamped = 0;
+    for (int i = 0; i < 20; ++i) {
+        core::SceneState s;
+        s.axes = false;
+        s.lights[0].ambient = i == 0 ? 1.1f : ambient(random);
+        s.lights[0].color = {colour(random), colour(random), colour(random)};
+        s.objectColor = glm::vec3(unit(random), unit(random), unit(random));
+        s.rotateX = angle(random);
+        s.rotateY = angle(random);
+        const core::Image image = draw(s);
+        for (const FaceProbe& f : visibleFaces(s)) {
+            const glm::vec3 expected = core::shade(s.lightingModel(), s.light(), *s.objectColor, f.worldNormal);
+            const glm::vec3 sum = *s.objectColor * s.lights[0].color *
+                                  (s.lights[0].ambient + std::max(0.0f, glm::dot(f.worldNormal, -s.lights[0].direction)));
+            clamped += glm::any(glm::greaterThan(sum, glm::vec3(1.0f))) || glm::any(glm::lessThan(sum, glm::vec3(0.0f)));
+            for (const auto& p : f.pixels) {
+                ASSERT_TRUE(pixelNear(image, p, expected)) << "state " << i << ": ambient " << s.lights[0].ambient;
+                ++probes;
+            }
+        }
+    }
+    EXPECT_GT(probes, 20 * 25);
+    EXPECT_GT(clamped, 10);  // the states do reach beyond [0, 1]
 }
 
 TEST_F(CubeProbe, AmbientStageIgnoresTheLightDirection) {

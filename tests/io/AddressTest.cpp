@@ -68,10 +68,10 @@ TEST(Address, TheIssuesExampleIsTheCommandLinesState) {
 }
 
 TEST(Address, ABadItemGivesTheCommandLinesMessageAndTheRestStillLoads) {
-    const auto loaded = app::loadQuery("rotate-x=30&ambient=2&stage=nope&width=640&height=480&light=type:sun&foo=1");
+    const auto loaded = app::loadQuery("rotate-x=30&ambient=20&stage=nope&width=640&height=480&light=type:sun&foo=1");
     ASSERT_EQ(loaded.errors.size(), 4u);
     EXPECT_EQ(loaded.errors[0].first, "ambient");
-    EXPECT_EQ(loaded.errors[0].second, commandLineMessage({"--ambient", "2"}));
+    EXPECT_EQ(loaded.errors[0].second, commandLineMessage({"--ambient", "20"}));
     EXPECT_EQ(loaded.errors[1].second, commandLineMessage({"--stage", "nope"}));
     EXPECT_EQ(loaded.errors[2].second, commandLineMessage({"--light", "type:sun"}));
     EXPECT_EQ(loaded.errors[3].second, commandLineMessage({"--foo", "1"}));
@@ -130,7 +130,7 @@ TEST(Address, OnlyThePicturesParametersAreTaken) {
     ASSERT_EQ(lights.errors.size(), 1u);
     EXPECT_NE(lights.errors[0].second.find("at most 8 lights"), std::string::npos);
     EXPECT_EQ(lights.state.lights.size(), 8u);
-    const auto order = app::loadQuery("ambient=2&rotat-x=3&stage=nope");
+    const auto order = app::loadQuery("ambient=20&rotat-x=3&stage=nope");
     ASSERT_EQ(order.errors.size(), 3u);
     EXPECT_EQ(order.errors[0].first, "ambient");
     EXPECT_EQ(order.errors[1].second, commandLineMessage({"--rotat-x", "3"}));
