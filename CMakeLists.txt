@@ -96,6 +96,7 @@ add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES}
   src/app/ExportCommand.cpp
   src/app/ProbeCommand.cpp
   src/app/CheckCommand.cpp
+  src/app/ClassReport.cpp
   src/app/EggsCommand.cpp
   src/app/CheckRenders.cpp
   src/app/WindowFrame.cpp

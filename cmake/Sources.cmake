@@ -58,6 +58,7 @@ set(LIGHTLAB_APP_SOURCES
   src/app/SceneView.cpp
   src/app/Address.cpp
   src/app/CheckReport.cpp
+  src/app/Submissions.cpp
 )
 foreach(list LIGHTLAB_CORE_SOURCES LIGHTLAB_IO_SOURCES LIGHTLAB_RENDER_SOURCES LIGHTLAB_APP_SOURCES)
   list(TRANSFORM ${list} PREPEND ${LIGHTLAB_ROOT}/)

@@ -8,7 +8,7 @@ PACKAGES=(
   libegl1 libegl-mesa0 libgl1 libglx-mesa0
   libpng-dev libgif-dev libwebp-dev libcli11-dev libtomlplusplus-dev
   libimgui-dev libgtest-dev libgmock-dev libbenchmark-dev libstb-dev libtinyobjloader-dev libassimp-dev nlohmann-json3-dev
-  xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core python3-pil python3-numpy
+  xvfb xauth xdotool x11-utils x11-apps x11-xserver-utils twm imagemagick fonts-dejavu-core python3-pil python3-numpy
   clang libclang-rt-14-dev
 )
 # `deps.sh web`: also what the web page needs (Emscripten) and its tests (Chromium, its driver,

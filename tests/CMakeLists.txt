@@ -70,6 +70,14 @@ add_test(NAME window.keys_match_render
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:lightlab>)
 set_tests_properties(window.keys_match_render PROPERTIES LABELS window TIMEOUT 400 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
 
+# `lightlab check` on what a class hands in: the screenshots of a student's program written from
+# the sheet alone (tests/student: C, GLFW, its own matrices; framebuffer, JPEG and twm desktop
+# screenshots), a class's folder with --report and --csv read back, 300 screenshots.
+add_test(NAME cli.student_program_checked
+         COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/student/check_test.py
+                 $<TARGET_FILE:lightlab> ${CMAKE_CURRENT_BINARY_DIR}/student-check)
+set_tests_properties(cli.student_program_checked PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
+
 # Mesh files read back by independent libraries: assimp (all four formats), tinyobjloader (OBJ),
 # nlohmann::json for the glTF structure rules; GIF and WebP animations by Pillow (/usr/bin/python3
 # with python3-pil).

@@ -1,6 +1,8 @@
-// `lightlab check`: screenshots against the equations and the mistakes, one verdict each.
+// `lightlab check`: screenshots against the equations and the mistakes, one verdict each; for a
+// class, its report and table too.
 #include "app/CheckRenders.h"
 #include "app/CheckReport.h"
+#include "app/ClassReport.h"
 #include "app/CommandSupport.h"
 #include "app/Commands.h"
 #include "app/Outputs.h"
@@ -39,40 +41,66 @@ void labelCheckPanels(core::Image& diff, const core::CheckResult& r) {
 int runCheck(const CommandLine& c) {
     CheckRenders renders;
     const core::CheckRender render = renders.function();
-    core::CheckOptions options;
-    options.tolerance = c.tolerance;
-    options.fovy = c.fovy;
-    options.diffImage = !c.output.empty();
-    const bool several = c.checkFiles.size() > 1;
-    const ProgressLine progress(c.checkFiles.size(), 10);
+    const bool classReport = !c.report.empty() || !c.csv.empty();
+    const bool several = c.checkSubmissions.size() > 1;
+    const ProgressLine progress(c.checkSubmissions.size(), 10);
     int status = 0;
     const std::vector<std::string> diffPaths = differencePaths(c.checkFiles, c.output);
-    for (std::size_t i = 0; i < c.checkFiles.size(); ++i) {
-        const std::string& file = c.checkFiles[i];
+    std::vector<ClassRow> rows;
+    for (std::size_t i = 0; i < c.checkSubmissions.size(); ++i) {
+        const Submission& submission = c.checkSubmissions[i];
+        const std::string& file = submission.file;
+        ClassRow row{submission, std::nullopt, "", {}, {}};
+        core::CheckOptions options;
+        options.tolerance = c.tolerance;
+        options.fovy = c.fovy;
+        options.diffImage = !c.output.empty() || !c.report.empty();
         core::Image picture;
         try {
+            if (!submission.sceneFile.empty() && c.studentSceneErrors.count(submission.sceneFile))
+                throw std::runtime_error("its scene file: " + c.studentSceneErrors.at(submission.sceneFile));
             picture = io::readPicture(file, &options.lossy);
         } catch (const std::runtime_error& e) {
-            // A file that is not a PNG: said, and the others still checked; the exit status says 2.
+            // A file that cannot be read: said, and the others still checked; the exit status says 2.
             if (c.json) std::cout << checkErrorJson(file, e.what()) << "\n";
             std::cerr << "lightlab: check: " << core::oneLine(e.what()) << std::endl;
             status = 2;
+            row.error = core::oneLine(e.what());
+            if (classReport) rows.push_back(std::move(row));
             continue;
         }
-        core::CheckResult result = core::checkPicture(picture, c.state, render, options);
+        const core::SceneState& state = submission.sceneFile.empty() ? c.state : c.studentScenes.at(submission.sceneFile);
+        core::CheckResult result = core::checkPicture(picture, state, render, options);
         std::string diffPath;
         if (options.diffImage && result.diff.width > 0) {
-            diffPath = diffPaths[i];
             labelCheckPanels(result.diff, result);
-            io::writePng(diffPath, result.diff);
+            if (!c.output.empty()) {
+                diffPath = diffPaths[i];
+                io::writePng(diffPath, result.diff);
+            }
         }
-        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, diffPath, options.diffImage))
+        std::cout << (c.json ? checkJson(file, result, diffPath) + "\n" : checkReport(file, result, diffPath, !c.output.empty()))
                   << std::flush;
         if (result.verdict != core::Verdict::Correct && status == 0) status = 1;
+        if (classReport) {
+            row.thumbnail = smallPng(picture, THUMBNAIL_WIDTH);
+            if (!c.report.empty() && result.diff.width > 0) row.differences = smallPng(result.diff, DIFFERENCES_WIDTH);
+            result.diff = {};
+            row.result = std::move(result);
+            rows.push_back(std::move(row));
+        }
         if (several)
-            progress.report(i + 1, "checked " + std::to_string(i + 1) + " of " + std::to_string(c.checkFiles.size()) +
+            progress.report(i + 1, "checked " + std::to_string(i + 1) + " of " + std::to_string(c.checkSubmissions.size()) +
                                        " screenshots (" + std::to_string(renders.drawn()) + " pictures drawn, " +
                                        std::to_string(renders.reused()) + " reused)");
+    }
+    if (!c.report.empty()) {
+        writeClassReport(c.report, rows);
+        std::cerr << "lightlab: check: wrote " << core::quoted(c.report) << " (the class's report: open it in a browser)" << std::endl;
+    }
+    if (!c.csv.empty()) {
+        writeClassCsv(c.csv, rows);
+        std::cerr << "lightlab: check: wrote " << core::quoted(c.csv) << " (a row for each screenshot)" << std::endl;
     }
     return status;
 }

@@ -98,25 +98,6 @@ std::string colourFound(const core::Found& f) {
            colourText(f.sceneObjectColor) + "; the sheet leaves it to you)";
 }
 
-// What was found beside lightlab's conventions, in one line.
-std::string foundLine(const core::CheckResult& r) {
-    const core::Found& f = r.found;
-    const int pictureWidth = f.pictureWidth, pictureHeight = f.pictureHeight;
-    std::string line = "  found: ";
-    if (f.x == 0 && f.y == 0 && f.width == pictureWidth && f.height == pictureHeight)
-        line += "the drawing fills the picture, " + std::to_string(f.width) + " x " + std::to_string(f.height);
-    else
-        line += "the drawing is the " + std::to_string(f.width) + " x " + std::to_string(f.height) + " area at (" +
-                std::to_string(f.x) + ", " + std::to_string(f.y) + ") of the " + std::to_string(pictureWidth) + " x " +
-                std::to_string(pictureHeight) + " picture";
-    line += "; background " + colour(f.background) + "; field of view " + fixed(f.fovy, 2) + " degrees" +
-            (f.fovy == 45.0 ? " (lightlab's)" : f.fovy == f.sceneFovy ? " (the scene's --zoom)" : "") + (f.flipped ? "; upside down (a glReadPixels without the flip)" : "");
-    if (f.shiftX || f.shiftY) line += "; moved by " + std::to_string(f.shiftX) + ", " + std::to_string(f.shiftY) + " pixels";
-    if (const std::string c = colourFound(f); !c.empty()) line += "; " + c;
-    if (f.lossy) line += "; a JPEG (its compression's noise allowed: " + std::to_string(f.tolerance) + "/255, edges left out)";
-    return line + "\n";
-}
-
 std::string jsonNumber(double v, int digits) {
     if (!std::isfinite(v)) return "null";
     std::string text = fixed(v, digits);
@@ -129,6 +110,24 @@ std::string jsonNumber(double v, int digits) {
 }
 
 }  // namespace
+
+std::string foundText(const core::CheckResult& r) {
+    const core::Found& f = r.found;
+    const int pictureWidth = f.pictureWidth, pictureHeight = f.pictureHeight;
+    std::string line;
+    if (f.x == 0 && f.y == 0 && f.width == pictureWidth && f.height == pictureHeight)
+        line += "the drawing fills the picture, " + std::to_string(f.width) + " x " + std::to_string(f.height);
+    else
+        line += "the drawing is the " + std::to_string(f.width) + " x " + std::to_string(f.height) + " area at (" +
+                std::to_string(f.x) + ", " + std::to_string(f.y) + ") of the " + std::to_string(pictureWidth) + " x " +
+                std::to_string(pictureHeight) + " picture";
+    line += "; background " + colour(f.background) + "; field of view " + fixed(f.fovy, 2) + " degrees" +
+            (f.fovy == 45.0 ? " (lightlab's)" : f.fovy == f.sceneFovy ? " (the scene's --zoom)" : "") + (f.flipped ? "; upside down (a glReadPixels without the flip)" : "");
+    if (f.shiftX || f.shiftY) line += "; moved by " + std::to_string(f.shiftX) + ", " + std::to_string(f.shiftY) + " pixels";
+    if (const std::string c = colourFound(f); !c.empty()) line += "; " + c;
+    if (f.lossy) line += "; a JPEG (its compression's noise allowed: " + std::to_string(f.tolerance) + "/255, edges left out)";
+    return line;
+}
 
 std::string checkMessage(const core::CheckResult& r) {
     std::string m;
@@ -210,7 +209,7 @@ std::string checkReport(const std::string& file, const core::CheckResult& r, con
             break;
     }
     for (const std::string& h : hiddenSentences(r)) out << "  " << h << ".\n";
-    out << foundLine(r);
+    out << "  found: " << foundText(r) << "\n";
     if (!diffPath.empty()) out << "  differences: " << core::escaped(diffPath) << " (yours | lightlab's"
                                << (r.diff.width == 4 * r.found.width ? " | the mistake's" : "") << " | differences in red)\n";
     return out.str();

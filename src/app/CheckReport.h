@@ -11,6 +11,9 @@ namespace lightlab::app {
 // one was asked for, -o).
 std::string checkReport(const std::string& file, const core::CheckResult& r, const std::string& diffPath,
                         bool wantedDiff = false);
+// What was found beside lightlab's conventions (the drawing's area, the background, the field
+// of view, the object's size and colour), in one line.
+std::string foundText(const core::CheckResult& r);
 // What the lines say, in one sentence for every verdict: the JSON's `message` and the class
 // report's.
 std::string checkMessage(const core::CheckResult& r);

@@ -25,6 +25,10 @@ const OptionSpec COMMAND_OPTIONS[] = {
                          "(default 3)", CHECK},
     {"--fovy", "DEG", "the screenshot's vertical field of view in degrees, 10..120, instead of searching 30..90 "
                       "for it", CHECK},
+    {"--report", "FILE.html", "a class's report: one page a browser opens (the pictures inside it), a summary and a "
+                              "row for each screenshot, sortable by student or verdict", CHECK},
+    {"--csv", "FILE.csv", "a class's table: a row for each screenshot (student, file, verdict, correct, mistake, "
+                          "also_fits, hidden, within, mean_error, message) for a spreadsheet", CHECK},
     {"--save-scene", "FILE.toml", "also writes the scene as a scene file that draws this picture again", RENDER},
     {"--show-vectors", "X,Y", "draws n, l, v and r (or h) at the surface point under pixel X,Y, labelled, and prints "
                               "the probe's terms there: a figure of the equations", RENDER},

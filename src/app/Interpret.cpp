@@ -76,8 +76,9 @@ void checkOutput(Command command, const std::string& text, const std::string& op
     } else if (animation) {
         if (!named || !(core::endsWithIgnoringCase(text, ".gif") || core::endsWithIgnoringCase(text, ".webp")))
             throw UsageError(option + " must name a .gif or .webp file for --turntable" + got(text));
-    } else if (!named || !core::endsWithIgnoringCase(text, ".png")) {
-        throw UsageError(option + " must name a .png file" + got(text));
+    } else if (const std::string extension = option == "--report" ? ".html" : option == "--csv" ? ".csv" : ".png";
+               !named || !core::endsWithIgnoringCase(text, extension)) {
+        throw UsageError(option + " must name a " + extension + " file" + got(text));
     }
     const std::filesystem::path dir = io::folderOf(path);
     std::error_code error;
@@ -276,6 +277,11 @@ CommandLine interpret(Command command, const Given& o) {
     c.json = o.commandFlag("--json");
     if (auto v = o["--tolerance"]) c.tolerance = int(numberIn("--tolerance", *v, 0, 64, true));
     if (auto v = o["--fovy"]) c.fovy = numberIn("--fovy", *v, 10, 120);
+    for (auto [option, field] : {std::pair{"--report", &c.report}, std::pair{"--csv", &c.csv}})
+        if (auto v = o[option]) {
+            checkOutput(command, *v, option);
+            *field = *v;
+        }
     c.probeX = s.width / 2;
     c.probeY = s.height / 2;
     // A pixel of the picture, X,Y from its top-left corner (--at, --show-vectors).
@@ -305,10 +311,12 @@ CommandLine interpret(Command command, const Given& o) {
 void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
     if (files.empty())
         throw UsageError("check needs a screenshot: lightlab check SCREENSHOT.png [scene options] (see lightlab check --help)");
-    c.checkFiles = files;
+    c.checkSubmissions = submissions(files);
+    c.checkFiles.clear();
+    for (const Submission& s : c.checkSubmissions) c.checkFiles.push_back(s.file);
     if (c.output.empty()) return;
     std::error_code error;
-    if (files.size() > 1 || std::filesystem::is_directory(c.output, error)) {
+    if (c.checkFiles.size() > 1 || std::filesystem::is_directory(c.output, error)) {
         if (!std::filesystem::is_directory(c.output, error))
             throw UsageError("-o must name a folder that exists when check has several screenshots (each NAME-check.png "
                              "is written in it)" + got(c.output));

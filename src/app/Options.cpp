@@ -283,7 +283,23 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     const GivenOptions topGiven = top.read(), commandGiven_ = raw[std::size_t(index)]->read();
     CommandLine c =
         commandGiven ? interpret(command, Given(commandGiven_, &topGiven)) : interpret(command, Given(topGiven, nullptr));
-    if (command == Command::Check) checkFiles(c, files);
+    if (command == Command::Check) {
+        checkFiles(c, files);
+        // A student's folder with a scene file of its own: the command's options over that file
+        // (a file that cannot be read: that student's screenshots say why, the others are checked).
+        for (const Submission& s : c.checkSubmissions)
+            if (!s.sceneFile.empty() && !c.studentScenes.count(s.sceneFile) && !c.studentSceneErrors.count(s.sceneFile)) {
+                GivenOptions withScene = commandGiven ? commandGiven_ : topGiven;
+                withScene.values["--scene"] = {s.sceneFile, 1};
+                try {
+                    const CommandLine student = commandGiven ? interpret(command, Given(withScene, &topGiven))
+                                                             : interpret(command, Given(withScene, nullptr));
+                    c.studentScenes.emplace(s.sceneFile, student.state);
+                } catch (const UsageError& e) {
+                    c.studentSceneErrors.emplace(s.sceneFile, e.what());
+                }
+            }
+    }
     refuseOutputsOverInputs(c);
     return c;
 }

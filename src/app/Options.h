@@ -3,10 +3,12 @@
 // Options.cpp wires CLI11 from the tables (core::parameters(), app/CommandTable.h) and says in our
 // own words what it leaves over or refuses; app/Interpret.cpp reads what it split into a
 // CommandLine, and app/OptionRules.cpp notes what changes nothing.
+#include "app/Submissions.h"
 #include "core/Comparison.h"
 #include "core/SceneState.h"
 #include "core/Text.h"
 
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -39,9 +41,15 @@ struct CommandLine {
     double fps = 24.0;
     std::optional<int> crop;  // render: the margin around what is drawn, cut down to (--crop)
     double dpi = 0.0;  // render: the PNG's resolution (--dpi, or 300 with --print-size); 0: none written
-    // check: the screenshots, --json, the tolerance per channel (out of 255), the field of view
-    // when it is not to be searched; `output` the differences' picture (one screenshot) or folder.
+    // check: the screenshots (folders expanded), each's student and students' scene file, and the
+    // states those scene files give; --json, the tolerance per channel (out of 255), the field of
+    // view when it is not to be searched; `output` the differences' picture (one screenshot) or
+    // folder; the class's report (--report, HTML) and table (--csv).
     std::vector<std::string> checkFiles;
+    std::vector<Submission> checkSubmissions;
+    std::map<std::string, core::SceneState> studentScenes;  // by scene file
+    std::map<std::string, std::string> studentSceneErrors;  // a scene file that could not be read: why
+    std::string report, csv;
     bool json = false;
     int tolerance = 3;
     std::optional<double> fovy;
