@@ -1,6 +1,7 @@
 // `lightlab check` without the process around it: an 800 x 600 screenshot checked against every
 // mistake with the field-of-view search (required: under 2 s), from a cold start; and a folder of
-// 100 submissions of one scene, the context and the pictures drawn for the first reused.
+// 100 submissions of one scene, the context and the pictures drawn for the first reused; and one
+// whose rotations and colour are searched.
 #include "app/CheckRenders.h"
 #include "core/Check.h"
 
@@ -64,5 +65,30 @@ void BM_CheckFolderOf100(benchmark::State& state) {
     state.SetLabel(render::Renderer::contextDescription());
 }
 BENCHMARK(BM_CheckFolderOf100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// What the sheet leaves open, searched: a student's green of 0.8 at rotations the student did not
+// give (required: the whole command under 1 s), from a cold start.
+void BM_CheckScreenshotSearched(benchmark::State& state) {
+    app::CheckRenders renders;
+    core::SceneState drawn = scene();
+    drawn.objectColor = glm::vec3(0.0f, 0.8f, 0.0f);
+    drawn.background = {0.2f, 0.3f, 0.3f};
+    const core::Image picture = renders(drawn);
+    core::SceneState given = scene();
+    given.rotateX = given.rotateY = 0.0f;
+    core::CheckOptions options;
+    options.searchRotations = true;
+    std::size_t pictures = 0;
+    for (auto _ : state) {
+        renders.forget();
+        const std::size_t before = renders.drawn();
+        const core::CheckResult r = core::checkPicture(picture, given, renders.function(), options);
+        if (r.verdict != core::Verdict::Correct) state.SkipWithError("the searched picture is not right");
+        pictures = renders.drawn() - before;
+    }
+    state.counters["pictures_drawn"] = double(pictures);
+    state.SetLabel(render::Renderer::contextDescription());
+}
+BENCHMARK(BM_CheckScreenshotSearched)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

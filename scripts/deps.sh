@@ -3,7 +3,7 @@
 # Does nothing when they are all there already.
 set -euo pipefail
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   libglfw3-dev libglm-dev libepoxy-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgl-dev
   libegl1 libegl-mesa0 libgl1 libglx-mesa0
   libpng-dev libgif-dev libwebp-dev libcli11-dev libtomlplusplus-dev

@@ -69,7 +69,9 @@ int runCheck(const CommandLine& c) {
             if (classReport) rows.push_back(std::move(row));
             continue;
         }
-        const core::SceneState& state = submission.sceneFile.empty() ? c.state : c.studentScenes.at(submission.sceneFile);
+        const bool own = !submission.sceneFile.empty();
+        const core::SceneState& state = own ? c.studentScenes.at(submission.sceneFile).state : c.state;
+        options.searchRotations = !(own ? c.studentScenes.at(submission.sceneFile).rotationsGiven : c.rotationsGiven);
         core::CheckResult result = core::checkPicture(picture, state, render, options);
         std::string diffPath;
         if (options.diffImage && result.diff.width > 0) {

@@ -90,8 +90,13 @@ std::vector<core::Mistake> candidates(const core::CheckResult& r) {
 // (lightlab's 0, 1, 0)".
 std::string colourFound(const core::Found& f) {
     std::string out;
+    if (!f.rotationsGiven)
+        out = "rotations " + shortNumber(f.rotateX) + ", " + shortNumber(f.rotateY) +
+              " (found, not given: any of the rotations that draw this picture; the mistakes that depend on the rotation, "
+              "normal-matrix, eye-space, radians and rotation-order, cannot be told this way: give --rotate-x and --rotate-y "
+              "to check them)";
     if (f.scale != 1.0f && !f.scaleGiven)
-        out = "your object is " + shortNumber(f.scale) + " times the size of lightlab's (a cube " + shortNumber(2.0 * f.scale) +
+        out += std::string(out.empty() ? "" : "; ") + "your object is " + shortNumber(f.scale) + " times the size of lightlab's (a cube " + shortNumber(2.0 * f.scale) +
               " wide where lightlab's is 2; the sheet leaves it to you: --object-scale " + shortNumber(f.scale) + " draws it)";
     if (f.objectColorGiven || f.objectColor == f.sceneObjectColor) return out;
     return out + (out.empty() ? "" : "; ") + "object colour " + colourText(f.objectColor) + " (lightlab's " +
@@ -265,8 +270,8 @@ std::string checkJson(const std::string& file, const core::CheckResult& r, const
         out << "null";
     out << ",\"found\":";
     if (scene)
-        out << "{\"rotate_x\":{\"value\":" << jsonNumber(f.rotateX, 3) << ",\"given\":true},\"rotate_y\":{\"value\":"
-            << jsonNumber(f.rotateY, 3) << ",\"given\":true},\"object_color\":{\"value\":[" << jsonNumber(f.objectColor.r, 3)
+        out << "{\"rotate_x\":{\"value\":" << jsonNumber(f.rotateX, 3) << ",\"given\":" << (f.rotationsGiven ? "true" : "false")
+            << "},\"rotate_y\":{\"value\":" << jsonNumber(f.rotateY, 3) << ",\"given\":" << (f.rotationsGiven ? "true" : "false") << "},\"object_color\":{\"value\":[" << jsonNumber(f.objectColor.r, 3)
             << "," << jsonNumber(f.objectColor.g, 3) << "," << jsonNumber(f.objectColor.b, 3) << "],\"given\":"
             << (f.objectColorGiven ? "true" : "false") << ",\"lightlab\":[" << jsonNumber(f.sceneObjectColor.r, 3) << ","
             << jsonNumber(f.sceneObjectColor.g, 3) << "," << jsonNumber(f.sceneObjectColor.b, 3)

@@ -201,6 +201,7 @@ CommandLine interpret(Command command, const Given& o) {
     c.notes = o.repeated();
     core::SceneInput input;
     c.state = interpretScene(o, c.notes, input);
+    c.rotationsGiven = o["--rotate-x"] || o["--rotate-y"] || input.find("rotate-x") || input.find("rotate-y");
     c.sceneFile = o["--scene"].value_or("");
     if (auto v = o["--dpi"]) c.dpi = numberIn("--dpi", *v, 10, 10000);
     if (auto v = o["--print-size"]) {

@@ -294,7 +294,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                 try {
                     const CommandLine student = commandGiven ? interpret(command, Given(withScene, &topGiven))
                                                              : interpret(command, Given(withScene, nullptr));
-                    c.studentScenes.emplace(s.sceneFile, student.state);
+                    c.studentScenes.emplace(s.sceneFile, CommandLine::StudentScene{student.state, student.rotationsGiven});
                 } catch (const UsageError& e) {
                     c.studentSceneErrors.emplace(s.sceneFile, e.what());
                 }

@@ -47,7 +47,12 @@ struct CommandLine {
     // folder; the class's report (--report, HTML) and table (--csv).
     std::vector<std::string> checkFiles;
     std::vector<Submission> checkSubmissions;
-    std::map<std::string, core::SceneState> studentScenes;  // by scene file
+    bool rotationsGiven = true;  // check: --rotate-x, --rotate-y or the scene file gave them (else they are searched)
+    struct StudentScene {
+        core::SceneState state;
+        bool rotationsGiven = true;
+    };
+    std::map<std::string, StudentScene> studentScenes;  // by scene file
     std::map<std::string, std::string> studentSceneErrors;  // a scene file that could not be read: why
     std::string report, csv;
     bool json = false;

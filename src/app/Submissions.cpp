@@ -64,9 +64,12 @@ std::vector<Submission> submissions(const std::vector<std::string>& paths) {
                 out.push_back({entry.string(), entry.stem().string(), ""});
             }
         }
-        if (out.size() == before)
+        // A folder with no screenshot: refused where it is all there is, else a row of its own
+        // (reading it says it is a folder) while the others are checked.
+        if (out.size() == before && paths.size() == 1)
             throw UsageError("check: the folder " + core::quoted(path) +
                              " holds no screenshot: .png, .jpg or .jpeg files, or students' folders of them");
+        if (out.size() == before) out.push_back({path, fs::path(path).filename().string(), ""});
     }
     return out;
 }

@@ -16,8 +16,9 @@ struct Submission {
 // Every path in turn: a folder gives its pictures (.png, .jpg, .jpeg, any case), sorted by name,
 // and those of its folders one level down (a student's folder each, with its scene file if it
 // holds exactly one .toml); anything else is a screenshot itself (read, or said to be unreadable,
-// later). Throws UsageError for a folder that holds no screenshot, or a student's folder with
-// two scene files.
+// later). A folder that holds no screenshot is refused (UsageError) where it is the only path,
+// and is a screenshot that cannot be read among others; so is a student's folder with two scene
+// files refused.
 std::vector<Submission> submissions(const std::vector<std::string>& paths);
 
 }  // namespace lightlab::app

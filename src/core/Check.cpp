@@ -2,6 +2,7 @@
 
 #include "core/CheckHidden.h"
 #include "core/CheckMasks.h"
+#include "core/CheckRotations.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -37,13 +38,14 @@ constexpr Mistake SHADING_MISTAKES[] = {Mistake::NormalMatrix,  Mistake::LightSi
                                         Mistake::AmbientOnly,   Mistake::InwardNormals, Mistake::Gamma,
                                         Mistake::ReflectSign,   Mistake::BackSpecular, Mistake::EyeOrigin};
 
-std::vector<Hypothesis> hypotheses(const SceneState& base) {
+std::vector<Hypothesis> hypotheses(const SceneState& base, bool rotationMistakes) {
     std::vector<Hypothesis> out{{Mistake::None, "", base, 0}};
     for (Mistake m : SHADING_MISTAKES) {
         SceneState s = base;
         s.mistake = m;
         out.push_back({m, "", s, 0});
     }
+    if (!rotationMistakes) return out;
     // Those that turn the object otherwise, where they do here.
     const glm::mat4 model = modelMatrix(base);
     const auto differs = [&](const glm::mat4& other) {
@@ -156,6 +158,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     found.tolerance = tolerance;
     found.rotateX = scene.rotateX;
     found.rotateY = scene.rotateY;
+    found.rotationsGiven = !options.searchRotations;
     found.fovyGiven = options.fovy.has_value();
     found.scale = scene.scale;
     found.scaleGiven = scene.scale != 1.0f;
@@ -168,7 +171,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     base.background = glm::vec3(background[0], background[1], background[2]) / 255.0f;
     base.samples = 1;
     base.mistake = Mistake::None;
-    std::vector<Hypothesis> tried = hypotheses(base);
+    std::vector<Hypothesis> tried = hypotheses(base, !options.searchRotations);
     const auto at = [&](SceneState s, double fovy) {
         s.zoom = zoomForFovy(fovy);
         return s;
@@ -221,6 +224,17 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
                       least * 100);
         result.reason = std::string("it draws almost nothing on its background (") + shares + ")";
         return result;
+    }
+    // The rotations, where the student did not give them: those whose picture fits best (searched
+    // only now, once the picture is known to draw something).
+    if (options.searchRotations) {
+        FoundRotations turned = findRotations(picture, area, base, render, drawnTolerance);
+        if (turned.outline < SCENE_OUTLINE)  // perhaps upside down
+            if (FoundRotations over = findRotations(picture, area, base, render, drawnTolerance, true); over.outline > turned.outline)
+                turned = over;
+        base.rotateX = found.rotateX = turned.rotations.rotateX;
+        base.rotateY = found.rotateY = turned.rotations.rotateY;
+        tried = hypotheses(base, false);
     }
     // The widest picture is drawn larger where the screenshot is small, so that the narrowest
     // field of view still samples whole pixels of it.
@@ -460,7 +474,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
             if (drawn.pixels == correct.pixels) identical.push_back(tried[h].mistake);
         }
         for (Mistake m : {Mistake::Radians, Mistake::RotationOrder})  // tried only where they turn the object otherwise
-            if (std::none_of(tried.begin(), tried.end(), [&](const Hypothesis& h) { return h.mistake == m; }))
+            if (!options.searchRotations && std::none_of(tried.begin(), tried.end(), [&](const Hypothesis& h) { return h.mistake == m; }))
                 identical.push_back(m);
         Hidden h = hiddenMistakes(at(tried[0].state, fovyOfGroup[0]), render, identical);
         result.hidden = std::move(h.mistakes);
@@ -518,6 +532,7 @@ std::optional<CheckResult> checkSized(const Image& picture, const Area& area, co
     }
     CheckOptions atOwn = options;
     atOwn.fovy = own;
+    atOwn.searchRotations = false;  // found already (scene holds them)
     for (float size : sizes) {
         SceneState sized = scene;
         sized.scale = size;
@@ -525,6 +540,7 @@ std::optional<CheckResult> checkSized(const Image& picture, const Area& area, co
         if (r.verdict == Verdict::Correct || r.verdict == Verdict::Mistake) {
             r.found.fovyGiven = false;
             r.found.scaleGiven = false;
+            r.found.rotationsGiven = unsized.rotationsGiven;
             return r;
         }
     }
@@ -549,8 +565,13 @@ CheckResult checkPicture(const Image& picture, const SceneState& scene, const Ch
             continue;
         }
         CheckResult r = checkArea(picture, *area, scene, render, options);
-        if (r.verdict == Verdict::Unexplained && scene.scale == 1.0f && !options.fovy)
-            if (std::optional<CheckResult> sized = checkSized(picture, *area, scene, render, options, r.found)) return *sized;
+        if (r.verdict == Verdict::Unexplained && scene.scale == 1.0f && !options.fovy) {
+            // At the rotations found (if they were searched), not searched again.
+            SceneState turned = scene;
+            turned.rotateX = r.found.rotateX;
+            turned.rotateY = r.found.rotateY;
+            if (std::optional<CheckResult> sized = checkSized(picture, *area, turned, render, options, r.found)) return *sized;
+        }
         if (r.verdict != Verdict::NotTheScene) return r;
         if (best.found.width == 0 || r.found.outline > best.found.outline) best = std::move(r);
     }

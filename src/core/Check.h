@@ -29,7 +29,8 @@ constexpr double MIN_FOVY = 30.0, MAX_FOVY = 90.0;  // the field-of-view search,
 constexpr double CORRECT_SHARE = 0.95;  // a right picture: this share of the object's pixels within tolerance
 
 struct CheckOptions {
-    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's)
+    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's, or found)
+    bool rotationsGiven = true;      // false: found from the picture (radians and rotation-order not looked for)
     bool fovyGiven = false;          // --fovy given: not searched
     float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
     bool scaleGiven = false;         // --object-scale given (not 1): not searched
@@ -37,6 +38,7 @@ struct CheckOptions {
     std::optional<double> fovy;   // given: not searched
     bool diffImage = false;       // make CheckResult::diff
     bool lossy = false;           // a JPEG: compression's noise tolerated (core/CheckMasks.h's LOSSY_*)
+    bool searchRotations = false; // the rotations not given: found (core/CheckRotations.h), not the scene's
 };
 
 // How well a picture fits the student's over the object's pixels (those of the reference's
@@ -56,7 +58,8 @@ struct Found {
     bool flipped = false;            // rows bottom to top (a glReadPixels written without the flip)
     int shiftX = 0, shiftY = 0;      // the student's picture is the reference moved by this (pixels, right and down)
     double outline = 0.0;            // how well the outlines agree: intersection over union
-    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's)
+    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's, or found)
+    bool rotationsGiven = true;      // false: found from the picture (radians and rotation-order not looked for)
     bool fovyGiven = false;          // --fovy given: not searched
     float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
     bool scaleGiven = false;         // --object-scale given (not 1): not searched

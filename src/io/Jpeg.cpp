@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC  // its functions this file's own: another stb_image (the tests') links beside it
 #define STBI_ONLY_JPEG
 #define STBI_NO_STDIO
 #define STBI_FAILURE_USERMSG

@@ -152,6 +152,28 @@ if j:
             if line["verdict"] != "mistake" or name not in [c["mistake"] for c in line["candidates"]]:
                 fail("at the revealing state (%s, %s) %s is %s: %s" % (rx, ry, name, line["verdict"], line["message"]))
 
+# Without the rotations: found from the picture (any rotation that draws it), and the mistakes
+# that do not depend on the rotation still named, in one check of all of them.
+unrotated = [r for r in rows if r["object"] == "cube" and r["capture"] in ("readpixels", "readpixels-noflip", "jpeg")
+             and r["cube_size"] == "2" and r["fovy"] == "45" and r["ambient"] == "0.5" and r["axes"] == "1"
+             and r["mistake"] in ("none", "light-sign", "abs-max", "no-ambient", "ambient-only", "inward-normals")]
+lines, _, _ = check([os.path.join(shots, r["file"]) for r in unrotated], [])
+if len(lines) != len(unrotated):
+    fail("without rotations: %d lines for %d screenshots" % (len(lines), len(unrotated)))
+for r, j in zip(unrotated, lines):
+    what = "%s without rotations" % r["file"]
+    if j["found"] is None or j["found"]["rotate_x"]["given"]:
+        fail(what + ": the rotations not said to be found: %s" % j["found"])
+        continue
+    if "rotations" not in j["message"] or "cannot be told this way" not in j["message"]:
+        fail(what + ": the message does not say the rotations were found: " + j["message"])
+    if r["mistake"] == "none":
+        if j["verdict"] != "correct":
+            fail(what + ": judged %s at %s, %s" % (j["verdict"], j["found"]["rotate_x"]["value"], j["found"]["rotate_y"]["value"]))
+    elif not (j["verdict"] == "mistake" and r["mistake"] in [c["mistake"] for c in j["candidates"]]) and \
+            r["mistake"] not in j["hidden"]:
+        fail(what + ": judged %s %s" % (j["verdict"], [c["mistake"] for c in j["candidates"]]))
+
 # ---------------------------------------------------------------- a class at once
 klass = os.path.join(WORK, "class")
 plan = {"anna": ["correct_rx35_ry40.png", "jpeg_none_rx35_ry40.jpg"], "bartek": ["mistake_normal-matrix_rx35_ry40.png"],
