@@ -29,7 +29,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/Mistake.cpp
   src/core/Check.cpp
   src/core/CheckHidden.cpp
-  src/core/CheckRotations.cpp
+  src/core/CheckSearch.cpp
   src/core/CheckMasks.cpp
 )
 set(LIGHTLAB_IO_SOURCES

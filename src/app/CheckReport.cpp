@@ -98,6 +98,10 @@ std::string colourFound(const core::Found& f) {
     if (f.scale != 1.0f && !f.scaleGiven)
         out += std::string(out.empty() ? "" : "; ") + "your object is " + shortNumber(f.scale) + " times the size of lightlab's (a cube " + shortNumber(2.0 * f.scale) +
               " wide where lightlab's is 2; the sheet leaves it to you: --object-scale " + shortNumber(f.scale) + " draws it)";
+    if (f.shapeFound)
+        out += std::string(out.empty() ? "" : "; ") + "your ellipsoid has a = " + shortNumber(f.eggA) + ", b = " +
+               shortNumber(f.eggB) + " (lightlab's are the sheet's example 1.3, 0.7: --egg-a " + shortNumber(f.eggA) +
+               " --egg-b " + shortNumber(f.eggB) + " draws it)";
     if (f.objectColorGiven || f.objectColor == f.sceneObjectColor) return out;
     return out + (out.empty() ? "" : "; ") + "object colour " + colourText(f.objectColor) + " (lightlab's " +
            colourText(f.sceneObjectColor) + "; the sheet leaves it to you)";
@@ -275,7 +279,9 @@ std::string checkJson(const std::string& file, const core::CheckResult& r, const
             << "," << jsonNumber(f.objectColor.g, 3) << "," << jsonNumber(f.objectColor.b, 3) << "],\"given\":"
             << (f.objectColorGiven ? "true" : "false") << ",\"lightlab\":[" << jsonNumber(f.sceneObjectColor.r, 3) << ","
             << jsonNumber(f.sceneObjectColor.g, 3) << "," << jsonNumber(f.sceneObjectColor.b, 3)
-            << "]},\"scale\":{\"value\":" << jsonNumber(f.scale, 3) << ",\"given\":" << (f.scaleGiven ? "true" : "false") << "},\"fovy\":{\"value\":" << jsonNumber(f.fovy, 3)
+            << "]},\"scale\":{\"value\":" << jsonNumber(f.scale, 3) << ",\"given\":" << (f.scaleGiven ? "true" : "false")
+            << "},\"egg_a\":{\"value\":" << jsonNumber(f.eggA, 3) << ",\"given\":" << (f.shapeFound ? "false" : "true")
+            << "},\"egg_b\":{\"value\":" << jsonNumber(f.eggB, 3) << ",\"given\":" << (f.shapeFound ? "false" : "true") << "},\"fovy\":{\"value\":" << jsonNumber(f.fovy, 3)
             << ",\"given\":" << (f.fovyGiven ? "true" : "false") << "},\"jpeg\":" << (f.lossy ? "true" : "false")
             << ",\"tolerance\":" << f.tolerance << "}";
     else

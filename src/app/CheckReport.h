@@ -21,7 +21,7 @@ std::string checkMessage(const core::CheckResult& r);
 // mistake_within, mistake_mean_error, pixels, background, fovy, flipped, size, area, shift,
 // outline, candidates (each mistake that draws the picture: what, where, change, look), hidden,
 // reveal (rotations and key presses that show the hidden ones), found (rotate_x, rotate_y,
-// object_color, scale, fovy: each its value and whether it was given), scene, message, diff.
+// object_color, scale, egg_a, egg_b, fovy: each its value and whether it was given), scene, message, diff.
 std::string checkJson(const std::string& file, const core::CheckResult& r, const std::string& diffPath);
 // The same keys for a screenshot that could not be read (verdict "error", the reason in message).
 std::string checkErrorJson(const std::string& file, const std::string& error);

@@ -2,7 +2,7 @@
 
 #include "core/CheckHidden.h"
 #include "core/CheckMasks.h"
-#include "core/CheckRotations.h"
+#include "core/CheckSearch.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -161,6 +161,8 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     found.rotationsGiven = !options.searchRotations;
     found.fovyGiven = options.fovy.has_value();
     found.scale = scene.scale;
+    found.eggA = scene.eggA;
+    found.eggB = scene.eggB;
     found.scaleGiven = scene.scale != 1.0f;
     found.lossy = options.lossy;
 
@@ -519,7 +521,8 @@ namespace {
 // The sheet gives no size: an object of another size than lightlab's looks to the field of
 // view's search like a picture of another field of view, which explains it badly. Where nothing
 // explained it, the size that field of view suggests (rounded to a quarter, then to a twentieth,
-// then as it is) is tried at the scene's own field of view, and kept where it explains the picture.
+// then as it is) is tried at the scene's own field of view, and kept where it explains the picture;
+// then, for the sheet's ellipsoid, the a and b whose outline fits best (core/CheckSearch.h).
 std::optional<CheckResult> checkSized(const Image& picture, const Area& area, const SceneState& scene, const CheckRender& render,
                                       const CheckOptions& options, const Found& unsized) {
     const double own = fovyOfZoom(scene.zoom);
@@ -533,15 +536,30 @@ std::optional<CheckResult> checkSized(const Image& picture, const Area& area, co
     CheckOptions atOwn = options;
     atOwn.fovy = own;
     atOwn.searchRotations = false;  // found already (scene holds them)
+    const auto explained = [&](CheckResult& r) {
+        if (r.verdict != Verdict::Correct && r.verdict != Verdict::Mistake) return false;
+        r.found.fovyGiven = false;
+        r.found.scaleGiven = false;
+        r.found.rotationsGiven = unsized.rotationsGiven;
+        return true;
+    };
     for (float size : sizes) {
         SceneState sized = scene;
         sized.scale = size;
-        CheckResult r = checkArea(picture, area, sized, render, atOwn);
-        if (r.verdict == Verdict::Correct || r.verdict == Verdict::Mistake) {
-            r.found.fovyGiven = false;
-            r.found.scaleGiven = false;
-            r.found.rotationsGiven = unsized.rotationsGiven;
-            return r;
+        if (CheckResult r = checkArea(picture, area, sized, render, atOwn); explained(r)) return r;
+    }
+    // An ellipsoid of the student's own a and b (the sheet's are an example).
+    if (scene.effectiveObject() == ObjectKind::Ellipsoid) {
+        const int tolerance = options.lossy ? LOSSY_DRAWN_TOLERANCE : DRAWN_TOLERANCE;
+        const auto [a, b] = findEllipsoid(picture, area, scene, render, tolerance, unsized.flipped);
+        if (a != scene.eggA || b != scene.eggB) {
+            SceneState shaped = scene;
+            shaped.eggA = a;
+            shaped.eggB = b;
+            if (CheckResult r = checkArea(picture, area, shaped, render, atOwn); explained(r)) {
+                r.found.shapeFound = true;
+                return r;
+            }
         }
     }
     return std::nullopt;

@@ -34,6 +34,8 @@ struct CheckOptions {
     bool fovyGiven = false;          // --fovy given: not searched
     float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
     bool scaleGiven = false;         // --object-scale given (not 1): not searched
+    double eggA = 0.0, eggB = 0.0;   // the ellipsoid's a and b drawn (the scene's, or found)
+    bool shapeFound = false;         // a and b found from the picture
     int tolerance = 3;            // per channel, out of 255
     std::optional<double> fovy;   // given: not searched
     bool diffImage = false;       // make CheckResult::diff
@@ -63,6 +65,8 @@ struct Found {
     bool fovyGiven = false;          // --fovy given: not searched
     float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
     bool scaleGiven = false;         // --object-scale given (not 1): not searched
+    double eggA = 0.0, eggB = 0.0;   // the ellipsoid's a and b drawn (the scene's, or found)
+    bool shapeFound = false;         // a and b found from the picture
     int tolerance = 3;               // the fit's, out of 255 (a JPEG's at least LOSSY_TOLERANCE)
     bool lossy = false;              // a JPEG
     glm::vec3 objectColor{0.0f};     // C_m: the scene's, or the student's own found from the picture

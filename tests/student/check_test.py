@@ -152,6 +152,35 @@ if j:
             if line["verdict"] != "mistake" or name not in [c["mistake"] for c in line["candidates"]]:
                 fail("at the revealing state (%s, %s) %s is %s: %s" % (rx, ry, name, line["verdict"], line["message"]))
 
+# A screenshot cut a few pixels too tight (evenly, or off to one side), or with a strip of
+# something else around it: the drawing still found and judged.
+from PIL import Image  # noqa: E402  (python3-pil, as the other tests use)
+whole = Image.open(os.path.join(shots, "correct_rx35_ry40.png"))
+cuts = {"tight.png": whole.crop((3, 3, 797, 597)), "tight-off.png": whole.crop((6, 0, 800, 596))}
+wide = Image.new("RGB", (810, 612), (200, 200, 200))
+wide.paste(whole, (4, 6))
+cuts["wide.png"] = wide
+cuts["tight-normal-matrix.png"] = Image.open(os.path.join(shots, "mistake_normal-matrix_rx35_ry40.png")).crop((3, 3, 797, 597))
+for name, picture in cuts.items():
+    picture.save(os.path.join(WORK, name))
+lines, _, _ = check([os.path.join(WORK, n) for n in cuts], ["--rotate-x", "35", "--rotate-y", "40"])
+for name, j in zip(cuts, lines):
+    want = "normal-matrix" if "normal-matrix" in name else None
+    got = j["mistake"] if j["verdict"] == "mistake" else ("right" if j["verdict"] == "correct" else j["verdict"])
+    if got != (want or "right"):
+        fail("%s: judged %s: %s" % (name, got, j["message"]))
+if len(lines) == 4 and lines[2]["area"] != [4, 6, 800, 600]:
+    fail("wide.png: the drawing found at %s" % lines[2]["area"])
+
+# The sheet's ellipsoid with the student's own a and b (the sheet's 1.3 and 0.7 are an example).
+egg = os.path.join(WORK, "egg-1.0-0.5.png")
+subprocess.run([student, "--object", "ellipsoid", "--egg", "1.0,0.5,50,10", "--rotate-x", "10", "--rotate-y", "25",
+                "--shot", egg], check=True, capture_output=True)
+lines, _, _ = check([egg], ["--object", "ellipsoid", "--rotate-x", "10", "--rotate-y", "25"])
+if not lines or lines[0]["verdict"] != "correct" or lines[0]["found"]["egg_a"]["value"] != 1 or \
+        lines[0]["found"]["egg_b"]["value"] != 0.5 or "your ellipsoid has a = 1, b = 0.5" not in lines[0]["message"]:
+    fail("an ellipsoid of a = 1, b = 0.5: %s" % (lines[0] if lines else None))
+
 # Without the rotations: found from the picture (any rotation that draws it), and the mistakes
 # that do not depend on the rotation still named, in one check of all of them.
 unrotated = [r for r in rows if r["object"] == "cube" and r["capture"] in ("readpixels", "readpixels-noflip", "jpeg")

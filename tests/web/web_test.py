@@ -258,7 +258,7 @@ def scene_files(browser, native):
     # A bad scene file: the command line's message (its path aside).
     bad = os.path.join(work, 'bad.toml')
     with open(bad, 'w') as f:
-        f.write('stage = "spot"\nambient = 7\n')
+        f.write('stage = "spot"\nambient = 70\n')
     picker.send_keys(bad)
     time.sleep(0.3)
     expected = native.message(['--scene', bad]).replace(bad, '/upload/bad.toml')
@@ -281,7 +281,7 @@ def panel_edits(browser, native):
         compared, left, worst, where = compare(browser.picture(), native.render(query_arguments(base)))
         check(worst <= 3, 'after the panel sets %s=%s the page draws what lightlab render %s draws (worst %d/255)'
               % (name, value, ' '.join(args), worst))
-    for name, value in (('ambient', '2'), ('stage', 'pisnka'), ('spot-dir', '0,-1,0')):
+    for name, value in (('ambient', '20'), ('stage', 'pisnka'), ('spot-dir', '0,-1,0')):
         browser.driver.execute_script('window.lightlab.set(arguments[0], arguments[1])', name, value)
         expected = native.message(['--%s' % name, value])
         check(expected in browser.messages(), 'the panel refuses %s=%s with the command line\'s message %r (shown: %r)'
