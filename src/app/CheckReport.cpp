@@ -86,9 +86,10 @@ std::vector<core::Mistake> candidates(const core::CheckResult& r) {
     return out;
 }
 
-// What the found choices are, where they differ from lightlab's: "object colour 0, 0.8, 0
-// (lightlab's 0, 1, 0)".
-std::string colourFound(const core::Found& f) {
+// The choices the sheet leaves open that were found, where they differ from lightlab's: the
+// rotations (not given), the size, an ellipsoid's a and b, "object colour 0, 0.8, 0 (lightlab's
+// 0, 1, 0)".
+std::string choicesFound(const core::Found& f) {
     std::string out;
     if (!f.rotationsGiven)
         out = "rotations " + shortNumber(f.rotateX) + ", " + shortNumber(f.rotateY) +
@@ -96,8 +97,9 @@ std::string colourFound(const core::Found& f) {
               "normal-matrix, eye-space, radians and rotation-order, cannot be told this way: give --rotate-x and --rotate-y "
               "to check them)";
     if (f.scale != 1.0f && !f.scaleGiven)
-        out += std::string(out.empty() ? "" : "; ") + "your object is " + shortNumber(f.scale) + " times the size of lightlab's (a cube " + shortNumber(2.0 * f.scale) +
-              " wide where lightlab's is 2; the sheet leaves it to you: --object-scale " + shortNumber(f.scale) + " draws it)";
+        out += std::string(out.empty() ? "" : "; ") + "your object is " + shortNumber(f.scale) +
+               " times the size of lightlab's (a cube " + shortNumber(2.0 * f.scale) +
+               " wide where lightlab's is 2; the sheet leaves it to you: --object-scale " + shortNumber(f.scale) + " draws it)";
     if (f.shapeFound)
         out += std::string(out.empty() ? "" : "; ") + "your ellipsoid has a = " + shortNumber(f.eggA) + ", b = " +
                shortNumber(f.eggB) + " (lightlab's are the sheet's example 1.3, 0.7: --egg-a " + shortNumber(f.eggA) +
@@ -133,7 +135,7 @@ std::string foundText(const core::CheckResult& r) {
     line += "; background " + colour(f.background) + "; field of view " + fixed(f.fovy, 2) + " degrees" +
             (f.fovy == 45.0 ? " (lightlab's)" : f.fovy == f.sceneFovy ? " (the scene's --zoom)" : "") + (f.flipped ? "; upside down (a glReadPixels without the flip)" : "");
     if (f.shiftX || f.shiftY) line += "; moved by " + std::to_string(f.shiftX) + ", " + std::to_string(f.shiftY) + " pixels";
-    if (const std::string c = colourFound(f); !c.empty()) line += "; " + c;
+    if (const std::string c = choicesFound(f); !c.empty()) line += "; " + c;
     if (f.lossy) line += "; a JPEG (its compression's noise allowed: " + std::to_string(f.tolerance) + "/255, edges left out)";
     return line;
 }
@@ -160,7 +162,7 @@ std::string checkMessage(const core::CheckResult& r) {
             if (r.mistake != core::Mistake::None) m += "; the closest is " + mistakeLabel(r) + ", which fits " + percent(r.mistakeFit.within) + " of the pixels";
             break;
     }
-    if (const std::string c = colourFound(r.found); !c.empty()) m += "; found: " + c;
+    if (const std::string c = choicesFound(r.found); !c.empty()) m += "; found: " + c;
     for (const std::string& h : hiddenSentences(r)) m += "; " + h;
     return m;
 }
