@@ -106,3 +106,8 @@ add_test(NAME cli.independent_renderer_agrees_with_mistakes
                  --mistakes --states 26)
 set_tests_properties(cli.independent_renderer_agrees cli.independent_renderer_agrees_with_mistakes
                      PROPERTIES LABELS cli ENVIRONMENT "${LIGHTLAB_GL_ENV}")
+
+# The longest tests start first (a clean clone has no timings of an earlier run for CTest to order
+# by), so that none of them runs alone at the end while the other core waits.
+set_tests_properties(cli.student_program_checked window.keys_match_render docs.readme_pictures
+                     cli.independent_renderer_agrees_with_mistakes PROPERTIES COST 1000)
