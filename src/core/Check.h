@@ -4,10 +4,13 @@
 // caller gives (the headless renderer, whose renders it may keep for the next screenshot).
 //
 // What the student's program may do differently without a mistake is found, not assumed: the
-// drawable area in a whole window's screenshot and the background (from the area's border), the
-// size and aspect (the area's), the vertical field of view (searched by fitting the object's
-// outline: changing it scales the whole picture about its centre), a picture upside down, and a
-// shift of a pixel or two.
+// drawable area in a whole window's or desktop's screenshot and the background (from the area's
+// border), the size and aspect (the area's), the vertical field of view (searched by fitting the
+// object's outline: changing it scales the whole picture about its centre), a picture upside
+// down, a shift of a pixel or two, and, where nothing explains the picture otherwise, the
+// object's size, an ellipsoid's a and b and the object's colour; the rotations where the student
+// gives none (core/CheckSearch.h). A JPEG's noise is allowed for. What the state cannot show is
+// said (core/CheckHidden.h).
 #include "core/Image.h"
 #include "core/Mistake.h"
 #include "core/SceneState.h"
@@ -29,18 +32,11 @@ constexpr double MIN_FOVY = 30.0, MAX_FOVY = 90.0;  // the field-of-view search,
 constexpr double CORRECT_SHARE = 0.95;  // a right picture: this share of the object's pixels within tolerance
 
 struct CheckOptions {
-    float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's, or found)
-    bool rotationsGiven = true;      // false: found from the picture (radians and rotation-order not looked for)
-    bool fovyGiven = false;          // --fovy given: not searched
-    float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
-    bool scaleGiven = false;         // --object-scale given (not 1): not searched
-    double eggA = 0.0, eggB = 0.0;   // the ellipsoid's a and b drawn (the scene's, or found)
-    bool shapeFound = false;         // a and b found from the picture
     int tolerance = 3;            // per channel, out of 255
     std::optional<double> fovy;   // given: not searched
     bool diffImage = false;       // make CheckResult::diff
     bool lossy = false;           // a JPEG: compression's noise tolerated (core/CheckMasks.h's LOSSY_*)
-    bool searchRotations = false; // the rotations not given: found (core/CheckRotations.h), not the scene's
+    bool searchRotations = false; // the rotations not given: found (core/CheckSearch.h), not the scene's
 };
 
 // How well a picture fits the student's over the object's pixels (those of the reference's
@@ -61,7 +57,7 @@ struct Found {
     int shiftX = 0, shiftY = 0;      // the student's picture is the reference moved by this (pixels, right and down)
     double outline = 0.0;            // how well the outlines agree: intersection over union
     float rotateX = 0.0f, rotateY = 0.0f;  // the rotations the pictures were drawn at (the scene's, or found)
-    bool rotationsGiven = true;      // false: found from the picture (radians and rotation-order not looked for)
+    bool rotationsGiven = true;      // false: found from the picture (the mistakes of the rotation not told)
     bool fovyGiven = false;          // --fovy given: not searched
     float scale = 1.0f;              // the object's size, lightlab's times this: --object-scale's, or found
     bool scaleGiven = false;         // --object-scale given (not 1): not searched
