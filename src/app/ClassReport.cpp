@@ -112,22 +112,8 @@ body.dataset.sorted=ascending?column:'';rows.forEach(r=>body.appendChild(r));})"
 
 std::vector<std::uint8_t> smallPng(const core::Image& picture, int width) {
     if (picture.width <= width) return io::encodePng(picture);
-    const double k = double(picture.width) / width;
-    const int height = std::max(1, int(std::lround(picture.height / k)));
-    core::Image out(width, height);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const int x0 = int(x * k), x1 = std::max(x0 + 1, int((x + 1) * k));
-            const int y0 = int(y * k), y1 = std::min(picture.height, std::max(y0 + 1, int((y + 1) * k)));
-            unsigned sum[4] = {};
-            int n = 0;
-            for (int sy = y0; sy < y1; ++sy)
-                for (int sx = x0; sx < std::min(x1, picture.width); ++sx, ++n)
-                    for (int c = 0; c < 4; ++c) sum[c] += picture.pixels[(std::size_t(sy) * std::size_t(picture.width) + std::size_t(sx)) * 4 + std::size_t(c)];
-            for (int c = 0; c < 4; ++c)
-                out.pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(c)] = std::uint8_t(sum[c] / unsigned(std::max(1, n)));
-        }
-    return io::encodePng(out);
+    const int height = std::max(1, int(std::lround(double(picture.height) * width / picture.width)));
+    return io::encodePng(core::shrunk(picture, width, height));
 }
 
 std::string verdictName(const ClassRow& row) {

@@ -22,26 +22,15 @@ struct Small {
 };
 
 // The area shrunk to `width` pixels across by a box filter.
-Small shrink(const Image& picture, const Area& area, int width, int height, const Rgb& background, int tolerance, bool flip) {
+// The area (turned over where `flip`, as check's aligned() gives it) shrunk to width x height.
+Small shrink(const Image& picture, const Area& area, int width, int height, int tolerance, bool flip) {
+    const std::vector<std::uint8_t> rgb = aligned(picture, area, flip, 0, 0);
+    Image whole(area.width, area.height);
+    for (std::size_t i = 0; i < rgb.size() / 3; ++i) std::copy(&rgb[i * 3], &rgb[i * 3] + 3, &whole.pixels[i * 4]);
+    const Image small = shrunk(whole, width, height);
     Small s{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height) * 3), {}};
-    const double kx = double(area.width) / width, ky = double(area.height) / height;
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const int x0 = int(x * kx), x1 = std::max(x0 + 1, int((x + 1) * kx));
-            const int y0 = int(y * ky), y1 = std::max(y0 + 1, int((y + 1) * ky));
-            unsigned sum[3] = {};
-            unsigned n = 0;
-            for (int sy = y0; sy < std::min(y1, area.height); ++sy)
-                for (int sx = x0; sx < std::min(x1, area.width); ++sx, ++n) {
-                    const int row = flip ? area.height - 1 - sy : sy;
-                    const std::uint8_t* c =
-                        &picture.pixels[(std::size_t(area.y + row) * std::size_t(picture.width) + std::size_t(area.x + sx)) * 4];
-                    for (int k = 0; k < 3; ++k) sum[k] += c[k];
-                }
-            for (int k = 0; k < 3; ++k)
-                s.rgb[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(k)] = std::uint8_t(sum[k] / std::max(1u, n));
-        }
-    s.drawn = drawnMask(s.rgb, background, tolerance);
+    for (std::size_t i = 0; i < s.rgb.size() / 3; ++i) std::copy(&small.pixels[i * 4], &small.pixels[i * 4] + 3, &s.rgb[i * 3]);
+    s.drawn = drawnMask(s.rgb, area.background, tolerance);
     return s;
 }
 
@@ -69,7 +58,7 @@ public:
         : mArea(area), mRender(render), mTolerance(tolerance) {
         const int width = std::min(SEARCH_WIDTH, area.width);
         const int height = std::max(MIN_SIZE, int(std::lround(double(width) * area.height / area.width)));
-        mStudent = shrink(picture, area, width, height, area.background, tolerance, flip);
+        mStudent = shrink(picture, area, width, height, tolerance, flip);
         mState = scene;
         mState.width = width;
         mState.height = height;

@@ -33,4 +33,25 @@ inline void unpremultiply(Image& image) {
     }
 }
 
+// The picture at width x height by a box filter: each pixel the mean of the source pixels it
+// covers (a thumbnail, or the small pictures a search compares).
+inline Image shrunk(const Image& image, int width, int height) {
+    Image out(width, height);
+    const double kx = double(image.width) / width, ky = double(image.height) / height;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const int x0 = int(x * kx), x1 = std::min(image.width, std::max(x0 + 1, int((x + 1) * kx)));
+            const int y0 = int(y * ky), y1 = std::min(image.height, std::max(y0 + 1, int((y + 1) * ky)));
+            unsigned sum[4] = {};
+            unsigned n = 0;
+            for (int sy = y0; sy < y1; ++sy)
+                for (int sx = x0; sx < x1; ++sx, ++n)
+                    for (std::size_t c = 0; c < 4; ++c)
+                        sum[c] += image.pixels[(std::size_t(sy) * std::size_t(image.width) + std::size_t(sx)) * 4 + c];
+            for (std::size_t c = 0; c < 4; ++c)
+                out.pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + c] = std::uint8_t(sum[c] / std::max(1u, n));
+        }
+    return out;
+}
+
 }  // namespace lightlab::core

@@ -20,7 +20,7 @@ std::string triple(glm::vec3 v) {
 
 const std::vector<ParameterGroup>& parameterGroups() {
     static const std::vector<ParameterGroup> all = {
-        {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y", "object-scale"}},
+        {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y"}},
         {"Egg and pattern", {"egg-a", "egg-b", "egg-length", "egg-preset", "egg-species", "egg-breadth", "egg-shift", "egg-d4",
                              "pattern"}},
         {"Material and model", {"specular", "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
