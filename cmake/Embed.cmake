@@ -23,4 +23,5 @@ file(GLOB LIGHTLAB_PATTERNS CONFIGURE_DEPENDS ${LIGHTLAB_ROOT}/patterns/*.toml)
 lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatterns.h ${LIGHTLAB_PATTERNS})
 
 lightlab_embed(LIGHTLAB_DATA_CPP lightlab::core embeddedData core/EmbeddedData.h
-               ${LIGHTLAB_ROOT}/data/stoddard2017/egg-shape-by-species.csv)
+               ${LIGHTLAB_ROOT}/data/stoddard2017/egg-shape-by-species.csv
+               ${LIGHTLAB_ROOT}/data/materials/teapots-materials.csv)

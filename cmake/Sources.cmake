@@ -31,6 +31,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/CheckHidden.cpp
   src/core/CheckSearch.cpp
   src/core/CheckMasks.cpp
+  src/core/Materials.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp

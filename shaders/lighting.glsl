@@ -20,6 +20,9 @@
 //   SHEET        one directional light and no highlight: the sheet's eq. 3 in its own order of
 //                operations, C_m * C_l * (A_l + A_d), so that its pictures keep their bits; other
 //                scenes sum C_i * (A_i + d_i) * att_i * spot_i and multiply by C_m once.
+//   MATERIAL     MATERIALS.md's colours per term: k_a * sum C_i A_i + k_d * sum C_i d_i (each times
+//                att_i * spot_i), the highlight times the colour k_s, and k_e (lit.frag, lit.vert);
+//                without it k_a = k_d = C_m and k_s is grey, in the order of operations above.
 //   LIGHT_SIGN, REFLECT_SIGN, BACK_SPECULAR (and lit.frag's NO_RENORMALIZE): a student's mistake
 //                drawn on purpose (--mistake, src/core/Mistake.h), never in a correct picture.
 #define MAX_LIGHTS 8
@@ -38,12 +41,25 @@ uniform vec3 Eye;
 uniform float DiffuseWeight;
 uniform float SpecularStrength;
 uniform float Shininess;
+#ifdef MATERIAL
+// k_a = AmbientColor + C_m * AmbientFromCm: (k_a, 0) where k_a is given, (0, 1) where it is C_m,
+// exactly either (a sum with 0 and a product with 1); the same for k_d.
+uniform vec3 AmbientColor;
+uniform float AmbientFromCm;
+uniform vec3 DiffuseColor;
+uniform float DiffuseFromCm;
+uniform vec3 SpecularColor;  // k_s (0 without the specular term)
+uniform vec3 Emission;       // k_e (0 without the emission term)
+vec3 ambientColor(vec3 materialColor) { return AmbientColor + materialColor * AmbientFromCm; }
+vec3 diffuseColor(vec3 materialColor) { return DiffuseColor + materialColor * DiffuseFromCm; }
+#endif
 
 // One light's share, given l (unit, towards the light) and its weight att_i * spot_i: the
-// material's part C_m * C_i * (A_i + d_i) into `lit`, the highlight C_i * (k_s * s_i) into `shine`.
+// material's part C_m * C_i * (A_i + d_i) into `lit`, the highlight C_i * (k_s * s_i) into `shine`
+// (MATERIAL: C_i * A_i into `lit`, C_i * d_i into `diffuseLit`, C_i * k_s * s_i into `shine`).
 // v is the unit vector towards the eye and nv = dot(n, v), the same for every light.
 void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 materialColor, inout vec3 lit,
-              inout vec3 shine) {
+              inout vec3 diffuseLit, inout vec3 shine) {
 #ifdef LIGHT_SIGN
     l = -l;  // the mistake light-sign, on purpose: dot(n, L) instead of dot(n, -L)
 #endif
@@ -56,7 +72,10 @@ void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 
     const float side = 1.0;
 #endif
     float d = max(0.0, nl);
-#ifdef SHEET
+#if defined(MATERIAL)
+    lit += light.color * (light.ambient * weight);
+    diffuseLit += light.color * (d * DiffuseWeight * weight);
+#elif defined(SHEET)
     // The sheet's eq. 3 exactly as it always was: C_m * C_l * (A_l + A_d), times weight 1.
     vec3 share = materialColor * light.color * (light.ambient + d * DiffuseWeight);
     lit += share * weight;
@@ -86,7 +105,11 @@ void addLight(Light light, vec3 n, vec3 l, vec3 v, float nv, float weight, vec3 
         // No highlight on a face turned away from the light (a select, not a branch per fragment).
         float s = nl > 0.0 ? pow(max(0.0, base), Shininess) : 0.0;
 #endif
+#ifdef MATERIAL
+        shine += light.color * (SpecularColor * (s * weight));
+#else
         shine += light.color * (SpecularStrength * s * weight);
+#endif
     }
 #endif
 }
@@ -96,7 +119,7 @@ const int POINT = 0, SPOT = 1, HARD_SPOT = 2;  // HARD_SPOT: inner == outer, spo
 
 // A point or spot light's l, att_i and spot_i at world point p, then its share (addLight).
 void positionalLight(Light light, int kind, vec3 p, vec3 n, vec3 v, float nv, vec3 materialColor, inout vec3 lit,
-                     inout vec3 shine) {
+                     inout vec3 diffuseLit, inout vec3 shine) {
     vec3 toLight = light.source - p;
     float distanceSquared = dot(toLight, toLight);
     // A light at p itself: l = 0, as the reference's (instead of NaN).
@@ -110,22 +133,34 @@ void positionalLight(Light light, int kind, vec3 p, vec3 n, vec3 v, float nv, ve
         weight *= kind == HARD_SPOT ? (c >= light.spot.x ? 1.0 : 0.0)
                                     : clamp((c - light.spot.x) * light.spot.y, 0.0, 1.0);
     }
-    addLight(light, n, l, v, nv, weight, materialColor, lit, shine);
+    addLight(light, n, l, v, nv, weight, materialColor, lit, diffuseLit, shine);
 }
 
-// The unclamped sum at world point p with unit normal n, in two parts (see addLight), light by
-// light in the scene's order.
-void lightSum(vec3 p, vec3 n, vec3 materialColor, out vec3 lit, out vec3 shine) {
+// The unclamped sum at world point p with unit normal n, light by light in the scene's order, in
+// parts (see addLight): without MATERIAL `lit` is the material's part and `diffuseLit` unused;
+// with it `lit` is sum C_i A_i, `diffuseLit` sum C_i d_i (each times att_i * spot_i), for
+// lightSum or a per-vertex pisanka to multiply by k_a and k_d.
+void lightParts(vec3 p, vec3 n, vec3 materialColor, out vec3 lit, out vec3 diffuseLit, out vec3 shine) {
     lit = vec3(0.0);
+    diffuseLit = vec3(0.0);
     shine = vec3(0.0);
     vec3 v = normalize(Eye - p);
     float nv = dot(n, v);
-#define LIGHT_DIRECTIONAL(i) addLight(Lights[i], n, Lights[i].source, v, nv, 1.0, materialColor, lit, shine);
-#define LIGHT_POINT(i) positionalLight(Lights[i], POINT, p, n, v, nv, materialColor, lit, shine);
-#define LIGHT_SPOT(i) positionalLight(Lights[i], SPOT, p, n, v, nv, materialColor, lit, shine);
-#define LIGHT_HARD_SPOT(i) positionalLight(Lights[i], HARD_SPOT, p, n, v, nv, materialColor, lit, shine);
+#define LIGHT_DIRECTIONAL(i) addLight(Lights[i], n, Lights[i].source, v, nv, 1.0, materialColor, lit, diffuseLit, shine);
+#define LIGHT_POINT(i) positionalLight(Lights[i], POINT, p, n, v, nv, materialColor, lit, diffuseLit, shine);
+#define LIGHT_SPOT(i) positionalLight(Lights[i], SPOT, p, n, v, nv, materialColor, lit, diffuseLit, shine);
+#define LIGHT_HARD_SPOT(i) positionalLight(Lights[i], HARD_SPOT, p, n, v, nv, materialColor, lit, diffuseLit, shine);
     LIGHTS
-#ifndef SHEET
+#if !defined(SHEET) && !defined(MATERIAL)
     lit *= materialColor;
+#endif
+}
+
+// The unclamped sum without k_e, in two parts: the lit colour and the highlight.
+void lightSum(vec3 p, vec3 n, vec3 materialColor, out vec3 lit, out vec3 shine) {
+    vec3 diffuseLit;
+    lightParts(p, n, materialColor, lit, diffuseLit, shine);
+#ifdef MATERIAL
+    lit = ambientColor(materialColor) * lit + diffuseColor(materialColor) * diffuseLit;
 #endif
 }

@@ -13,6 +13,9 @@ in float vRho;
 #ifdef GOURAUD
 #ifdef ORNAMENT
 in vec3 vFactor;
+#ifdef MATERIAL
+in vec3 vDiffuseFactor;
+#endif
 in vec3 vHighlight;
 #else
 in vec3 vColor;
@@ -39,7 +42,10 @@ void main() {
     vec3 materialColor = kolorek;  // no ornament: a program of its own, without the motif loop
 #endif
 #ifdef GOURAUD
-#ifdef ORNAMENT
+#if defined(ORNAMENT) && defined(MATERIAL)
+    vec3 color = clamp(Emission + ambientColor(materialColor) * vFactor + diffuseColor(materialColor) * vDiffuseFactor +
+                       vHighlight, 0.0, 1.0);
+#elif defined(ORNAMENT)
     vec3 color = clamp(materialColor * vFactor + vHighlight, 0.0, 1.0);
 #else
     vec3 color = vColor;  // clamped per vertex
@@ -52,7 +58,11 @@ void main() {
 #else
     lightSum(vPosition, normalize(vNormal), materialColor, lit, shine);
 #endif
+#ifdef MATERIAL
+    vec3 color = clamp(Emission + lit + shine, 0.0, 1.0);
+#else
     vec3 color = clamp(lit + shine, 0.0, 1.0);
+#endif
 #endif
 #ifdef GAMMA
     color = pow(color, vec3(InverseGamma));

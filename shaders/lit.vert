@@ -27,6 +27,9 @@ out float vRho;
 #ifdef GOURAUD
 #ifdef ORNAMENT
 out vec3 vFactor;
+#ifdef MATERIAL
+out vec3 vDiffuseFactor;  // MATERIAL: vFactor is sum C_i A_i, this sum C_i d_i (lighting.glsl's lightParts)
+#endif
 out vec3 vHighlight;
 #else
 out vec3 vColor;
@@ -42,10 +45,15 @@ void main() {
     vRho = length(position.yz);
 #ifdef GOURAUD
     vec3 lit, shine;
-#ifdef ORNAMENT
+#if defined(ORNAMENT) && defined(MATERIAL)
+    lightParts(vPosition, normalize(vNormal), vec3(1.0), vFactor, vDiffuseFactor, vHighlight);
+#elif defined(ORNAMENT)
     lightSum(vPosition, normalize(vNormal), vec3(1.0), lit, shine);
     vFactor = lit;
     vHighlight = shine;
+#elif defined(MATERIAL)
+    lightSum(vPosition, normalize(vNormal), color, lit, shine);
+    vColor = clamp(Emission + lit + shine, 0.0, 1.0);
 #else
     lightSum(vPosition, normalize(vNormal), color, lit, shine);
     vColor = clamp(lit + shine, 0.0, 1.0);

@@ -20,10 +20,12 @@ add_executable(lightlab_core_tests
   core/SpeciesTest.cpp
   core/MistakeTest.cpp
   core/TextTest.cpp
+  core/MaterialsTest.cpp
 )
 target_include_directories(lightlab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_core_tests PRIVATE lightlab_core lightlab_render GTest::gtest_main)
-target_compile_definitions(lightlab_core_tests PRIVATE LIGHTLAB_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_compile_definitions(lightlab_core_tests PRIVATE LIGHTLAB_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+                           LIGHTLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(lightlab_core_tests PROPERTIES LABELS core)
 
 # Tier 2: GL tests on a real headless context (EGL; Mesa llvmpipe where there is no GPU).

@@ -2,6 +2,7 @@
 
 #include "core/Lighting.h"
 #include "core/LightModel.h"
+#include "core/Materials.h"
 #include "core/Parameters.h"
 #include "core/RayCast.h"
 #include "core/Text.h"
@@ -56,7 +57,7 @@ std::string titled(const core::SceneState& s, std::string_view name) {
 // Whether the light differs from the sheet's in a way that per-vertex and per-fragment shading
 // can tell apart: a highlight, a point or spot light, more than one light.
 bool pastTheSheetsLight(const core::SceneState& s) {
-    if (s.specular > 0.0f || s.lights.size() > 1) return true;
+    if (s.hasSpecular() || s.lights.size() > 1 || s.hasMaterial()) return true;
     return std::any_of(s.lights.begin(), s.lights.end(),
                        [](const core::LightSource& l) { return l.kind != core::LightKind::Directional; });
 }
@@ -88,10 +89,14 @@ glm::vec3 unorm8(glm::dvec3 c) {
     return {core::toUnorm8(float(c.r)), core::toUnorm8(float(c.g)), core::toUnorm8(float(c.b))};
 }
 
-// The terms one light's share keeps, as LIGHTING.md writes them: "C_m * (A_i + d_i) + k_s * s_i".
-std::string shareFormula(const core::Terms& t, bool specular, const std::string& i) {
+// The terms one light's share keeps, as LIGHTING.md writes them: "C_m * (A_i + d_i) + k_s * s_i"
+// (with MATERIALS.md's colours "k_a * A_i + k_d * d_i + k_s * s_i").
+std::string shareFormula(const core::Terms& t, bool specular, const std::string& i, bool material) {
     std::vector<std::string> parts;
-    if (t.ambient && t.diffuse) parts.push_back("C_m * (A_" + i + " + d_" + i + ")");
+    if (material) {
+        if (t.ambient) parts.push_back("k_a * A_" + i);
+        if (t.diffuse) parts.push_back("k_d * d_" + i);
+    } else if (t.ambient && t.diffuse) parts.push_back("C_m * (A_" + i + " + d_" + i + ")");
     else if (t.ambient) parts.push_back("C_m * A_" + i);
     else if (t.diffuse) parts.push_back("C_m * d_" + i);
     if (specular) parts.push_back("k_s * s_" + i);
@@ -166,7 +171,7 @@ void explainLight(std::ostream& out, const core::SceneState& s, std::size_t inde
                 << "                    = clamp((" << number(cosine) << " - " << number(cosOuter) << ") / ("
                 << number(cosInner) << " - " << number(cosOuter) << "), 0, 1) = " << number(t.spot) << "\n";
     }
-    out << "    share           att_" << i << " * spot_" << i << " * C_" << i << " * (" << shareFormula(terms, specular, i)
+    out << "    share           att_" << i << " * spot_" << i << " * C_" << i << " * (" << shareFormula(terms, specular, i, s.hasMaterial())
         << ") = " << triple(t.share) << "\n";
 }
 
@@ -177,22 +182,37 @@ glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core
                         const core::PixelExplanation& e) {
     const core::LightingResult& r = e.lighting;
     const core::Terms terms = s.effectiveTerms();
-    const bool specular = terms.specular && s.specular > 0.0f;
+    const bool specular = s.hasSpecular();
     const glm::dvec3 n = glm::normalize(glm::dvec3(core::normalMatrix(core::modelMatrix(s)) * hit.objectNormal));
     out << "  eye e             " << triple(s.eye) << "\n"
         << "  v                 normalize(e - p) = " << triple(r.v) << "\n";
     if (terms != core::Terms{}) out << "  terms             " << termList(terms) << " (the sum keeps only these)\n";
+    if (s.hasMaterial()) {
+        // MATERIALS.md: a colour per term, each said with where it comes from.
+        const std::string named =
+            s.material ? std::string(" (") + std::string(core::MATERIAL_NAMES[std::size_t(*s.material)]) + ")" : std::string();
+        const auto source = [&](bool given, bool fromMaterial) {
+            return given ? std::string(" (given)") : fromMaterial ? named : std::string(" (C_m)");
+        };
+        const core::SurfaceInput in = s.surfaceInput(glm::dvec3(0.0), n, glm::dvec3(e.materialColor));
+        out << "  material          k_a " << triple(in.ka()) << source(s.ambientColor.has_value(), s.material.has_value())
+            << ", k_d " << triple(in.kd()) << source(s.diffuseColor.has_value(), s.material.has_value()) << "\n"
+            << "                    k_s " << triple(in.ks())
+            << (s.specularColor ? " (given)" : s.material ? named : " (--specular, grey)") << ", k_e "
+            << triple(in.emission) << (terms.emission ? "" : ", not among the terms") << "\n";
+    }
     if (specular)
-        out << "  k_s (specular)    " << number(s.specular) << ", alpha (shininess) " << number(s.shininess) << ", "
-            << (s.specularModel == core::SpecularModel::Phong ? "Phong" : "Blinn-Phong") << "\n";
+        out << "  k_s (specular)    " << triple(s.effectiveSpecularColor()) << ", alpha (shininess) " << number(s.shininess)
+            << ", " << (s.specularModel == core::SpecularModel::Phong ? "Phong" : "Blinn-Phong") << "\n";
     else
-        out << "  k_s (specular)    " << number(s.specular) << (terms.specular ? "" : ", not among the terms")
+        out << "  k_s (specular)    " << triple(s.effectiveSpecularColor()) << (terms.specular ? "" : ", not among the terms")
             << ": no specular term\n";
     if (s.twoSided) out << "  two-sided         n flips to -n for a light behind the surface\n";
     for (std::size_t i = 0; i < s.lights.size() && i < r.lights.size(); ++i)
         explainLight(out, s, i, s.lights[i], r.lights[i], r, n, specular);
     std::string sum;
     for (std::size_t i = 0; i < r.lights.size(); ++i) sum += (i ? " + share_" : "share_") + std::to_string(i);
+    if (r.emission != glm::dvec3(0.0)) sum = "k_e + " + sum;
     out << "  sum               " << sum << " = " << triple(r.sum) << "\n"
         << "  C_f               clamp(sum, 0, 1) = " << triple(r.color) << "\n";
     glm::dvec3 colour = r.color;

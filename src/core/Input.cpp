@@ -57,6 +57,7 @@ std::optional<Action> actionForKey(Key key) {
         case Key::Digit6: return Action::StagePoint;
         case Key::Digit7: return Action::StageSpot;
         case Key::Digit8: return Action::StageLights;
+        case Key::Digit9: return Action::StageMaterial;
         case Key::N: return Action::ToggleNormals;
         case Key::O: return Action::NextObject;
         case Key::E: return Action::NextEggPreset;
@@ -102,6 +103,7 @@ bool applyAction(SceneState& s, Action action) {
         case Action::StagePoint: return setStage(s, Stage::Point);
         case Action::StageSpot: return setStage(s, Stage::Spot);
         case Action::StageLights: return setStage(s, Stage::Lights);
+        case Action::StageMaterial: return setStage(s, Stage::Material);
         case Action::ToggleNormals:
             if (s.effectiveObject() == ObjectKind::Cube) return false;  // always flat
             s.normals = s.effectiveNormals() == NormalMode::Flat ? NormalMode::Smooth : NormalMode::Flat;

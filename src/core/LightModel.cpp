@@ -61,9 +61,9 @@ LightTerm evaluateLight(const SurfaceInput& s, const LightSource& light, glm::dv
 
     const glm::dvec3 color(light.color);
     glm::dvec3 inner(0.0);
-    if (s.terms.ambient) inner += s.materialColor * double(light.ambient);
-    if (s.terms.diffuse) inner += s.materialColor * t.diffuse;
-    if (s.terms.specular) inner += glm::dvec3(s.specular * t.specular);
+    if (s.terms.ambient) inner += s.ka() * double(light.ambient);
+    if (s.terms.diffuse) inner += s.kd() * t.diffuse;
+    if (s.terms.specular) inner += s.ks() * t.specular;
     t.share = t.attenuation * t.spot * color * inner;
     return t;
 }
@@ -81,6 +81,8 @@ std::string number(double x) {
 LightingResult evaluateLighting(const SurfaceInput& surface, std::span<const LightSource> lights) {
     LightingResult result;
     result.v = normalizedOrZero(surface.eye - surface.position);
+    if (surface.terms.emission) result.emission = surface.emission;
+    result.sum = result.emission;
     result.lights.reserve(lights.size());
     for (const LightSource& light : lights) {
         result.lights.push_back(evaluateLight(surface, light, result.v));

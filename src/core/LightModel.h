@@ -15,10 +15,12 @@
 //            Phong:       r = 2 dot(n, l) n - l,   s_i = max(0, dot(r, v))^alpha
 //            Blinn-Phong: h = normalize(l + v),    s_i = max(0, dot(n, h))^alpha
 //
-//   C_f = clamp( sum_i att_i * spot_i * C_i * ( C_m * (A_i + d_i) + k_s * s_i ), 0, 1 )
+//   C_f = clamp( k_e + sum_i att_i * spot_i * C_i * ( k_a * A_i + k_d * d_i + k_s * s_i ), 0, 1 )
 //
-// per channel; --terms keeps only the chosen parts (C_m * A_i, C_m * d_i, k_s * s_i), each still
-// scaled by att_i * spot_i * C_i. Then C_out = C_f^(1 / gamma) (applyGamma).
+// per channel (MATERIALS.md: k_a and k_d are C_m unless given, k_s the grey (k_s, k_s, k_s) unless
+// a colour is given, k_e the emission, 0 unless given); --terms keeps only the chosen parts
+// (k_a * A_i, k_d * d_i, k_s * s_i, each still scaled by att_i * spot_i * C_i, and k_e). Then
+// C_out = C_f^(1 / gamma) (applyGamma).
 //
 // With one directional light and k_s = 0 this is core::shade() (Lighting.h): LightingModel
 // Diffuse for twoSided false, DiffuseTwoSided for twoSided true, and Ambient for terms
@@ -64,7 +66,7 @@ enum class SpecularModel { Phong, BlinnPhong };
 
 // Which parts the sum keeps (--terms).
 struct Terms {
-    bool ambient = true, diffuse = true, specular = true;
+    bool ambient = true, diffuse = true, specular = true, emission = true;
     bool operator==(const Terms&) const = default;
 };
 
@@ -73,11 +75,17 @@ struct SurfaceInput {
     glm::dvec3 normal{0, 1, 0};     // n, unit length, world space (used as given)
     glm::dvec3 eye{5, 5, 5};        // e, the camera's position
     glm::dvec3 materialColor{1.0};  // C_m
-    double specular = 0.0;          // k_s, in [0, 1]
+    double specular = 0.0;          // k_s, in [0, 1] (grey), where specularColor is not given
+    // MATERIALS.md's colours per term; absent: k_a = k_d = C_m, k_s = (specular, specular, specular).
+    std::optional<glm::dvec3> ambientColor, diffuseColor, specularColor;
+    glm::dvec3 emission{0.0};       // k_e
     double shininess = 32.0;        // alpha, in [1, 1024]
     SpecularModel model = SpecularModel::Phong;
     bool twoSided = false;
     Terms terms;
+    glm::dvec3 ka() const { return ambientColor.value_or(materialColor); }
+    glm::dvec3 kd() const { return diffuseColor.value_or(materialColor); }
+    glm::dvec3 ks() const { return specularColor.value_or(glm::dvec3(specular)); }
 };
 
 // What one light gives at the point, term by term (for lightlab probe and the tests).
@@ -97,7 +105,8 @@ struct LightTerm {
 struct LightingResult {
     glm::dvec3 v{0.0};           // normalize(e - p), towards the eye
     std::vector<LightTerm> lights;  // one per light, in order
-    glm::dvec3 sum{0.0};         // sum of the shares, unclamped
+    glm::dvec3 emission{0.0};    // k_e (0 without the emission term)
+    glm::dvec3 sum{0.0};         // k_e plus the sum of the shares, unclamped
     glm::dvec3 color{0.0};       // C_f: sum clamped to [0, 1] per channel
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/EggPresets.h"
 #include "core/LightSpec.h"
+#include "core/Materials.h"
 #include "core/NumberText.h"
 #include "core/Revolution.h"
 #include "core/Shapes.h"
@@ -22,7 +23,7 @@ using namespace values;
 constexpr std::array<std::string_view, 2> SPECULAR_MODEL_CHOICES = {"phong", "blinn-phong"};
 constexpr std::array<std::string_view, 2> SHADING_CHOICES = {"fragment", "vertex"};
 constexpr std::array<std::string_view, 2> ORNAMENT_EDGES_CHOICES = {"smooth", "sharp"};
-constexpr std::array<std::string_view, 3> TERM_CHOICES = {"ambient", "diffuse", "specular"};
+constexpr std::array<std::string_view, 4> TERM_CHOICES = {"ambient", "diffuse", "specular", "emission"};
 constexpr std::array<std::string_view, 10> EGG_PRESET_CHOICES = {"hen",           "guillemot",    "ostrich", "mallard",
                                                                   "pigeon",        "blackbird",    "house-sparrow",
                                                                   "king-penguin",  "ural-owl",     "pear"};
@@ -111,6 +112,56 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveObjectColor()); }},
+    {.name = "material", .type = T::Choice, .valueName = "NAME", .choices = MATERIAL_NAMES, .defaultText = "none: C_m",
+     .help = "one of the Red Book's 24 materials (docs/materials.md): sets k_a, k_d, k_s and the shininess at once "
+             "(the table's 128 * fraction); the colour options given with it replace its",
+     .title = "material",
+     .set =
+         [](SceneState& s, const Value& v) {
+             s.material = int(indexOf(MATERIAL_NAMES, v));
+             s.shininess = namedMaterial(*s.material).shininess;
+             s.ambientColor.reset(), s.diffuseColor.reset(), s.specularColor.reset();
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.material) return std::nullopt;
+         return std::string(MATERIAL_NAMES[std::size_t(*s.material)]);
+     },
+     .mesh = true},
+    {.name = "ambient-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "C_m",
+     .help = "k_a, the material's ambient colour (MATERIALS.md): the ambient term is k_a * A_i",
+     .set = [](SceneState& s, const Value& v) { s.ambientColor = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.ambientColor) return std::nullopt;
+         return of(*s.ambientColor);
+     },
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveAmbientColor().value_or(s.effectiveObjectColor())); }},
+    {.name = "diffuse-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "C_m",
+     .help = "k_d, the material's diffuse colour: the diffuse term is k_d * d_i",
+     .set = [](SceneState& s, const Value& v) { s.diffuseColor = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.diffuseColor) return std::nullopt;
+         return of(*s.diffuseColor);
+     },
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveDiffuseColor().value_or(s.effectiveObjectColor())); }},
+    {.name = "specular-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "k_s,k_s,k_s",
+     .help = "k_s as a colour (a metal's highlight has its colour, a plastic's is white); replaces --specular's grey",
+     .set = [](SceneState& s, const Value& v) { s.specularColor = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.specularColor) return std::nullopt;
+         return of(*s.specularColor);
+     },
+     .mesh = true,
+     .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveSpecularColor()); }},
+    {.name = "emission", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
+     .help = "k_e, light the surface gives itself: added unlit and unattenuated",
+     .set = [](SceneState& s, const Value& v) { s.emission = vec(v); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (s.emission == glm::vec3(0.0f)) return std::nullopt;
+         return of(s.emission);
+     },
+     .mesh = true},
     {.name = "rotate-x", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
      .help = "rot_x in degrees",
      .set = [](SceneState& s, const Value& v) { s.rotateX = float(number(v)); },
@@ -305,12 +356,12 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "terms", .type = T::List, .valueName = "LIST", .choices = TERM_CHOICES,
-     .defaultText = "ambient,diffuse,specular", .help = "the terms the sum keeps", .title = "terms",
+     .defaultText = "ambient,diffuse,specular,emission", .help = "the terms the sum keeps (emission: k_e, MATERIALS.md)", .title = "terms",
      .set =
          [](SceneState& s, const Value& v) {
              const auto& names = std::get<std::vector<std::string>>(v);
              const auto has = [&](std::string_view n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-             s.terms = {has("ambient"), has("diffuse"), has("specular")};
+             s.terms = {has("ambient"), has("diffuse"), has("specular"), has("emission")};
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return termNames(s.terms); }},
     {.name = "background", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
@@ -362,7 +413,7 @@ std::span<const Parameter> parameters() { return PARAMETERS; }
 std::vector<std::string> termNames(const Terms& terms) {
     std::vector<std::string> names;
     for (auto [on, name] : {std::pair{terms.ambient, TERM_CHOICES[0]}, {terms.diffuse, TERM_CHOICES[1]},
-                            {terms.specular, TERM_CHOICES[2]}})
+                            {terms.specular, TERM_CHOICES[2]}, {terms.emission, TERM_CHOICES[3]}})
         if (on) names.emplace_back(name);
     return names;
 }

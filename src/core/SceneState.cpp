@@ -1,5 +1,6 @@
 #include "core/SceneState.h"
 
+#include "core/Materials.h"
 #include "core/Species.h"
 
 #include "core/Shapes.h"
@@ -40,6 +41,7 @@ ObjectKind SceneState::effectiveObject() const {
         case Stage::Ellipsoid: return ObjectKind::Ellipsoid;
         case Stage::Pisanka: return ObjectKind::Pisanka;
         case Stage::Lights: return ObjectKind::UniversalEgg;
+        case Stage::Material: return ObjectKind::Hugelschaffer;
     }
     return ObjectKind::Cube;
 }
@@ -99,8 +101,35 @@ float SceneState::pictureLineWidth() const {
 
 float SceneState::figureLineWidth() const { return lineWidth > 0.0f ? lineWidth : std::max(2.0f, float(height) / 300.0f); }
 
+std::optional<glm::vec3> SceneState::effectiveAmbientColor() const {
+    if (ambientColor) return ambientColor;
+    if (material) return namedMaterial(*material).ambient;
+    return std::nullopt;
+}
+
+std::optional<glm::vec3> SceneState::effectiveDiffuseColor() const {
+    if (diffuseColor) return diffuseColor;
+    if (material) return namedMaterial(*material).diffuse;
+    return std::nullopt;
+}
+
+glm::vec3 SceneState::effectiveSpecularColor() const {
+    if (specularColor) return *specularColor;
+    if (material) return namedMaterial(*material).specular;
+    return glm::vec3(specular);
+}
+
+bool SceneState::hasMaterial() const {
+    return material || ambientColor || diffuseColor || specularColor || emission != glm::vec3(0.0f);
+}
+
+bool SceneState::hasSpecular() const {
+    const glm::vec3 ks = effectiveSpecularColor();
+    return (ks.r > 0.0f || ks.g > 0.0f || ks.b > 0.0f) && effectiveTerms().specular;
+}
+
 Terms SceneState::effectiveTerms() const {
-    if (stage == Stage::Ambient) return {terms.ambient, false, false};
+    if (stage == Stage::Ambient) return {terms.ambient, false, false, terms.emission};
     return terms;
 }
 
@@ -111,6 +140,10 @@ SurfaceInput SceneState::surfaceInput(glm::dvec3 position, glm::dvec3 normal, gl
     in.eye = glm::dvec3(eye);
     in.materialColor = materialColor;
     in.specular = specular;
+    if (const auto ka = effectiveAmbientColor()) in.ambientColor = glm::dvec3(*ka);
+    if (const auto kd = effectiveDiffuseColor()) in.diffuseColor = glm::dvec3(*kd);
+    if (specularColor || material) in.specularColor = glm::dvec3(effectiveSpecularColor());
+    in.emission = glm::dvec3(emission);
     in.shininess = shininess;
     in.model = specularModel;
     in.twoSided = twoSided;
@@ -119,7 +152,9 @@ SurfaceInput SceneState::surfaceInput(glm::dvec3 position, glm::dvec3 normal, gl
 }
 
 std::span<const std::string_view> stageParameters() {
-    static constexpr std::string_view NAMES[] = {"object", "normals", "object-color", "specular", "shininess"};
+    static constexpr std::string_view NAMES[] = {"object",        "normals",        "object-color", "specular",
+                                                 "shininess",     "material",       "ambient-color",
+                                                 "diffuse-color", "specular-color", "emission"};
     return NAMES;
 }
 
@@ -130,6 +165,12 @@ void applyStage(SceneState& s, Stage stage) {
     s.object.reset();
     s.normals.reset();
     s.objectColor.reset();
+    // ... its material ...
+    s.material.reset();
+    s.ambientColor.reset();
+    s.diffuseColor.reset();
+    s.specularColor.reset();
+    s.emission = glm::vec3(0.0f);
     // ... and its lights.
     LightSource light = SceneState::sheetLight();
     s.specular = 0.0f;
@@ -183,6 +224,15 @@ void applyStage(SceneState& s, Stage stage) {
             s.lights.push_back(point);
             s.lights.push_back(spot);
             s.specular = 0.5f;
+            break;
+        }
+        case Stage::Material: {
+            // MATERIALS.md: gold on the egg under the Red Book's light (white, from (0, 3, 3)
+            // towards the origin), where the highlight is yellow, not white.
+            constexpr int gold = materialIndex("gold");
+            s.material = gold;
+            s.shininess = namedMaterial(gold).shininess;
+            s.lights[0].direction = redBookLightDirection();
             break;
         }
     }

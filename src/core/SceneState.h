@@ -20,8 +20,9 @@
 namespace lightlab::core {
 
 // The sheet's four stages (keys 1-4) and the four of LIGHTING.md past it (keys 5-8).
-enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, Lights };
-constexpr int STAGES = 8;
+// Then MATERIALS.md's material stage (key 9).
+enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, Lights, Material };
+constexpr int STAGES = 9;
 // Where the sum of LIGHTING.md is evaluated: per fragment (Phong shading) or per vertex (Gouraud).
 enum class Shading { Fragment, Vertex };
 // A pisanka's motif edges: filtered over each pixel (figures) or each pixel the colour at its
@@ -78,7 +79,12 @@ struct SceneState {
     std::string patternName = "classic";     // its preset's name or file, for the title
     std::string patternFile;                 // the .toml file it came from, as given; empty for a preset
     OrnamentEdges ornamentEdges = OrnamentEdges::Smooth;
-    float specular = 0.0f;                   // k_s in [0, 1]
+    float specular = 0.0f;                   // k_s in [0, 1] (grey; a specular colour replaces it)
+    // MATERIALS.md's material: a named one of the table (an index into MATERIAL_NAMES), and the
+    // colours given one by one, each replacing the named material's (or C_m's, the grey k_s's).
+    std::optional<int> material;
+    std::optional<glm::vec3> ambientColor, diffuseColor, specularColor;  // k_a, k_d, k_s
+    glm::vec3 emission{0.0f};                // k_e
     float shininess = 32.0f;                 // alpha in [1, 1024]
     SpecularModel specularModel = SpecularModel::Phong;
     Shading shading = Shading::Fragment;
@@ -105,6 +111,15 @@ struct SceneState {
     int effectiveSlices() const;
     LightingModel lightingModel() const;  // the sheet's model of light 0 (Lighting.h)
     Light light() const { return {lights[0].color, lights[0].direction, lights[0].ambient}; }
+    // MATERIALS.md's k_a, k_d (nothing: C_m), k_s and k_e as the picture uses them: the one given,
+    // else the named material's, else the default.
+    std::optional<glm::vec3> effectiveAmbientColor() const;
+    std::optional<glm::vec3> effectiveDiffuseColor() const;
+    glm::vec3 effectiveSpecularColor() const;
+    // Whether anything of MATERIALS.md's colours differs from LIGHTING.md's C_m and grey k_s.
+    bool hasMaterial() const;
+    // Whether a highlight can show: some k_s > 0 and the specular term kept.
+    bool hasSpecular() const;
     // The terms the sum keeps: the ambient stage shows eq. 1, its ambient term alone.
     Terms effectiveTerms() const;
     // The width in pixels of the lines drawn in the picture (the axes, the normals): --line-width,
@@ -165,8 +180,8 @@ std::span<const std::string_view> stageParameters();
 
 // The names of the stages, objects and normal modes, in their enums' order (the options' and
 // scene files' words).
-inline constexpr std::array<std::string_view, STAGES> STAGE_NAMES = {"ambient",  "diffuse", "ellipsoid", "pisanka",
-                                                                     "specular", "point",   "spot",      "lights"};
+inline constexpr std::array<std::string_view, STAGES> STAGE_NAMES = {
+    "ambient", "diffuse", "ellipsoid", "pisanka", "specular", "point", "spot", "lights", "material"};
 inline constexpr std::array<std::string_view, OBJECT_KINDS> OBJECT_NAMES = {"cube", "ellipsoid", "hugelschaffer",
                                                                             "universal-egg", "pisanka"};
 inline constexpr std::array<std::string_view, 2> NORMALS_NAMES = {"flat", "smooth"};

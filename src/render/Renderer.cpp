@@ -31,11 +31,18 @@ enum LitUniform : std::size_t {
     SPECULAR_STRENGTH,
     SHININESS,
     INVERSE_GAMMA,
+    AMBIENT_COLOR,
+    AMBIENT_FROM_CM,
+    DIFFUSE_COLOR,
+    DIFFUSE_FROM_CM,
+    SPECULAR_COLOR,
+    EMISSION,
     LIGHTS  // then Lights[i].<field> for each light i and field, LIGHT_FIELDS per light
 };
 constexpr std::string_view SCALAR_UNIFORMS[LIGHTS] = {
     "projectionMatrix", "modelViewMatrix", "normalMatrix", "modelMatrix",
-    "Eye",              "DiffuseWeight",   "SpecularStrength", "Shininess", "InverseGamma"};
+    "Eye",              "DiffuseWeight",   "SpecularStrength", "Shininess", "InverseGamma",
+    "AmbientColor",     "AmbientFromCm",   "DiffuseColor",     "DiffuseFromCm", "SpecularColor", "Emission"};
 enum LightField : std::size_t { COLOR, AMBIENT, SOURCE, ATTENUATION, AXIS, SPOT, LIGHT_FIELDS };
 constexpr std::string_view LIGHT_FIELD_NAMES[LIGHT_FIELDS] = {"color",       "ambient", "source",
                                                               "attenuation", "axis",    "spot"};
@@ -92,7 +99,7 @@ ProgramLight programLight(const core::LightSource& light) {
     }
     return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
 }
-constexpr std::uint32_t KEY_FLAGS = 11, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
+constexpr std::uint32_t KEY_FLAGS = 12, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
@@ -154,9 +161,10 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state, const c
         directional = directional && kind == ProgramLight::Directional;
         layout |= ProgramKey(kind) << (2 * i);
     }
-    const bool specular = state.specular > 0.0f && state.effectiveTerms().specular;
+    const bool specular = state.hasSpecular();
     const bool blinn = specular && state.specularModel == core::SpecularModel::BlinnPhong;
-    const bool sheet = directional && !specular && count == 1;
+    const bool material = state.hasMaterial();
+    const bool sheet = directional && !specular && count == 1 && !material;
     const bool smoothOrnament = state.ornament() && state.ornamentEdges == core::OrnamentEdges::Smooth;
     // A mistake's own arithmetic (core::MistakenView), where it can show: the reflected vector's
     // sign and the back faces' highlight only with a Phong highlight.
@@ -165,25 +173,26 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state, const c
            ProgramKey(specular) << 2 | ProgramKey(blinn) << 3 | ProgramKey(state.twoSided) << 4 |
            ProgramKey(sheet) << 5 | ProgramKey(smoothOrnament) << 6 | ProgramKey(mistaken.lightSign) << 7 |
            ProgramKey(mistaken.noRenormalize) << 8 | ProgramKey(phong && mistaken.reflectSign) << 9 |
-           ProgramKey(specular && mistaken.backSpecular) << 10 | ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
+           ProgramKey(specular && mistaken.backSpecular) << 10 | ProgramKey(material) << 11 |
+           ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
 namespace {
 // The lit program of a key (Renderer::programKey's bits): GAMMA, GOURAUD, SPECULAR, BLINN_PHONG,
 // TWO_SIDED, SHEET, and LIGHTS as "LIGHT_POINT(0) LIGHT_SPOT(1) ..."; ORNAMENT with the
 // pattern's ornamentColor() appended.
-ShaderProgram litVariant(std::uint32_t key, std::string_view ornamentSource) {
+ShaderProgram litVariant(std::uint64_t key, std::string_view ornamentSource) {
     constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA",          "GOURAUD",      "SPECULAR",     "BLINN_PHONG",
                                                    "TWO_SIDED",      "SHEET",        "SMOOTH_ORNAMENT", "LIGHT_SIGN",
-                                                   "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR"};
+                                                   "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR", "MATERIAL"};
     std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
     for (std::uint32_t bit = 0; bit < KEY_FLAGS; ++bit)
         if (key >> bit & 1) defines[count++] = FLAGS[bit];
     std::string lights = "LIGHTS";
-    const std::uint32_t lightCount = key >> KEY_FLAGS & ((1u << KEY_COUNT_BITS) - 1);
-    for (std::uint32_t i = 0; i < lightCount; ++i) {
+    const std::uint64_t lightCount = key >> KEY_FLAGS & ((1u << KEY_COUNT_BITS) - 1);
+    for (std::uint64_t i = 0; i < lightCount; ++i) {
         lights += ' ';
         lights += PROGRAM_LIGHT_MACROS[key >> (KEY_LIGHTS + 2 * i) & 3];
         lights += '(';
@@ -235,6 +244,14 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
     p.setAt(SPECULAR_STRENGTH, terms.specular ? state.specular : 0.0f);
     p.setAt(SHININESS, state.shininess);
     p.setAt(INVERSE_GAMMA, 1.0f / state.gamma);
+    if (!state.hasMaterial()) return;
+    const auto ka = state.effectiveAmbientColor(), kd = state.effectiveDiffuseColor();
+    p.setAt(AMBIENT_COLOR, ka.value_or(glm::vec3(0.0f)));
+    p.setAt(AMBIENT_FROM_CM, ka ? 0.0f : 1.0f);
+    p.setAt(DIFFUSE_COLOR, kd.value_or(glm::vec3(0.0f)));
+    p.setAt(DIFFUSE_FROM_CM, kd ? 0.0f : 1.0f);
+    p.setAt(SPECULAR_COLOR, terms.specular ? state.effectiveSpecularColor() : glm::vec3(0.0f));
+    p.setAt(EMISSION, terms.emission ? state.emission : glm::vec3(0.0f));
 }
 
 DrawnRegion Renderer::screenRegion(const core::SceneState& state, const core::FrameView& frame, int width, int height,

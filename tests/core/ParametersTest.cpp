@@ -93,7 +93,7 @@ TEST(Parameters, RangesAreCheckedWithTheirWords) {
     EXPECT_EQ(error("eye", "0,0,0"), "must be X,Y,Z, three numbers in [-50, 50], not all zero");
     EXPECT_EQ(error("gamma", "3.5"), "must be a number in [1, 3]");
     EXPECT_EQ(error("shininess", "0"), "must be a number in [1, 1024]");
-    EXPECT_EQ(error("terms", "ambient,,diffuse"), "must be a comma-separated list of ambient, diffuse, specular (at least one)");
+    EXPECT_EQ(error("terms", "ambient,,diffuse"), "must be a comma-separated list of ambient, diffuse, specular, emission (at least one)");
     EXPECT_EQ(error("specular-model", "blinn"), "must be one of phong, blinn-phong");
     // Checked as the float it is stored in: these would pass in double.
     EXPECT_EQ(error("eye", "1e-50,0,0"), "must be X,Y,Z, three numbers in [-50, 50], not all zero");
@@ -208,11 +208,12 @@ TEST(Parameters, EggParametersApplyInTheirOrder) {
 
 TEST(Parameters, TermsAndFlags) {
     SceneState s = build({{"terms", "specular,diffuse"}, {"two-sided", "true"}, {"no-axes", "true"}});
-    EXPECT_EQ(s.terms, (Terms{false, true, true}));
+    EXPECT_EQ(s.terms, (Terms{false, true, true, false}));  // emission not listed: left out
     EXPECT_TRUE(s.twoSided);
     EXPECT_FALSE(s.axes);
     s = build({{"stage", "ambient"}, {"terms", "ambient,specular"}});
-    EXPECT_EQ(s.effectiveTerms(), (Terms{true, false, false}));  // the ambient stage is eq. 1
+    EXPECT_EQ(s.effectiveTerms(), (Terms{true, false, false, false}));  // the ambient stage is eq. 1
+    EXPECT_EQ(build({{"terms", "emission,diffuse"}}).terms, (Terms{false, true, false, true}));
 }
 
 TEST(Parameters, LightFieldsCoverTheKinds) {
@@ -271,7 +272,7 @@ TEST(Parameters, TheMeshRowsAreTheShapeAndItsColours) {
     std::vector<std::string> mesh;
     for (const Parameter& p : parameters())
         if (p.mesh) mesh.emplace_back(p.name);
-    EXPECT_EQ(mesh, (std::vector<std::string>{"stage", "object", "object-color", "egg-a", "egg-b", "egg-length", "egg-preset",
+    EXPECT_EQ(mesh, (std::vector<std::string>{"stage", "object", "object-color", "material", "ambient-color", "diffuse-color", "specular-color", "emission", "egg-a", "egg-b", "egg-length", "egg-preset",
                                               "egg-species", "egg-breadth", "egg-shift", "egg-d4", "pattern", "stacks",
                                               "slices", "normals", "mistake"}));
 }

@@ -11,6 +11,7 @@
 // so that a steep highlight (shininess up to 1024) or a hard spot edge, where a float shader and a
 // double reference may fall a fraction of a pixel apart, is left out. Each test counts what it
 // left out and requires that most probes were kept.
+#include "core/Materials.h"
 #include "core/RayCast.h"
 #include "render/EmbeddedShaders.h"
 #include "io/PatternFile.h"
@@ -80,7 +81,7 @@ std::optional<Sample> sample(const core::Mesh& mesh, core::SceneState s, int x, 
         const core::LightTerm& t = e.lighting.lights[i];
         const glm::dvec3 c(s.lights[i].color);
         if (specular) {
-            const glm::dvec3 h = t.attenuation * t.spot * c * (double(s.specular) * t.specular);
+            const glm::dvec3 h = t.attenuation * t.spot * c * (glm::dvec3(s.effectiveSpecularColor()) * t.specular);
             result.highlight = std::max(result.highlight, std::max({h.r, h.g, h.b}));
         }
         if (s.lights[i].kind != core::LightKind::Directional)
@@ -161,7 +162,16 @@ std::string describe(const core::SceneState& s) {
         << ", k_s " << s.specular << ", alpha " << s.shininess
         << (s.specularModel == core::SpecularModel::BlinnPhong ? " blinn-phong" : " phong") << ", gamma " << s.gamma
         << (s.twoSided ? ", two-sided" : "") << ", terms " << s.terms.ambient << s.terms.diffuse << s.terms.specular
-        << ", lights";
+        << s.terms.emission;
+    const auto colour = [&](const char* name, std::optional<glm::vec3> c) {
+        if (c) out << ", " << name << " " << c->r << "," << c->g << "," << c->b;
+    };
+    if (s.material) out << ", material " << core::MATERIAL_NAMES[std::size_t(*s.material)];
+    colour("k_a", s.ambientColor);
+    colour("k_d", s.diffuseColor);
+    colour("k_s", s.specularColor);
+    if (s.emission != glm::vec3(0.0f)) colour("k_e", s.emission);
+    out << ", lights";
     for (const core::LightSource& l : s.lights) {
         const bool point = l.kind == core::LightKind::Point;
         out << " [" << (l.kind == core::LightKind::Directional ? "dir" : point ? "point" : "spot")
@@ -231,6 +241,23 @@ core::SceneState randomScene(std::mt19937& random, float radius, int index) {
     return s;
 }
 
+// MATERIALS.md's colours at random on a random scene: a named material or none, then each colour
+// given or not, the emission, and the emission term kept or not.
+void randomMaterial(core::SceneState& s, std::mt19937& random) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const auto colour = [&] { return glm::vec3(unit(random), unit(random), unit(random)); };
+    if (unit(random) < 0.4f) {
+        s.material = int(unit(random) * float(core::MATERIAL_COUNT)) % core::MATERIAL_COUNT;
+        s.shininess = core::namedMaterial(*s.material).shininess;
+    }
+    if (unit(random) < 0.5f) s.ambientColor = colour();
+    if (unit(random) < 0.5f) s.diffuseColor = colour();
+    if (unit(random) < 0.5f) s.specularColor = colour();
+    if (unit(random) < 0.5f) s.emission = 0.4f * colour();
+    if (unit(random) < 0.2f) s.terms.emission = false;
+    if (!s.hasMaterial()) s.specularColor = colour();  // always something of MATERIALS.md
+}
+
 void expectMostKept(const Tally& t, int minimum) {
     EXPECT_GE(t.probed, minimum);
     // The steep pixels are the highlights' cores and hard spot edges: a small part of the object.
@@ -260,6 +287,40 @@ void randomCubes(core::Shading shading, std::uint32_t seed) {
 TEST_F(LightModelProbe, RandomCubesPerFragmentMatchTheReference) { randomCubes(core::Shading::Fragment, 20261214); }
 
 TEST_F(LightModelProbe, RandomCubesPerVertexMatchTheReference) { randomCubes(core::Shading::Vertex, 20261215); }
+
+// MATERIALS.md's k_a, k_d, k_s, k_e and the named materials on random cubes, both shadings.
+TEST_F(LightModelProbe, RandomMaterialsMatchTheReference) {
+    std::mt19937 random(20261222);
+    Tally tally;
+    for (int i = 0; i < 40; ++i) {
+        core::SceneState s = randomScene(random, 1.8f, i);
+        randomMaterial(s, random);
+        s.shading = i % 2 ? core::Shading::Vertex : core::Shading::Fragment;
+        checkPixels(s, 40, random, true, tally, "material scene " + std::to_string(i) + ": " + describe(s));
+        if (HasFatalFailure()) return;
+    }
+    expectMostKept(tally, 40 * 30);
+    EXPECT_GT(tally.highlighted, 60);
+}
+
+// Each of the 24 named materials on the egg under the Red Book's light, per fragment.
+TEST_F(LightModelProbe, NamedMaterialsOnTheEggMatchTheReference) {
+    std::mt19937 random(20261223);
+    Tally tally;
+    for (int m = 0; m < core::MATERIAL_COUNT; ++m) {
+        core::SceneState s;
+        core::applyStage(s, core::Stage::Material);
+        s.axes = false;
+        s.zoom = 2.0f;
+        s.material = m;
+        s.shininess = core::namedMaterial(m).shininess;
+        s.lights[0].ambient = core::REDBOOK_AMBIENT;
+        s.rotateY = float(15 * m);
+        checkPixels(s, 30, random, false, tally, std::string("material ") + std::string(core::MATERIAL_NAMES[std::size_t(m)]));
+        if (HasFatalFailure()) return;
+    }
+    expectMostKept(tally, 24 * 25);
+}
 
 // The eggs and the pisanka, smooth and finely tessellated, with specular light and point and
 // spot lights; the pisanka per vertex too (its light factor and highlight interpolated).

@@ -73,7 +73,7 @@ direction = [1, -1, 0]
     EXPECT_EQ(s.objectColor, glm::vec3(0, 1, 0));
     EXPECT_TRUE(s.twoSided);
     EXPECT_EQ(s.width, 1280);
-    EXPECT_EQ(s.terms, (core::Terms{false, true, true}));
+    EXPECT_EQ(s.terms, (core::Terms{false, true, true, false}));
     EXPECT_EQ(s.specular, 0.8f);  // the specular stage's, not given in the file
     ASSERT_EQ(s.lights.size(), 2u);
     const core::LightSource& spot = s.lights[0];
