@@ -85,7 +85,7 @@ set_tests_properties(cli.student_program_checked PROPERTIES LABELS cli TIMEOUT 6
 # with python3-pil).
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(lightlab_io_tests io/MeshFileTest.cpp io/PatternFileTest.cpp io/GlbTextureTest.cpp io/SceneFileTest.cpp
+add_executable(lightlab_io_tests io/MeshFileTest.cpp io/MaterialExportTest.cpp io/PatternFileTest.cpp io/GlbTextureTest.cpp io/SceneFileTest.cpp
                io/AddressTest.cpp io/AnimationTest.cpp io/LinearTimeTest.cpp io/EveryRowTest.cpp)
 target_include_directories(lightlab_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_io_tests PRIVATE lightlab_io lightlab_app assimp::assimp nlohmann_json::nlohmann_json

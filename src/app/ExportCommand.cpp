@@ -1,6 +1,7 @@
 // `lightlab export`: the object as a mesh file (OBJ, PLY, STL, GLB).
 #include "app/CommandSupport.h"
 #include "app/Commands.h"
+#include "core/Materials.h"
 #include "core/Ornament.h"
 #include "core/Shapes.h"
 #include "core/Text.h"
@@ -18,6 +19,21 @@ int runExport(const CommandLine& c) {
                                  meshBytes(c.state), meshAdvice(c.state), [&] { return core::makeObjectMesh(params); });
     const io::MeshFormat format = *io::meshFormatFromPath(c.output);  // checked with the options
     io::MeshFileOptions options{c.scale, nullptr};
+    // MATERIALS.md's colours as the file's material (OBJ's .mtl, GLB's material); the vertex
+    // colours then are k_d, which PLY keeps.
+    io::MeshMaterial material;
+    if (c.state.hasMaterial()) {
+        const glm::vec3 cm = params.color;
+        material.ambient = c.state.effectiveAmbientColor().value_or(cm);
+        material.diffuse = c.state.effectiveDiffuseColor().value_or(cm);
+        material.specular = c.state.effectiveSpecularColor();
+        material.emission = c.state.emission;
+        material.shininess = c.state.shininess;
+        if (c.state.material) material.name = std::string(core::MATERIAL_NAMES[std::size_t(*c.state.material)]);
+        if (!c.state.ornament())
+            for (core::Vertex& v : mesh.vertices) v.color = material.diffuse;
+        if (format == io::MeshFormat::Obj || format == io::MeshFormat::Glb) options.material = &material;
+    }
     core::Image texture;
     if (const core::Ornament* ornament = c.state.ornament()) {
         const float length = float(c.state.objectLength());
@@ -44,6 +60,10 @@ int runExport(const CommandLine& c) {
               << mesh.vertices.size() << " vertices, " << mesh.triangleCount() << " triangles";
     if (c.scale != 1.0) std::cout << ", scaled by " << c.scale;
     if (options.texture) std::cout << ", the ornament as a " << texture.width << " x " << texture.height << " texture";
+    if (options.material && format == io::MeshFormat::Obj)
+        std::cout << ", its material " << material.name << " in " << absolute(io::materialLibraryPath(c.output));
+    else if (options.material)
+        std::cout << ", its material " << material.name;
     std::cout << ")" << std::endl;
     return 0;
 }

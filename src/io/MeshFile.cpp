@@ -107,12 +107,20 @@ void checkTriangles(const core::Mesh& mesh, MeshFormat format) {
 // The position as every format writes it: scaled in double, rounded once to float.
 glm::vec3 scaledPosition(const core::Vertex& v, double scale) { return glm::vec3(glm::dvec3(v.position) * scale); }
 
-void writeObjBody(ChunkWriter& out, const core::Mesh& mesh, double scale) {
+void writeObjBody(ChunkWriter& out, const core::Mesh& mesh, double scale, const std::filesystem::path& path,
+                  const MeshMaterial* material) {
     out.text("# lightlab mesh: ");
     out.number(std::uint64_t(mesh.vertices.size()));
     out.text(" vertices, ");
     out.number(std::uint64_t(mesh.triangleCount()));
     out.text(" triangles, counter-clockwise outward\n");
+    if (material) {
+        out.text("mtllib ");
+        out.text(materialLibraryPath(path).filename().string());
+        out.text("\nusemtl ");
+        out.text(material->name);
+        out.text("\n");
+    }
     auto numbers = [&](std::string_view tag, std::initializer_list<float> values) {
         out.text(tag);
         for (float v : values) {
@@ -141,6 +149,30 @@ void writeObjBody(ChunkWriter& out, const core::Mesh& mesh, double scale) {
     }
 }
 
+
+// The .mtl of a material: MATERIALS.md's colours in the fixed-function model's words (illum 2:
+// ambient, diffuse and specular).
+void writeMtlBody(ChunkWriter& out, const MeshMaterial& m) {
+    out.text("# lightlab material (MATERIALS.md): k_a, k_d, k_s, alpha, k_e\nnewmtl ");
+    out.text(m.name);
+    out.text("\n");
+    auto colour = [&](std::string_view tag, glm::vec3 c) {
+        out.text(tag);
+        for (int k = 0; k < 3; ++k) {
+            out.text(" ");
+            out.number(c[k]);
+        }
+        out.text("\n");
+    };
+    colour("Ka", m.ambient);
+    colour("Kd", m.diffuse);
+    colour("Ks", m.specular);
+    out.text("Ns ");
+    out.number(m.shininess);
+    out.text("\n");
+    colour("Ke", m.emission);
+    out.text("illum 2\n");
+}
 
 void writePlyBody(ChunkWriter& out, const core::Mesh& mesh, double scale) {
     out.text("ply\nformat binary_little_endian 1.0\ncomment lightlab mesh, counter-clockwise outward\nelement vertex ");
@@ -220,7 +252,8 @@ struct GlbLayout {
     std::uint64_t binBytes() const { return (imageOffset() + imageBytes + 3) / 4 * 4; }
 };
 
-std::string glbJson(const core::Mesh& mesh, const GlbLayout& layout, glm::vec3 min, glm::vec3 max) {
+std::string glbJson(const core::Mesh& mesh, const GlbLayout& layout, glm::vec3 min, glm::vec3 max,
+                    const MeshMaterial* material) {
     const bool textured = layout.imageBytes > 0;
     const std::string vertexCount = std::to_string(mesh.vertices.size());
     std::string json = R"({"asset":{"version":"2.0","generator":"lightlab"},"scene":0,"scenes":[{"nodes":[0]}],)";
@@ -228,8 +261,25 @@ std::string glbJson(const core::Mesh& mesh, const GlbLayout& layout, glm::vec3 m
     json += textured ? R"("TEXCOORD_0":2},)" : R"("COLOR_0":2},)";
     json += R"("indices":3,"material":0,"mode":4}]}],)";
     // glTF's default material is fully metallic, which would show the vertex colours black.
-    json += R"("materials":[{"pbrMetallicRoughness":{"baseColorFactor":[1,1,1,1],"metallicFactor":0,)";
+    json += R"("materials":[{)";
+    if (material) {
+        json += R"("name":")" + material->name + R"(","emissiveFactor":)";
+        appendVec3(json, material->emission);
+        json += R"(,"extensions":{"KHR_materials_specular":{"specularColorFactor":)";
+        appendVec3(json, material->specular);
+        json += R"(}},"extras":{"ambient":)";
+        appendVec3(json, material->ambient);
+        json += R"(,"shininess":)";
+        appendNumber(json, double(material->shininess));
+        json += R"(},"pbrMetallicRoughness":{"baseColorFactor":)";
+        json += '[';
+        for (int k = 0; k < 3; ++k) appendNumber(json, double(material->diffuse[k])), json += ',';
+        json += R"(1],"metallicFactor":0,)";
+    } else {
+        json += R"("pbrMetallicRoughness":{"baseColorFactor":[1,1,1,1],"metallicFactor":0,)";
+    }
     json += textured ? R"("roughnessFactor":1,"baseColorTexture":{"index":0}}}],)" : R"("roughnessFactor":1}}],)";
+    if (material) json += R"("extensionsUsed":["KHR_materials_specular"],)";
     if (textured) {
         // Around the egg the texture repeats (the seam at t = 0 = 1); along it, it stops at the poles.
         json += R"("samplers":[{"magFilter":9729,"minFilter":9729,"wrapS":10497,"wrapT":33071}],)";
@@ -271,7 +321,7 @@ void writeGlbBody(ChunkWriter& out, const core::Mesh& mesh, const MeshFileOption
     const std::vector<std::uint8_t> png = options.texture ? encodePng(*options.texture) : std::vector<std::uint8_t>();
     const std::uint64_t stride = options.texture ? GLB_TEXTURED_STRIDE : GLB_VERTEX_STRIDE;
     const GlbLayout layout{stride, stride * mesh.vertices.size(), 4 * mesh.indices.size(), png.size()};
-    std::string json = glbJson(mesh, layout, min, max);
+    std::string json = glbJson(mesh, layout, min, max, options.material);
     json.resize((json.size() + 3) / 4 * 4, ' ');
     const std::uint64_t total = 12 + 8 + json.size() + 8 + layout.binBytes();
     if (total > std::numeric_limits<std::uint32_t>::max())
@@ -290,7 +340,8 @@ void writeGlbBody(ChunkWriter& out, const core::Mesh& mesh, const MeshFileOption
             out.value(v.surface.y);  // u: around the egg
             out.value(v.surface.x);  // v: along it, from the blunt end (the image's first row)
         } else {
-            for (int k = 0; k < 3; ++k) out.value(v.color[k]);
+            // With a material the diffuse colour is the material's factor: white vertices, not C_m twice.
+            for (int k = 0; k < 3; ++k) out.value(options.material ? 1.0f : v.color[k]);
         }
     }
     out.bytes(mesh.indices.data(), layout.indexBytes);
@@ -309,13 +360,24 @@ void writeMesh(const std::filesystem::path& path, const core::Mesh& mesh, MeshFo
     writeFileAtomically(path, [&](std::FILE* file) {
         ChunkWriter out(file, path);
         switch (format) {
-            case MeshFormat::Obj: writeObjBody(out, mesh, options.scale); break;
+            case MeshFormat::Obj: writeObjBody(out, mesh, options.scale, path, options.material); break;
             case MeshFormat::Ply: writePlyBody(out, mesh, options.scale); break;
             case MeshFormat::Stl: writeStlBody(out, mesh, options.scale); break;
             case MeshFormat::Glb: writeGlbBody(out, mesh, options); break;
         }
         out.flush();
     });
+    if (format == MeshFormat::Obj && options.material)
+        writeFileAtomically(materialLibraryPath(path), [&](std::FILE* file) {
+            ChunkWriter out(file, materialLibraryPath(path));
+            writeMtlBody(out, *options.material);
+            out.flush();
+        });
+}
+
+std::filesystem::path materialLibraryPath(const std::filesystem::path& obj) {
+    std::filesystem::path mtl = obj;
+    return mtl.replace_extension(".mtl");
 }
 
 }  // namespace lightlab::io

@@ -15,6 +15,11 @@
 //         so that the vertex colours show. With a texture (MeshFileOptions::texture): POSITION,
 //         NORMAL and TEXCOORD_0 (the surface coordinates) in a 32-byte stride, the PNG in a third
 //         view, and the material's baseColorTexture.
+// With a material (MeshFileOptions::material, MATERIALS.md's colours): .obj names "NAME.mtl"
+// (mtllib, usemtl) and writes it beside, with Ka, Kd, Ks, Ns, Ke and illum 2; .glb's material has
+// the diffuse colour as its baseColorFactor (and then white vertex colours), k_e as its
+// emissiveFactor and k_s as KHR_materials_specular's specularColorFactor, k_a and alpha in its
+// extras. PLY and STL have no material (PLY keeps the vertex colours).
 // Positions are object space (the solids' axis is X; glTF's +Y up is not imposed) times
 // `scale` in every format, for example 10 to print an egg 2.6 units long as 26 mm. Triangles
 // stay counter-clockwise seen from outside, normals stay unit length.
@@ -27,9 +32,20 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace lightlab::io {
+
+// MATERIALS.md's colours as a mesh file's material.
+struct MeshMaterial {
+    std::string name = "lightlab";  // the OBJ's newmtl, the glTF material's name
+    glm::vec3 ambient{0.0f}, diffuse{1.0f}, specular{0.0f}, emission{0.0f};  // k_a, k_d, k_s, k_e
+    float shininess = 32.0f;  // alpha: OBJ's Ns
+};
+
+// The .mtl file an .obj names beside it: "egg.obj" -> "egg.mtl".
+std::filesystem::path materialLibraryPath(const std::filesystem::path& obj);
 
 struct MeshFileOptions {
     double scale = 1.0;  // positions are multiplied by it (all formats); finite and > 0
@@ -37,6 +53,7 @@ struct MeshFileOptions {
     // by TEXCOORD_0 = the surface coordinates (t around, s along) and embedded as PNG; the vertices
     // then carry TEXCOORD_0 instead of COLOR_0. Other formats keep their vertex colours.
     const core::Image* texture = nullptr;
+    const MeshMaterial* material = nullptr;  // .obj and .glb
 };
 
 // Throws std::runtime_error naming the file when it cannot be written (and leaves no file
