@@ -116,10 +116,20 @@ for f in "$out"/.gallery/mistake-*.png; do
   labels+=(-label "$name" "$f")
 done
 montage "${labels[@]}" -tile 4x -geometry +4+4 -background black -fill white "$out/gallery-mistakes.png"
+echo "Materials: the Red Book's 24 on the egg, laid out as its teapots' plate (a column a kind, top to bottom)"
+mapfile -t materials < <("$bin" help options | grep -o 'one of emerald[^|]*' | head -1 | sed 's/one of //; s/, /\n/g')
+for i in $(seq 0 23); do
+  kind=$((i / 6)) row=$((i % 6))
+  shot ".gallery/material-$row$kind-${materials[$i]}" --stage material --material "${materials[$i]}" --ambient 0.2 \
+    --specular-model blinn-phong --zoom 2.4 --rotate-x 10 --rotate-y 25 --no-axes --samples 4 --width 240 --height 180
+done
+labels=()
+for f in "$out"/.gallery/material-*.png; do base=$(basename "$f" .png); labels+=(-label "${base#material-??-}" "$f"); done
+montage "${labels[@]}" -tile 4x -geometry +4+4 -background black -fill white "$out/gallery-materials.png"
 echo "A check: a screenshot with a mistake, and the differences' picture lightlab check writes"
 "$bin" render --rotate-x 35 --rotate-y 40 --width 400 --height 300 --background 0.2,0.3,0.3 --mistake normal-matrix \
   -o "$work/mine.png" >/dev/null
 "$bin" check "$work/mine.png" --rotate-x 35 --rotate-y 40 -o "$out/gallery-check.png" >/dev/null || true
 rm -rf "$out/.gallery"
 echo "  wrote $out/gallery-pisanki.png, $out/gallery-eggs.png, $out/gallery-real-eggs.png, $out/gallery-edges.png," \
-  "$out/gallery-mistakes.png, $out/gallery-check.png, $out/turntable.gif and $out/egg-morphospace.png"
+  "$out/gallery-mistakes.png, $out/gallery-materials.png, $out/gallery-check.png, $out/turntable.gif and $out/egg-morphospace.png"
