@@ -32,6 +32,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/CheckSearch.cpp
   src/core/CheckMasks.cpp
   src/core/Materials.cpp
+  src/core/Texture.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp
@@ -47,6 +48,7 @@ set(LIGHTLAB_RENDER_SOURCES
   src/render/Framebuffer.cpp
   src/render/Renderer.cpp
   src/render/OrnamentShader.cpp
+  src/render/MapTexture.cpp
 )
 set(LIGHTLAB_APP_SOURCES
   src/app/Options.cpp

@@ -23,9 +23,14 @@
 //   MATERIAL     MATERIALS.md's colours per term: k_a * sum C_i A_i + k_d * sum C_i d_i (each times
 //                att_i * spot_i), the highlight times the colour k_s, and k_e (lit.frag, lit.vert);
 //                without it k_a = k_d = C_m and k_s is grey, in the order of operations above.
+//   DIFFUSE_MAP, SPECULAR_MAP, EMISSION_MAP  MATERIALS.md's maps (with MATERIAL; lit.frag samples
+//                them, MAPS is defined where any is)
 //   LIGHT_SIGN, REFLECT_SIGN, BACK_SPECULAR (and lit.frag's NO_RENORMALIZE): a student's mistake
 //                drawn on purpose (--mistake, src/core/Mistake.h), never in a correct picture.
 #define MAX_LIGHTS 8
+#if defined(DIFFUSE_MAP) || defined(SPECULAR_MAP) || defined(EMISSION_MAP)
+#define MAPS 1
+#endif
 
 struct Light {
     vec3 color;        // C_i

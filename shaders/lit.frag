@@ -17,9 +17,28 @@ in vec3 vFactor;
 in vec3 vDiffuseFactor;
 #endif
 in vec3 vHighlight;
+#elif defined(MAPS)
+in vec3 vLit;        // P of MATERIALS.md: clamp(sum of the untextured k_a A_i + k_d d_i), per vertex
+in vec3 vHighlight;  // H: clamp(sum of k_s s_i), per vertex
 #else
 in vec3 vColor;
 #endif
+#endif
+
+#ifdef MAPS
+// MATERIALS.md's maps at (u, v) = (t, s) of the surface coordinates, repeated; each unit's wrap
+// and filter are the texture's own (src/render/MapTexture.cpp).
+uniform vec2 TextureRepeat;
+uniform float EmissionMapWeight;  // 1, or 0 without the emission term
+#endif
+#ifdef DIFFUSE_MAP
+uniform sampler2D DiffuseMap;
+#endif
+#ifdef SPECULAR_MAP
+uniform sampler2D SpecularMap;
+#endif
+#ifdef EMISSION_MAP
+uniform sampler2D EmissionMap;
 #endif
 
 #ifdef GAMMA
@@ -36,13 +55,37 @@ vec3 ornamentColor(vec3 baseColor, float s, float t, float rho);
 #endif
 
 void main() {
+#ifdef MAPS
+    vec2 uv = vSurface.yx * TextureRepeat;
+#ifdef DIFFUSE_MAP
+    vec3 D = texture(DiffuseMap, uv).rgb;
+#else
+    const vec3 D = vec3(1.0);
+#endif
+#ifdef SPECULAR_MAP
+    vec3 S = texture(SpecularMap, uv).rgb;
+#else
+    const vec3 S = vec3(1.0);
+#endif
+#ifdef EMISSION_MAP
+    vec3 E = texture(EmissionMap, uv).rgb * EmissionMapWeight;
+#else
+    const vec3 E = vec3(0.0);
+#endif
+#endif
 #ifdef ORNAMENT
     vec3 materialColor = ornamentColor(kolorek, vSurface.x, vSurface.y, vRho);
 #else
     vec3 materialColor = kolorek;  // no ornament: a program of its own, without the motif loop
 #endif
 #ifdef GOURAUD
-#if defined(ORNAMENT) && defined(MATERIAL)
+#if defined(ORNAMENT) && defined(MAPS)
+    // C_m varies inside the triangle: the light's parts interpolated, P left unclamped.
+    vec3 color = clamp(Emission + E + D * (ambientColor(materialColor) * vFactor + diffuseColor(materialColor) * vDiffuseFactor) +
+                       S * vHighlight, 0.0, 1.0);
+#elif defined(MAPS)
+    vec3 color = clamp(Emission + E + D * vLit + S * vHighlight, 0.0, 1.0);
+#elif defined(ORNAMENT) && defined(MATERIAL)
     vec3 color = clamp(Emission + ambientColor(materialColor) * vFactor + diffuseColor(materialColor) * vDiffuseFactor +
                        vHighlight, 0.0, 1.0);
 #elif defined(ORNAMENT)
@@ -54,11 +97,20 @@ void main() {
     vec3 lit, shine;
     // Interpolation shortens the normal between vertices: renormalise before the dot products.
 #ifdef NO_RENORMALIZE
-    lightSum(vPosition, vNormal, materialColor, lit, shine);  // the mistake no-renormalize, on purpose
+    vec3 n = vNormal;  // the mistake no-renormalize, on purpose
 #else
-    lightSum(vPosition, normalize(vNormal), materialColor, lit, shine);
+    vec3 n = normalize(vNormal);
 #endif
-#ifdef MATERIAL
+#ifdef MAPS
+    vec3 diffuseLit;
+    lightParts(vPosition, n, materialColor, lit, diffuseLit, shine);
+    vec3 color = clamp(Emission + E + D * (ambientColor(materialColor) * lit + diffuseColor(materialColor) * diffuseLit) +
+                       S * shine, 0.0, 1.0);
+#else
+    lightSum(vPosition, n, materialColor, lit, shine);
+#endif
+#if defined(MAPS)
+#elif defined(MATERIAL)
     vec3 color = clamp(Emission + lit + shine, 0.0, 1.0);
 #else
     vec3 color = clamp(lit + shine, 0.0, 1.0);

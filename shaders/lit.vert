@@ -31,6 +31,9 @@ out vec3 vFactor;
 out vec3 vDiffuseFactor;  // MATERIAL: vFactor is sum C_i A_i, this sum C_i d_i (lighting.glsl's lightParts)
 #endif
 out vec3 vHighlight;
+#elif defined(MAPS)
+out vec3 vLit;  // MATERIALS.md's P and H, for the fragment's texels (lit.frag)
+out vec3 vHighlight;
 #else
 out vec3 vColor;
 #endif
@@ -51,6 +54,10 @@ void main() {
     lightSum(vPosition, normalize(vNormal), vec3(1.0), lit, shine);
     vFactor = lit;
     vHighlight = shine;
+#elif defined(MAPS)
+    lightSum(vPosition, normalize(vNormal), color, lit, shine);
+    vLit = clamp(lit, 0.0, 1.0);
+    vHighlight = clamp(shine, 0.0, 1.0);
 #elif defined(MATERIAL)
     lightSum(vPosition, normalize(vNormal), color, lit, shine);
     vColor = clamp(Emission + lit + shine, 0.0, 1.0);

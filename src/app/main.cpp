@@ -5,6 +5,8 @@
 #include "app/Commands.h"
 #include "app/Options.h"
 #include "core/Text.h"
+#include "core/Texture.h"
+#include "io/Jpeg.h"
 
 #include <csignal>
 #include <iostream>
@@ -20,6 +22,10 @@ int fail(int status, const std::string& message) {
 }
 
 int run(int argc, char** argv) {
+    // MATERIALS.md's maps from files (--texture FILE): a PNG or JPEG, as a screenshot is read.
+    lightlab::core::setTextureLoader([](const std::string& file) {
+        return std::make_shared<const lightlab::core::Image>(lightlab::io::readPicture(file));
+    });
     std::optional<CommandLine> commandLine;
     try {
         commandLine = parseCommandLine(argc, argv);

@@ -8,7 +8,9 @@
 //   color     C_m, the material colour, each channel in [0, 1]
 //   normal    unit length in object space (zero only for unlit lines)
 //   surface   (s, t): s in [0, 1] along the solid from its start (x min) to its end (x max),
-//             t in [0, 1] the angle around the X axis as a fraction of a turn; (0, 0) on the cube.
+//             t in [0, 1] the angle around the X axis as a fraction of a turn; on the cube (v, u) of
+//             MATERIALS.md's face table. So (t, s) is MATERIALS.md's texture coordinates (u, v) on
+//             every mesh (textureCoordinates).
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -22,6 +24,9 @@ struct Vertex {
     glm::vec3 normal;
     glm::vec2 surface;
 };
+
+// MATERIALS.md's (u, v) of a vertex: u around (to the right on a cube's face), v along (down).
+inline glm::vec2 textureCoordinates(const Vertex& v) { return {v.surface.y, v.surface.x}; }
 
 enum class Primitive { Triangles, Lines };
 

@@ -30,6 +30,24 @@ constexpr std::array<std::string_view, 10> EGG_PRESET_CHOICES = {"hen",         
 
 LightSource& light0(SceneState& s) { return s.lights[0]; }
 
+// A lighting map's row: a built-in image's name, a PNG or JPEG file, or "none".
+void setMap(TextureMap& map, const std::string& source) {
+    if (source == "none") {
+        map = {};
+        return;
+    }
+    try {
+        map = {source, loadTexture(source)};
+    } catch (const std::runtime_error& e) {
+        throw ParameterError(e.what());
+    }
+}
+
+std::optional<ParameterValue> mapSource(const TextureMap& map) {
+    if (!map) return std::nullopt;
+    return map.source;
+}
+
 // The rows. Setters get values already checked against the row's type and range.
 const Parameter PARAMETERS[] = {
     {.name = "stage", .type = T::Choice, .valueName = "S", .choices = STAGE_NAMES, .defaultText = "diffuse",
@@ -162,6 +180,48 @@ const Parameter PARAMETERS[] = {
          return of(s.emission);
      },
      .mesh = true},
+    {.name = "texture", .type = T::Name, .valueName = "FILE", .defaultText = "none",
+     .help = "the diffuse map (MATERIALS.md): a PNG or JPEG, or a built-in image (grid, checker), multiplies k_a and "
+             "k_d; none: no map",
+     .title = "texture",
+     .set = [](SceneState& s, const Value& v) { setMap(s.textures.diffuse, text(v)); },
+     .get = [](const SceneState& s) { return mapSource(s.textures.diffuse); },
+     .mesh = true},
+    {.name = "specular-map", .type = T::Name, .valueName = "FILE", .defaultText = "none",
+     .help = "the specular map: multiplies k_s, so that the highlight shows only where the image is bright",
+     .set = [](SceneState& s, const Value& v) { setMap(s.textures.specular, text(v)); },
+     .get = [](const SceneState& s) { return mapSource(s.textures.specular); },
+     .mesh = true},
+    {.name = "emission-map", .type = T::Name, .valueName = "FILE", .defaultText = "none",
+     .help = "the emission map: added to k_e, unlit (the image glows)",
+     .set = [](SceneState& s, const Value& v) { setMap(s.textures.emission, text(v)); },
+     .get = [](const SceneState& s) { return mapSource(s.textures.emission); },
+     .mesh = true},
+    {.name = "texture-filter", .type = T::Choice, .valueName = "F", .choices = TEXTURE_FILTER_NAMES,
+     .defaultText = "mipmap",
+     .help = "how the maps are sampled: nearest texel, linear (bilinear) or mipmap (trilinear over box-filtered levels)",
+     .set = [](SceneState& s, const Value& v) { s.textures.filter = TextureFilter(indexOf(TEXTURE_FILTER_NAMES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.textures.any()) return std::nullopt;
+         return std::string(TEXTURE_FILTER_NAMES[std::size_t(s.textures.filter)]);
+     }},
+    {.name = "texture-wrap", .type = T::Choice, .valueName = "W", .choices = TEXTURE_WRAP_NAMES, .defaultText = "repeat",
+     .help = "outside [0, 1]: the image repeated, its edge texels clamped, or mirrored",
+     .set = [](SceneState& s, const Value& v) { s.textures.wrap = TextureWrap(indexOf(TEXTURE_WRAP_NAMES, v)); },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.textures.any()) return std::nullopt;
+         return std::string(TEXTURE_WRAP_NAMES[std::size_t(s.textures.wrap)]);
+     }},
+    {.name = "texture-repeat", .type = T::Pair, .valueName = "U,V", .lo = 0.01, .hi = 1000, .defaultText = "1,1",
+     .help = "the image repeated U times around (a cube face: across) and V times along",
+     .set =
+         [](SceneState& s, const Value& v) {
+             s.textures.repeat = {float(numbers(v)[0]), float(numbers(v)[1])};
+         },
+     .get = [](const SceneState& s) -> std::optional<Value> {
+         if (!s.textures.any()) return std::nullopt;
+         return std::vector<double>{s.textures.repeat.x, s.textures.repeat.y};
+     }},
     {.name = "rotate-x", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
      .help = "rot_x in degrees",
      .set = [](SceneState& s, const Value& v) { s.rotateX = float(number(v)); },

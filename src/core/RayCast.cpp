@@ -56,6 +56,32 @@ std::optional<RayHit> castPixel(const Mesh& mesh, const SceneState& s, int x, in
     return best;
 }
 
+SurfaceInput mappedInput(SurfaceInput in, const MapSamples& maps) {
+    const glm::dvec3 ka = in.ka(), kd = in.kd(), ks = in.ks();
+    if (maps.diffuse) {
+        in.ambientColor = ka * maps.diffuse->value;
+        in.diffuseColor = kd * maps.diffuse->value;
+    }
+    if (maps.specular) in.specularColor = ks * maps.specular->value;
+    if (maps.emission) in.emission += maps.emission->value;
+    return in;
+}
+
+MapSamples sampleMaps(const SceneState& s, glm::vec2 surface) {
+    MapSamples m;
+    const Textures& t = s.textures;
+    m.uv = glm::dvec2(surface.y, surface.x) * glm::dvec2(t.repeat);
+    const TextureFilter filter = t.filter == TextureFilter::Nearest ? TextureFilter::Nearest : TextureFilter::Linear;
+    const auto sample = [&](const TextureMap& map) -> std::optional<TextureSample> {
+        if (!map) return std::nullopt;
+        return sampleTexture(*map.image, m.uv, filter, t.wrap, s.gamma);
+    };
+    m.diffuse = sample(t.diffuse);
+    m.specular = sample(t.specular);
+    m.emission = sample(t.emission);
+    return m;
+}
+
 PixelExplanation explainHit(const SceneState& s, const RayHit& hit) {
     PixelExplanation e;
     e.materialColor = hit.color;
@@ -71,7 +97,12 @@ PixelExplanation explainHit(const SceneState& s, const RayHit& hit) {
     e.unclamped = e.materialColor * light.color * (light.ambient + e.diffuse);
     e.color = shade(s.lightingModel(), light, e.materialColor, e.worldNormal);
     const glm::dvec3 n = glm::normalize(glm::dvec3(normalMatrix(modelMatrix(s)) * hit.objectNormal));
-    e.lighting = evaluateLighting(s.surfaceInput(glm::dvec3(hit.worldPosition), n, glm::dvec3(e.materialColor)), s.lights);
+    SurfaceInput in = s.surfaceInput(glm::dvec3(hit.worldPosition), n, glm::dvec3(e.materialColor));
+    if (s.textures.any()) {
+        e.maps = sampleMaps(s, hit.surface);
+        in = mappedInput(in, *e.maps);
+    }
+    e.lighting = evaluateLighting(in, s.lights);
     e.output = applyGamma(e.lighting.color, s.gamma);
     return e;
 }

@@ -25,6 +25,19 @@ struct RayHit {
 // (x, y), counted from the top-left corner, meets; nothing when it meets none.
 std::optional<RayHit> castPixel(const Mesh& mesh, const SceneState& state, int x, int y);
 
+// MATERIALS.md's maps at a hit: the coordinates and each map's sample (nearest or linear; a
+// mipmapped map's level 0 linear sample, what a magnified pixel shows).
+struct MapSamples {
+    glm::dvec2 uv{0.0};  // (t, s) times the repeats, before wrapping
+    std::optional<TextureSample> diffuse, specular, emission;  // D, S, E
+};
+
+// The surface's input with the maps applied: k_a * D, k_d * D, k_s * S, k_e + E.
+SurfaceInput mappedInput(SurfaceInput in, const MapSamples& maps);
+
+// The maps' samples at surface coordinates (s, t) of a state's object.
+MapSamples sampleMaps(const SceneState& state, glm::vec2 surface);
+
 // The terms of the equations at a hit.
 struct PixelExplanation {
     glm::vec3 materialColor{0.0f};  // C_m (the ornament's colour on a pisanka)
@@ -37,6 +50,7 @@ struct PixelExplanation {
     // The whole model of LIGHTING.md at the point (every light, specular, terms), in double.
     LightingResult lighting;
     glm::dvec3 output{0.0};         // C_out = lighting.color ^ (1 / gamma): what the pixel holds
+    std::optional<MapSamples> maps;  // where the state has lighting maps
 };
 
 PixelExplanation explainHit(const SceneState& state, const RayHit& hit);

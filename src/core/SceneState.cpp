@@ -42,6 +42,7 @@ ObjectKind SceneState::effectiveObject() const {
         case Stage::Pisanka: return ObjectKind::Pisanka;
         case Stage::Lights: return ObjectKind::UniversalEgg;
         case Stage::Material: return ObjectKind::Hugelschaffer;
+        case Stage::Texture: return ObjectKind::Ellipsoid;
     }
     return ObjectKind::Cube;
 }
@@ -68,11 +69,13 @@ NormalMode SceneState::effectiveNormals() const {
 
 int SceneState::effectiveStacks() const {
     if (stacks) return *stacks;
+    if (stage == Stage::Texture && !object) return 64;  // fine enough for the grid's lines
     return isEgg() ? 96 : 50;  // MakeEgg(1.3, 0.7, 50, 10)
 }
 
 int SceneState::effectiveSlices() const {
     if (slices) return *slices;
+    if (stage == Stage::Texture && !object) return 64;
     return isEgg() ? 96 : 10;
 }
 
@@ -120,7 +123,7 @@ glm::vec3 SceneState::effectiveSpecularColor() const {
 }
 
 bool SceneState::hasMaterial() const {
-    return material || ambientColor || diffuseColor || specularColor || emission != glm::vec3(0.0f);
+    return material || ambientColor || diffuseColor || specularColor || emission != glm::vec3(0.0f) || textures.any();
 }
 
 bool SceneState::hasSpecular() const {
@@ -171,6 +174,7 @@ void applyStage(SceneState& s, Stage stage) {
     s.diffuseColor.reset();
     s.specularColor.reset();
     s.emission = glm::vec3(0.0f);
+    s.textures = {};
     // ... and its lights.
     LightSource light = SceneState::sheetLight();
     s.specular = 0.0f;
@@ -235,6 +239,13 @@ void applyStage(SceneState& s, Stage stage) {
             s.lights[0].direction = redBookLightDirection();
             break;
         }
+        case Stage::Texture:
+            // The sheet's ellipsoid with the UV test grid, mipmapped, smooth, lit from the upper left.
+            s.normals = NormalMode::Smooth;
+            s.objectColor = glm::vec3(1.0f);
+            s.textures.diffuse = {"grid", loadTexture("grid")};
+            s.lights[0].direction = glm::normalize(glm::vec3(0.4f, -1.0f, -0.6f));
+            break;
     }
     s.lights[0].ambient = ambient;
 }

@@ -8,6 +8,7 @@
 #include "core/Mistake.h"
 #include "core/Ornament.h"
 #include "core/Revolution.h"
+#include "core/Texture.h"
 
 #include <array>
 #include <glm/mat3x3.hpp>
@@ -20,9 +21,9 @@
 namespace lightlab::core {
 
 // The sheet's four stages (keys 1-4) and the four of LIGHTING.md past it (keys 5-8).
-// Then MATERIALS.md's material stage (key 9).
-enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, Lights, Material };
-constexpr int STAGES = 9;
+// Then MATERIALS.md's material and texture stages (keys 9 and 0).
+enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, Lights, Material, Texture };
+constexpr int STAGES = 10;
 // Where the sum of LIGHTING.md is evaluated: per fragment (Phong shading) or per vertex (Gouraud).
 enum class Shading { Fragment, Vertex };
 // A pisanka's motif edges: filtered over each pixel (figures) or each pixel the colour at its
@@ -85,6 +86,7 @@ struct SceneState {
     std::optional<int> material;
     std::optional<glm::vec3> ambientColor, diffuseColor, specularColor;  // k_a, k_d, k_s
     glm::vec3 emission{0.0f};                // k_e
+    Textures textures;                       // MATERIALS.md's diffuse, specular and emission maps
     float shininess = 32.0f;                 // alpha in [1, 1024]
     SpecularModel specularModel = SpecularModel::Phong;
     Shading shading = Shading::Fragment;
@@ -117,7 +119,7 @@ struct SceneState {
     std::optional<glm::vec3> effectiveDiffuseColor() const;
     glm::vec3 effectiveSpecularColor() const;
     // Whether anything of MATERIALS.md's colours differs from LIGHTING.md's C_m and grey k_s.
-    bool hasMaterial() const;
+    bool hasMaterial() const;  // (a map included)
     // Whether a highlight can show: some k_s > 0 and the specular term kept.
     bool hasSpecular() const;
     // The terms the sum keeps: the ambient stage shows eq. 1, its ambient term alone.
@@ -181,7 +183,7 @@ std::span<const std::string_view> stageParameters();
 // The names of the stages, objects and normal modes, in their enums' order (the options' and
 // scene files' words).
 inline constexpr std::array<std::string_view, STAGES> STAGE_NAMES = {
-    "ambient", "diffuse", "ellipsoid", "pisanka", "specular", "point", "spot", "lights", "material"};
+    "ambient", "diffuse", "ellipsoid", "pisanka", "specular", "point", "spot", "lights", "material", "texture"};
 inline constexpr std::array<std::string_view, OBJECT_KINDS> OBJECT_NAMES = {"cube", "ellipsoid", "hugelschaffer",
                                                                             "universal-egg", "pisanka"};
 inline constexpr std::array<std::string_view, 2> NORMALS_NAMES = {"flat", "smooth"};

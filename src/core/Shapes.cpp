@@ -5,6 +5,16 @@
 
 namespace lightlab::core {
 
+glm::vec2 cubeTextureCoordinates(glm::vec3 p, glm::vec3 n) {
+    // MATERIALS.md's table: each face the whole image, upright as seen from outside.
+    if (n.z > 0.5f) return {(p.x + 1) / 2, (1 - p.y) / 2};
+    if (n.z < -0.5f) return {(1 - p.x) / 2, (1 - p.y) / 2};
+    if (n.x > 0.5f) return {(1 - p.z) / 2, (1 - p.y) / 2};
+    if (n.x < -0.5f) return {(p.z + 1) / 2, (1 - p.y) / 2};
+    if (n.y > 0.5f) return {(p.x + 1) / 2, (p.z + 1) / 2};
+    return {(p.x + 1) / 2, (1 - p.z) / 2};
+}
+
 Mesh makeCube(glm::vec3 color) {
     // Each face: its normal n and two edge directions u, v with u x v = n, so the corners
     // -u-v, +u-v, +u+v, -u+v wind counter-clockwise seen from outside.
@@ -19,8 +29,11 @@ Mesh makeCube(glm::vec3 color) {
     mesh.indices.reserve(36);
     for (const Face& f : FACES) {
         const auto base = std::uint32_t(mesh.vertices.size());
-        for (glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
-            mesh.vertices.push_back({f.n + c.x * f.u + c.y * f.v, color, f.n, glm::vec2(0.0f)});
+        for (glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+            const glm::vec3 p = f.n + c.x * f.u + c.y * f.v;
+            const glm::vec2 uv = cubeTextureCoordinates(p, f.n);
+            mesh.vertices.push_back({p, color, f.n, glm::vec2(uv.y, uv.x)});  // surface (s, t) = (v, u)
+        }
         mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
     return mesh;

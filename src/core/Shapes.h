@@ -11,6 +11,8 @@ namespace lightlab::core {
 // Centred at the origin, spanning [-1, 1] on each axis: 6 faces of 4 vertices (24), 12 triangles,
 // each face with its own outward normal and surface (0, 0); all one colour, as the sheet's cube.
 Mesh makeCube(glm::vec3 color);
+// MATERIALS.md's (u, v) at point p of the cube [-1, 1]^3 on the face with normal n.
+glm::vec2 cubeTextureCoordinates(glm::vec3 p, glm::vec3 n);
 
 // Lines from the origin along +X (red), +Y (green), +Z (blue), `length` long, drawn unlit: their
 // normals are zero and never reach the lighting equations (the sheet's error 3).

@@ -37,12 +37,18 @@ enum LitUniform : std::size_t {
     DIFFUSE_FROM_CM,
     SPECULAR_COLOR,
     EMISSION,
+    TEXTURE_REPEAT,
+    EMISSION_MAP_WEIGHT,
+    DIFFUSE_MAP,
+    SPECULAR_MAP,
+    EMISSION_MAP,
     LIGHTS  // then Lights[i].<field> for each light i and field, LIGHT_FIELDS per light
 };
 constexpr std::string_view SCALAR_UNIFORMS[LIGHTS] = {
     "projectionMatrix", "modelViewMatrix", "normalMatrix", "modelMatrix",
     "Eye",              "DiffuseWeight",   "SpecularStrength", "Shininess", "InverseGamma",
-    "AmbientColor",     "AmbientFromCm",   "DiffuseColor",     "DiffuseFromCm", "SpecularColor", "Emission"};
+    "AmbientColor",     "AmbientFromCm",   "DiffuseColor",     "DiffuseFromCm", "SpecularColor", "Emission",
+    "TextureRepeat",    "EmissionMapWeight", "DiffuseMap",     "SpecularMap",   "EmissionMap"};
 enum LightField : std::size_t { COLOR, AMBIENT, SOURCE, ATTENUATION, AXIS, SPOT, LIGHT_FIELDS };
 constexpr std::string_view LIGHT_FIELD_NAMES[LIGHT_FIELDS] = {"color",       "ambient", "source",
                                                               "attenuation", "axis",    "spot"};
@@ -99,7 +105,7 @@ ProgramLight programLight(const core::LightSource& light) {
     }
     return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
 }
-constexpr std::uint32_t KEY_FLAGS = 12, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
+constexpr std::uint32_t KEY_FLAGS = 15, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
@@ -174,6 +180,8 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state, const c
            ProgramKey(sheet) << 5 | ProgramKey(smoothOrnament) << 6 | ProgramKey(mistaken.lightSign) << 7 |
            ProgramKey(mistaken.noRenormalize) << 8 | ProgramKey(phong && mistaken.reflectSign) << 9 |
            ProgramKey(specular && mistaken.backSpecular) << 10 | ProgramKey(material) << 11 |
+           ProgramKey(bool(state.textures.diffuse)) << 12 | ProgramKey(bool(state.textures.specular)) << 13 |
+           ProgramKey(bool(state.textures.emission)) << 14 |
            ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
@@ -184,7 +192,8 @@ namespace {
 ShaderProgram litVariant(std::uint64_t key, std::string_view ornamentSource) {
     constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA",          "GOURAUD",      "SPECULAR",     "BLINN_PHONG",
                                                    "TWO_SIDED",      "SHEET",        "SMOOTH_ORNAMENT", "LIGHT_SIGN",
-                                                   "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR", "MATERIAL"};
+                                                   "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR", "MATERIAL",
+                                                   "DIFFUSE_MAP",    "SPECULAR_MAP", "EMISSION_MAP"};
     std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
@@ -252,6 +261,12 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
     p.setAt(DIFFUSE_FROM_CM, kd ? 0.0f : 1.0f);
     p.setAt(SPECULAR_COLOR, terms.specular ? state.effectiveSpecularColor() : glm::vec3(0.0f));
     p.setAt(EMISSION, terms.emission ? state.emission : glm::vec3(0.0f));
+    if (!state.textures.any()) return;
+    p.setAt(TEXTURE_REPEAT, state.textures.repeat);
+    p.setAt(EMISSION_MAP_WEIGHT, terms.emission ? 1.0f : 0.0f);
+    p.setAt(DIFFUSE_MAP, 0);
+    p.setAt(SPECULAR_MAP, 1);
+    p.setAt(EMISSION_MAP, 2);
 }
 
 DrawnRegion Renderer::screenRegion(const core::SceneState& state, const core::FrameView& frame, int width, int height,
@@ -336,6 +351,12 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     lit.setAt(NORMAL_MATRIX, mistaken.normalMatrix);
     lit.setAt(MODEL, mistaken.lightingModel);
     setLighting(lit, state, mistaken.eye);
+    const core::TextureMap* maps[3] = {&state.textures.diffuse, &state.textures.specular, &state.textures.emission};
+    // Each prepared on unit 0 first (an upload binds there), then all bound to their units.
+    for (int unit = 0; unit < 3; ++unit)
+        if (*maps[unit]) mMaps[unit].prepare(*maps[unit], state.textures.filter, state.textures.wrap, state.gamma);
+    for (int unit = 0; unit < 3; ++unit)
+        if (*maps[unit]) mMaps[unit].bind(unit);
     mObject->draw();
 
     const float lineRadius = std::max(0.0f, 0.5f * state.pictureLineWidth() - 0.5f);  // 0: one pixel

@@ -11,6 +11,7 @@
 #include "core/SceneState.h"
 #include "render/Framebuffer.h"
 #include "render/GpuMesh.h"
+#include "render/MapTexture.h"
 #include "render/ShaderProgram.h"
 
 #include <cstdint>
@@ -53,7 +54,8 @@ private:
     // can leave out on llvmpipe, which runs both sides of a branch (see lighting.glsl): bit 0
     // gamma != 1, bit 1 vertex shading, bit 2 specular light, bit 3 Blinn-Phong (with specular
     // light), bit 4 two-sided, bit 5 the sheet's one light, bit 6 a pisanka's smooth ornament edges; bits 7
-    // to 10 the mistakes' arithmetic; bit 11 MATERIALS.md's colours; then four bits the number of lights and two bits a
+    // to 10 the mistakes' arithmetic; bit 11 MATERIALS.md's colours, 12 to 14 its diffuse, specular and emission maps;
+    // then four bits the number of lights and two bits a
     // light, its kind (the lights' layout, written into the program).
     using ProgramKey = std::uint64_t;
     static ProgramKey programKey(const core::SceneState& state, const core::MistakenView& mistaken);
@@ -89,6 +91,7 @@ private:
 
     GpuMesh mAxes, mAxesOnLight;  // in their colours; darker, on a light background
     std::optional<GpuMesh> mObject;
+    MapTexture mMaps[3];  // MATERIALS.md's diffuse, specular and emission maps, on texture units 0, 1, 2
     std::optional<GpuMesh> mNormals;  // --show-normals: the object's normals as lines, made when first shown
     core::MeshParams mObjectParams;
     glm::vec3 mObjectMin{0.0f}, mObjectMax{0.0f};  // the object's bounds in object space

@@ -42,8 +42,37 @@ struct Sample {
 // vertex, as lit.vert computes them), interpolated with the perspective-correct barycentrics. On a
 // pisanka, whose C_m varies inside a triangle, the light factor and the highlight are interpolated
 // instead and C_f = clamp(C_m * factor + highlight) (as lit.vert documents).
+// With lighting maps (MATERIALS.md, no ornament): each corner's P (the lit part, untextured k_a
+// and k_d, clamped) and H (the highlight, clamped) interpolated, then clamp(k_e + E + D P + S H)
+// with the hit's own texels.
+glm::dvec3 gouraudMapped(const core::Mesh& mesh, const core::SceneState& s, const core::RayHit& hit,
+                         const core::PixelExplanation& e) {
+    const glm::mat4 model = core::modelMatrix(s);
+    const glm::mat3 normalMatrix = core::normalMatrix(model);
+    glm::dvec3 lit(0.0), highlight(0.0);
+    for (int k = 0; k < 3; ++k) {
+        const core::Vertex& v = mesh.vertices[mesh.indices[3 * hit.triangle + std::size_t(k)]];
+        const glm::dvec3 p(glm::vec3(model * glm::vec4(v.position, 1.0f)));
+        const glm::dvec3 n = glm::normalize(glm::dvec3(normalMatrix * v.normal));
+        core::SurfaceInput in = s.surfaceInput(p, n, glm::dvec3(v.color));
+        const core::Terms terms = in.terms;
+        in.emission = glm::dvec3(0.0);
+        in.terms.specular = false;
+        lit += double(hit.barycentric[k]) * glm::clamp(core::evaluateLighting(in, s.lights).sum, 0.0, 1.0);
+        in.terms = {false, false, terms.specular, false};
+        highlight += double(hit.barycentric[k]) * glm::clamp(core::evaluateLighting(in, s.lights).sum, 0.0, 1.0);
+    }
+    const core::MapSamples& m = *e.maps;
+    const glm::dvec3 D = m.diffuse ? m.diffuse->value : glm::dvec3(1.0);
+    const glm::dvec3 S = m.specular ? m.specular->value : glm::dvec3(1.0);
+    glm::dvec3 emission = glm::dvec3(s.emission) + (m.emission ? m.emission->value : glm::dvec3(0.0));
+    if (!s.effectiveTerms().emission) emission = glm::dvec3(0.0);
+    return core::applyGamma(glm::clamp(emission + D * lit + S * highlight, 0.0, 1.0), s.gamma);
+}
+
 glm::dvec3 gouraudOutput(const core::Mesh& mesh, const core::SceneState& s, const core::RayHit& hit,
                          const core::PixelExplanation& e) {
+    if (e.maps) return gouraudMapped(mesh, s, hit, e);
     const glm::mat4 model = core::modelMatrix(s);
     const glm::mat3 normalMatrix = core::normalMatrix(model);
     glm::dvec3 color(0.0), factor(0.0), highlight(0.0);
@@ -171,6 +200,17 @@ std::string describe(const core::SceneState& s) {
     colour("k_d", s.diffuseColor);
     colour("k_s", s.specularColor);
     if (s.emission != glm::vec3(0.0f)) colour("k_e", s.emission);
+    if (s.textures.any()) {
+        const auto size = [&](const char* name, const core::TextureMap& m) {
+            if (m) out << ", " << name << " " << m.image->width << "x" << m.image->height;
+        };
+        size("D", s.textures.diffuse);
+        size("S", s.textures.specular);
+        size("E", s.textures.emission);
+        out << " " << core::TEXTURE_FILTER_NAMES[std::size_t(s.textures.filter)] << " "
+            << core::TEXTURE_WRAP_NAMES[std::size_t(s.textures.wrap)] << " repeat " << s.textures.repeat.x << ","
+            << s.textures.repeat.y;
+    }
     out << ", lights";
     for (const core::LightSource& l : s.lights) {
         const bool point = l.kind == core::LightKind::Point;
@@ -258,10 +298,34 @@ void randomMaterial(core::SceneState& s, std::mt19937& random) {
     if (!s.hasMaterial()) s.specularColor = colour();  // always something of MATERIALS.md
 }
 
-void expectMostKept(const Tally& t, int minimum) {
+// A small image of random texels, 2 to 8 a side: magnified on the object (12 pixels a texel and
+// more), so that each filter's sample at a pixel's centre is the reference's.
+std::shared_ptr<const core::Image> randomImage(std::mt19937& random) {
+    std::uniform_int_distribution<int> side(2, 8), byte(0, 255);
+    core::Image image(side(random), side(random));
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = i % 4 == 3 ? 255 : std::uint8_t(byte(random));
+    return std::make_shared<const core::Image>(std::move(image));
+}
+
+// MATERIALS.md's maps at random: each map or not (at least one), the filter, the wrap, repeats.
+void randomMaps(core::SceneState& s, std::mt19937& random) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    do {
+        s.textures.diffuse = unit(random) < 0.7f ? core::TextureMap{"random", randomImage(random)} : core::TextureMap{};
+        s.textures.specular = unit(random) < 0.5f ? core::TextureMap{"random", randomImage(random)} : core::TextureMap{};
+        s.textures.emission = unit(random) < 0.4f ? core::TextureMap{"random", randomImage(random)} : core::TextureMap{};
+    } while (!s.textures.any());
+    s.textures.filter = core::TextureFilter(int(unit(random) * 3.0f) % 3);
+    s.textures.wrap = core::TextureWrap(int(unit(random) * 3.0f) % 3);
+    s.textures.repeat = unit(random) < 0.5f ? glm::vec2(1.0f) : glm::vec2(0.5f + 1.5f * unit(random), 0.5f + 1.5f * unit(random));
+    if (s.textures.emission) s.emission *= 0.3f;
+}
+
+void expectMostKept(const Tally& t, int minimum, int steepShare = 5) {
     EXPECT_GE(t.probed, minimum);
-    // The steep pixels are the highlights' cores and hard spot edges: a small part of the object.
-    EXPECT_LT(t.steep, t.probed / 5) << "probed " << t.probed << ", steep " << t.steep;
+    // The steep pixels are the highlights' cores and hard spot edges (and with maps the nearest
+    // texels' borders): a small part of the object.
+    EXPECT_LT(t.steep, t.probed / steepShare) << "probed " << t.probed << ", steep " << t.steep;
     EXPECT_GT(t.background, 0);
     std::printf("probed %d (%d with a highlight, %d lit by point or spot lights), left out %d near an edge and %d "
                 "steep; %d background pixels\n",
@@ -301,6 +365,42 @@ TEST_F(LightModelProbe, RandomMaterialsMatchTheReference) {
     }
     expectMostKept(tally, 40 * 30);
     EXPECT_GT(tally.highlighted, 60);
+}
+
+// The lighting maps (MATERIALS.md) on random cubes: each map alone and together, each filter and
+// wrap, repeats, gamma (linearised texels), both shadings; the texel at a pixel the reference's.
+TEST_F(LightModelProbe, RandomMapsOnCubesMatchTheReference) {
+    std::mt19937 random(20261224);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Tally tally;
+    for (int i = 0; i < 40; ++i) {
+        core::SceneState s = randomScene(random, 1.8f, i);
+        if (unit(random) < 0.5f) randomMaterial(s, random);
+        randomMaps(s, random);
+        s.shading = i % 3 == 2 ? core::Shading::Vertex : core::Shading::Fragment;
+        checkPixels(s, 40, random, true, tally, "maps scene " + std::to_string(i) + ": " + describe(s));
+        if (HasFatalFailure()) return;
+    }
+    expectMostKept(tally, 40 * 30, 3);
+}
+
+// The maps on a finely tessellated ellipsoid (the solids' coordinates: u around, v along).
+TEST_F(LightModelProbe, MapsOnAnEllipsoidMatchTheReference) {
+    std::mt19937 random(20261225);
+    Tally tally;
+    for (int i = 0; i < 10; ++i) {
+        core::SceneState s = randomScene(random, 1.3f, i);
+        s.stage = core::Stage::Diffuse;
+        s.object = core::ObjectKind::Ellipsoid;
+        s.normals = core::NormalMode::Smooth;
+        s.stacks = 160;
+        s.slices = 160;
+        randomMaps(s, random);
+        s.shading = core::Shading::Fragment;
+        checkPixels(s, 40, random, false, tally, "ellipsoid maps scene " + std::to_string(i) + ": " + describe(s));
+        if (HasFatalFailure()) return;
+    }
+    expectMostKept(tally, 10 * 30);
 }
 
 // Each of the 24 named materials on the egg under the Red Book's light, per fragment.
