@@ -201,11 +201,14 @@ glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core
             << (s.specularColor ? " (given)" : s.material ? named : " (--specular, grey)") << ", k_e "
             << triple(in.emission) << (terms.emission ? "" : ", not among the terms") << "\n";
     }
+    // k_s: a number where it is grey (LIGHTING.md's), else its colour.
+    const glm::vec3 ks = s.effectiveSpecularColor();
+    const std::string ksText = ks.r == ks.g && ks.g == ks.b ? number(ks.r) : triple(ks);
     if (specular)
-        out << "  k_s (specular)    " << triple(s.effectiveSpecularColor()) << ", alpha (shininess) " << number(s.shininess)
+        out << "  k_s (specular)    " << ksText << ", alpha (shininess) " << number(s.shininess)
             << ", " << (s.specularModel == core::SpecularModel::Phong ? "Phong" : "Blinn-Phong") << "\n";
     else
-        out << "  k_s (specular)    " << triple(s.effectiveSpecularColor()) << (terms.specular ? "" : ", not among the terms")
+        out << "  k_s (specular)    " << ksText << (terms.specular ? "" : ", not among the terms")
             << ": no specular term\n";
     if (s.twoSided) out << "  two-sided         n flips to -n for a light behind the surface\n";
     for (std::size_t i = 0; i < s.lights.size() && i < r.lights.size(); ++i)

@@ -172,7 +172,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
                            "(an option, or a file that is not a PNG).");
     app.footer(
         "Examples:\n"
-        "  lightlab                                        the window (keys: arrows, F1/F2, 1-9, N, O, E, P, M, V, G, F3-F6, F12, Esc)\n"
+        "  lightlab                                        the window (keys: arrows, F1/F2, 1-9, 0, N, O, E, P, M, V, G, F3-F6, F12, Esc)\n"
         "  lightlab render --stage ambient --ambient 0.8 -o ambient.png\n"
         "  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png\n"
         "  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl\n"

@@ -58,6 +58,7 @@ std::optional<Action> actionForKey(Key key) {
         case Key::Digit7: return Action::StageSpot;
         case Key::Digit8: return Action::StageLights;
         case Key::Digit9: return Action::StageMaterial;
+        case Key::Digit0: return Action::StageTexture;
         case Key::N: return Action::ToggleNormals;
         case Key::O: return Action::NextObject;
         case Key::E: return Action::NextEggPreset;
@@ -104,6 +105,7 @@ bool applyAction(SceneState& s, Action action) {
         case Action::StageSpot: return setStage(s, Stage::Spot);
         case Action::StageLights: return setStage(s, Stage::Lights);
         case Action::StageMaterial: return setStage(s, Stage::Material);
+        case Action::StageTexture: return setStage(s, Stage::Texture);
         case Action::ToggleNormals:
             if (s.effectiveObject() == ObjectKind::Cube) return false;  // always flat
             s.normals = s.effectiveNormals() == NormalMode::Flat ? NormalMode::Smooth : NormalMode::Flat;
@@ -202,6 +204,7 @@ std::span<const KeyHelp> keyHelp() {
         {"F1 / F2", "ambient - / + 0.1"},
         {"1 2 3 4", "stages ambient, diffuse, ellipsoid, pisanka"},
         {"5 6 7 8", "stages specular, point, spot, lights"},
+        {"9 0", "stages material (gold), texture (the grid)"},
         {"N", "normals flat / smooth"},
         {"O / E / P", "next object / egg preset / pattern"},
         {"M", "specular model Phong / Blinn-Phong"},

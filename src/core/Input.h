@@ -16,7 +16,7 @@ constexpr int SAMPLES_KEY_VALUE = 4;  // F7: 1 sample <-> this many (smooth edge
 
 enum class Key {
     Up, Down, Left, Right, F1, F2, F3, F4, F5, F6, F7,
-    Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, Digit9,
+    Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, Digit9, Digit0,
     N, O, E, P, M, V, G, F12, Escape,
     Home, Plus, Minus, T, A, F11, Tab, L, K, H, F9, BracketLeft, BracketRight,
     CtrlS,    // S with Control held
@@ -39,6 +39,7 @@ enum class Action {
     StageSpot,      // 7
     StageLights,    // 8
     StageMaterial,  // 9
+    StageTexture,   // 0
     ToggleNormals,  // N: flat <-> smooth
     NextObject,     // O: cube, ellipsoid, hugelschaffer, universal-egg, pisanka, cube, ...
     NextEggPreset,  // E: the next egg preset (on an egg; from another object, the universal egg)

@@ -20,7 +20,7 @@
 
 namespace lightlab::core {
 
-// The sheet's four stages (keys 1-4) and the four of LIGHTING.md past it (keys 5-8).
+// The sheet's four stages (keys 1-4), the four of LIGHTING.md past it (keys 5-8) and MATERIALS.md's two (9, 0).
 // Then MATERIALS.md's material and texture stages (keys 9 and 0).
 enum class Stage { Ambient, Diffuse, Ellipsoid, Pisanka, Specular, Point, Spot, Lights, Material, Texture };
 constexpr int STAGES = 10;

@@ -41,6 +41,7 @@ std::optional<core::Key> translate(int key, int mods) {
         case GLFW_KEY_7: case GLFW_KEY_KP_7: return core::Key::Digit7;
         case GLFW_KEY_8: case GLFW_KEY_KP_8: return core::Key::Digit8;
         case GLFW_KEY_9: case GLFW_KEY_KP_9: return core::Key::Digit9;
+        case GLFW_KEY_0: case GLFW_KEY_KP_0: return core::Key::Digit0;
         case GLFW_KEY_N: return core::Key::N;
         case GLFW_KEY_O: return core::Key::O;
         case GLFW_KEY_E: return core::Key::E;

@@ -272,7 +272,7 @@ TEST(Parameters, TheMeshRowsAreTheShapeAndItsColours) {
     std::vector<std::string> mesh;
     for (const Parameter& p : parameters())
         if (p.mesh) mesh.emplace_back(p.name);
-    EXPECT_EQ(mesh, (std::vector<std::string>{"stage", "object", "object-color", "material", "ambient-color", "diffuse-color", "specular-color", "emission", "egg-a", "egg-b", "egg-length", "egg-preset",
+    EXPECT_EQ(mesh, (std::vector<std::string>{"stage", "object", "object-color", "material", "ambient-color", "diffuse-color", "specular-color", "emission", "texture", "specular-map", "emission-map", "egg-a", "egg-b", "egg-length", "egg-preset",
                                               "egg-species", "egg-breadth", "egg-shift", "egg-d4", "pattern", "stacks",
                                               "slices", "normals", "mistake"}));
 }

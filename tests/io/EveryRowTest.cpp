@@ -44,7 +44,7 @@ std::vector<std::string> candidates(const core::Parameter& p) {
         case ParameterType::Flag: return {"true"};
         case ParameterType::List: return {"diffuse"};
         case ParameterType::Path: return {"hutsul"};
-        case ParameterType::Name: return {"Uria aalge"};
+        case ParameterType::Name: return p.name == "egg-species" ? std::vector<std::string>{"Uria aalge"} : std::vector<std::string>{"grid"};
     }
     return {};
 }
@@ -58,6 +58,7 @@ std::vector<std::string> context(const core::Parameter& p) {
     if (n == "attenuation") return {"--light-pos", "0,4,0"};
     if (n.starts_with("egg-") && n != "egg-a" && n != "egg-b") return {"--object", "universal-egg"};
     if (n == "pattern" || n == "ornament-edges") return {"--object", "pisanka"};
+    if (n.starts_with("texture-")) return {"--texture", "checker"};  // a map's sampling is written with a map
     return {};
 }
 
