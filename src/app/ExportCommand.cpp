@@ -30,6 +30,16 @@ int runExport(const CommandLine& c) {
         material.emission = c.state.emission;
         material.shininess = c.state.shininess;
         if (c.state.material) material.name = std::string(core::MATERIAL_NAMES[std::size_t(*c.state.material)]);
+        const core::Textures& maps = c.state.textures;
+        material.diffuseMap = maps.diffuse.image.get();
+        material.specularMap = maps.specular.image.get();
+        material.emissionMap = maps.emission.image.get();
+        material.repeat = maps.repeat;
+        material.wrap = int(maps.wrap);
+        // A glTF's base colour texture: the diffuse map (the pisanka's baked ornament comes first).
+        // (A pisanka's glTF keeps its ornament's texture: its diffuse map is not written there.)
+        if (format == io::MeshFormat::Glb && c.state.ornament()) material.diffuseMap = nullptr;
+        if (format == io::MeshFormat::Glb && material.diffuseMap) options.texture = material.diffuseMap;
         if (!c.state.ornament())
             for (core::Vertex& v : mesh.vertices) v.color = material.diffuse;
         if (format == io::MeshFormat::Obj || format == io::MeshFormat::Glb) options.material = &material;
@@ -59,7 +69,8 @@ int runExport(const CommandLine& c) {
     std::cout << "lightlab: wrote " << absolute(c.output) << " (" << core::objectName(params.object) << ", "
               << mesh.vertices.size() << " vertices, " << mesh.triangleCount() << " triangles";
     if (c.scale != 1.0) std::cout << ", scaled by " << c.scale;
-    if (options.texture) std::cout << ", the ornament as a " << texture.width << " x " << texture.height << " texture";
+    if (options.texture == &texture) std::cout << ", the ornament as a " << texture.width << " x " << texture.height << " texture";
+    else if (options.texture) std::cout << ", the diffuse map as its texture";
     if (options.material && format == io::MeshFormat::Obj)
         std::cout << ", its material " << material.name << " in " << absolute(io::materialLibraryPath(c.output));
     else if (options.material)

@@ -17,7 +17,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace lightlab::io {
@@ -133,7 +135,13 @@ void writeObjBody(ChunkWriter& out, const core::Mesh& mesh, double scale, const 
         const glm::vec3 p = scaledPosition(v, scale);
         numbers("v", {p.x, p.y, p.z, v.color.r, v.color.g, v.color.b});
     }
-    for (const core::Vertex& v : mesh.vertices) numbers("vt", {v.surface.x, v.surface.y});
+    if (material && material->hasMaps())
+        for (const core::Vertex& v : mesh.vertices) {
+            const glm::vec2 uv = core::textureCoordinates(v) * material->repeat;
+            numbers("vt", {uv.x, 1.0f - uv.y});
+        }
+    else
+        for (const core::Vertex& v : mesh.vertices) numbers("vt", {v.surface.x, v.surface.y});
     for (const core::Vertex& v : mesh.vertices) numbers("vn", {v.normal.x, v.normal.y, v.normal.z});
     for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
         out.text("f");
@@ -152,7 +160,7 @@ void writeObjBody(ChunkWriter& out, const core::Mesh& mesh, double scale, const 
 
 // The .mtl of a material: MATERIALS.md's colours in the fixed-function model's words (illum 2:
 // ambient, diffuse and specular).
-void writeMtlBody(ChunkWriter& out, const MeshMaterial& m) {
+void writeMtlBody(ChunkWriter& out, const MeshMaterial& m, const std::filesystem::path& obj) {
     out.text("# lightlab material (MATERIALS.md): k_a, k_d, k_s, alpha, k_e\nnewmtl ");
     out.text(m.name);
     out.text("\n");
@@ -172,6 +180,13 @@ void writeMtlBody(ChunkWriter& out, const MeshMaterial& m) {
     out.text("\n");
     colour("Ke", m.emission);
     out.text("illum 2\n");
+    for (auto [tag, image, name] : {std::tuple{"map_Kd ", m.diffuseMap, "diffuse"}, {"map_Ks ", m.specularMap, "specular"},
+                                    {"map_Ke ", m.emissionMap, "emission"}})
+        if (image) {
+            out.text(tag);
+            out.text(mapImagePath(obj, name).filename().string());
+            out.text("\n");
+        }
 }
 
 void writePlyBody(ChunkWriter& out, const core::Mesh& mesh, double scale) {
@@ -282,7 +297,14 @@ std::string glbJson(const core::Mesh& mesh, const GlbLayout& layout, glm::vec3 m
     if (material) json += R"("extensionsUsed":["KHR_materials_specular"],)";
     if (textured) {
         // Around the egg the texture repeats (the seam at t = 0 = 1); along it, it stops at the poles.
-        json += R"("samplers":[{"magFilter":9729,"minFilter":9729,"wrapS":10497,"wrapT":33071}],)";
+        if (material && material->diffuseMap) {
+            // A diffuse map: mipmapped, wrapped as the state wraps it (GL's REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT).
+            const char* wrap = material->wrap == 1 ? "33071" : material->wrap == 2 ? "33648" : "10497";
+            json += R"("samplers":[{"magFilter":9729,"minFilter":9987,"wrapS":)" + std::string(wrap) + R"(,"wrapT":)" +
+                    wrap + "}],";
+        } else {
+            json += R"("samplers":[{"magFilter":9729,"minFilter":9729,"wrapS":10497,"wrapT":33071}],)";
+        }
         json += R"("textures":[{"sampler":0,"source":0}],"images":[{"bufferView":2,"mimeType":"image/png"}],)";
     }
     json += R"("buffers":[{"byteLength":)" + std::to_string(layout.binBytes()) + "}],";
@@ -337,8 +359,9 @@ void writeGlbBody(ChunkWriter& out, const core::Mesh& mesh, const MeshFileOption
         for (const glm::vec3& a : {p, v.normal})
             for (int k = 0; k < 3; ++k) out.value(a[k]);
         if (options.texture) {
-            out.value(v.surface.y);  // u: around the egg
-            out.value(v.surface.x);  // v: along it, from the blunt end (the image's first row)
+            const glm::vec2 repeat = options.material && options.material->diffuseMap ? options.material->repeat : glm::vec2(1.0f);
+            out.value(v.surface.y * repeat.x);  // u: around the egg
+            out.value(v.surface.x * repeat.y);  // v: along it, from the blunt end (the image's first row)
         } else {
             // With a material the diffuse colour is the material's factor: white vertices, not C_m twice.
             for (int k = 0; k < 3; ++k) out.value(options.material ? 1.0f : v.color[k]);
@@ -367,12 +390,21 @@ void writeMesh(const std::filesystem::path& path, const core::Mesh& mesh, MeshFo
         }
         out.flush();
     });
-    if (format == MeshFormat::Obj && options.material)
+    if (format == MeshFormat::Obj && options.material) {
+        const MeshMaterial& m = *options.material;
+        for (auto [image, name] : {std::pair{m.diffuseMap, "diffuse"}, {m.specularMap, "specular"}, {m.emissionMap, "emission"}})
+            if (image) writePng(mapImagePath(path, name), *image);
         writeFileAtomically(materialLibraryPath(path), [&](std::FILE* file) {
             ChunkWriter out(file, materialLibraryPath(path));
-            writeMtlBody(out, *options.material);
+            writeMtlBody(out, m, path);
             out.flush();
         });
+    }
+}
+
+std::filesystem::path mapImagePath(const std::filesystem::path& obj, std::string_view map) {
+    std::filesystem::path image = obj;
+    return image.replace_filename(obj.stem().string().append("-").append(map).append(".png"));
 }
 
 std::filesystem::path materialLibraryPath(const std::filesystem::path& obj) {

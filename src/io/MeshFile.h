@@ -42,7 +42,18 @@ struct MeshMaterial {
     std::string name = "lightlab";  // the OBJ's newmtl, the glTF material's name
     glm::vec3 ambient{0.0f}, diffuse{1.0f}, specular{0.0f}, emission{0.0f};  // k_a, k_d, k_s, k_e
     float shininess = 32.0f;  // alpha: OBJ's Ns
+    // MATERIALS.md's maps (null: none). An .obj writes each as a PNG beside it ("egg-diffuse.png",
+    // map_Kd, map_Ks, map_Ke) and its "vt" as the maps' coordinates (u * repeat_u, 1 - v *
+    // repeat_v: OBJ's v points up); a .glb takes the diffuse map as its base colour texture
+    // (MeshFileOptions::texture), TEXCOORD_0 times the repeats, its sampler wrapping as `wrap`.
+    const core::Image *diffuseMap = nullptr, *specularMap = nullptr, *emissionMap = nullptr;
+    glm::vec2 repeat{1.0f};
+    int wrap = 0;  // core::TextureWrap: 0 repeat, 1 clamp, 2 mirror
+    bool hasMaps() const { return diffuseMap || specularMap || emissionMap; }
 };
+
+// The PNG an .obj's map is written to: "egg.obj", "diffuse" -> "egg-diffuse.png".
+std::filesystem::path mapImagePath(const std::filesystem::path& obj, std::string_view map);
 
 // The .mtl file an .obj names beside it: "egg.obj" -> "egg.mtl".
 std::filesystem::path materialLibraryPath(const std::filesystem::path& obj);

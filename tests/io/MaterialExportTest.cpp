@@ -112,3 +112,58 @@ TEST(MaterialExport, GlbCarriesTheColoursInItsMaterial) {
     EXPECT_EQ(scene->mMeshes[0]->mColors[0][0].r, 1.0f);
     fs::remove(file);
 }
+
+TEST(MaterialExport, MapsAreWrittenBesideTheObjAndInsideTheGlb) {
+    const fs::path dir = fs::temp_directory_path() / ("lightlab-maps-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    core::Image grid(4, 2);
+    for (std::size_t i = 0; i < grid.pixels.size(); ++i) grid.pixels[i] = std::uint8_t(i * 7);
+    io::MeshMaterial material = gold();
+    material.diffuseMap = &grid;
+    material.specularMap = &grid;
+    material.repeat = {2.0f, 3.0f};
+    io::MeshFileOptions options;
+    options.material = &material;
+    const core::Mesh cube = core::makeCube({1, 1, 1});
+    io::writeMesh(dir / "cube.obj", cube, io::MeshFormat::Obj, options);
+    EXPECT_TRUE(fs::exists(dir / "cube-diffuse.png"));
+    EXPECT_TRUE(fs::exists(dir / "cube-specular.png"));
+    EXPECT_FALSE(fs::exists(dir / "cube-emission.png"));
+
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile((dir / "cube.obj").string(), 0);
+    ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+    const aiMaterial* m = scene->mMaterials[scene->mMeshes[0]->mMaterialIndex];
+    aiString path;
+    ASSERT_EQ(m->GetTexture(aiTextureType_DIFFUSE, 0, &path), AI_SUCCESS);
+    EXPECT_STREQ(path.C_Str(), "cube-diffuse.png");
+    ASSERT_EQ(m->GetTexture(aiTextureType_SPECULAR, 0, &path), AI_SUCCESS);
+    EXPECT_STREQ(path.C_Str(), "cube-specular.png");
+    // OBJ's v points up: vt = (u * repeat_u, 1 - v * repeat_v) of MATERIALS.md's coordinates.
+    const aiMesh* read = scene->mMeshes[0];
+    ASSERT_TRUE(read->HasTextureCoords(0));
+    for (unsigned i = 0; i < read->mNumVertices; ++i) {
+        const aiVector3D p = read->mVertices[i];
+        const aiVector3D n = read->mNormals[i];
+        const glm::vec2 uv = core::cubeTextureCoordinates({p.x, p.y, p.z}, {n.x, n.y, n.z});
+        EXPECT_NEAR(read->mTextureCoords[0][i].x, 2.0f * uv.x, 1e-6f) << i;
+        EXPECT_NEAR(read->mTextureCoords[0][i].y, 1.0f - 3.0f * uv.y, 1e-6f) << i;
+    }
+
+    // The GLB: the diffuse map as the base colour texture, its sampler mipmapped and repeating.
+    options.texture = &grid;
+    io::writeMesh(dir / "cube.glb", cube, io::MeshFormat::Glb, options);
+    Assimp::Importer glbImporter;
+    const aiScene* glb = glbImporter.ReadFile((dir / "cube.glb").string(), 0);
+    ASSERT_NE(glb, nullptr) << glbImporter.GetErrorString();
+    EXPECT_EQ(glb->mNumTextures, 1u);
+    ASSERT_TRUE(glb->mMeshes[0]->HasTextureCoords(0));
+    std::ifstream in(dir / "cube.glb", std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::uint32_t jsonLength = 0;
+    std::memcpy(&jsonLength, bytes.data() + 12, 4);
+    const nlohmann::json gltf = nlohmann::json::parse(std::string(bytes.data() + 20, jsonLength));
+    EXPECT_EQ(gltf["samplers"][0]["minFilter"], 9987);
+    EXPECT_EQ(gltf["samplers"][0]["wrapT"], 10497);
+    fs::remove_all(dir);
+}
