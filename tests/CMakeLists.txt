@@ -113,3 +113,8 @@ set_tests_properties(cli.independent_renderer_agrees cli.independent_renderer_ag
 # by), so that none of them runs alone at the end while the other core waits.
 set_tests_properties(cli.student_program_checked window.keys_match_render docs.readme_pictures
                      cli.independent_renderer_agrees_with_mistakes PROPERTIES COST 1000)
+
+# The lighting maps' images: bad ones refused in one line, every PNG kind and JPEG drawn as its texels.
+add_test(NAME cli.texture_images
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/texture_images_test.py $<TARGET_FILE:lightlab>)
+set_tests_properties(cli.texture_images PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
