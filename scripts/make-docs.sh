@@ -126,10 +126,18 @@ done
 labels=()
 for f in "$out"/.gallery/material-*.png; do base=$(basename "$f" .png); labels+=(-label "${base#material-??-}" "$f"); done
 montage "${labels[@]}" -tile 4x -geometry +4+4 -background black -fill white "$out/gallery-materials.png"
+echo "Filters: a receding checker, nearest and linear alias (moire), mipmap averages to grey"
+for f in 1-nearest 2-linear 3-mipmap; do
+  shot ".gallery/filter-$f" --object cube --object-color 1,1,1 --texture checker --texture-repeat 8,8 --eye 0,1.35,2.6 \
+    --texture-filter "${f#?-}" --no-axes --ambient 1 --light-color 0.6,0.6,0.6 --width 320 --height 240
+done
+labels=()
+for f in "$out"/.gallery/filter-*.png; do base=$(basename "$f" .png); labels+=(-label "${base#filter-?-}" "$f"); done
+montage "${labels[@]}" -tile 3x -geometry +4+4 -background black -fill white "$out/gallery-filters.png"
 echo "A check: a screenshot with a mistake, and the differences' picture lightlab check writes"
 "$bin" render --rotate-x 35 --rotate-y 40 --width 400 --height 300 --background 0.2,0.3,0.3 --mistake normal-matrix \
   -o "$work/mine.png" >/dev/null
 "$bin" check "$work/mine.png" --rotate-x 35 --rotate-y 40 -o "$out/gallery-check.png" >/dev/null || true
 rm -rf "$out/.gallery"
 echo "  wrote $out/gallery-pisanki.png, $out/gallery-eggs.png, $out/gallery-real-eggs.png, $out/gallery-edges.png," \
-  "$out/gallery-mistakes.png, $out/gallery-materials.png, $out/gallery-check.png, $out/turntable.gif and $out/egg-morphospace.png"
+  "$out/gallery-mistakes.png, $out/gallery-materials.png, $out/gallery-filters.png, $out/gallery-check.png, $out/turntable.gif and $out/egg-morphospace.png"

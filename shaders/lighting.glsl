@@ -25,7 +25,7 @@
 //                without it k_a = k_d = C_m and k_s is grey, in the order of operations above.
 //   DIFFUSE_MAP, SPECULAR_MAP, EMISSION_MAP  MATERIALS.md's maps (with MATERIAL; lit.frag samples
 //                them, MAPS is defined where any is)
-//   LIGHT_SIGN, REFLECT_SIGN, BACK_SPECULAR (and lit.frag's NO_RENORMALIZE): a student's mistake
+//   LIGHT_SIGN, REFLECT_SIGN, BACK_SPECULAR (and lit.frag's NO_RENORMALIZE, FLIPPED_V, UNLIT_TEXTURE): a student's mistake
 //                drawn on purpose (--mistake, src/core/Mistake.h), never in a correct picture.
 #define MAX_LIGHTS 8
 #if defined(DIFFUSE_MAP) || defined(SPECULAR_MAP) || defined(EMISSION_MAP)

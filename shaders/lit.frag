@@ -56,7 +56,11 @@ vec3 ornamentColor(vec3 baseColor, float s, float t, float rho);
 
 void main() {
 #ifdef MAPS
+#ifdef FLIPPED_V
+    vec2 uv = vec2(vSurface.y, 1.0 - vSurface.x) * TextureRepeat;  // the mistake flipped-v, on purpose
+#else
     vec2 uv = vSurface.yx * TextureRepeat;
+#endif
 #ifdef DIFFUSE_MAP
     vec3 D = texture(DiffuseMap, uv).rgb;
 #else
@@ -115,6 +119,9 @@ void main() {
 #else
     vec3 color = clamp(lit + shine, 0.0, 1.0);
 #endif
+#endif
+#ifdef UNLIT_TEXTURE
+    color = D;  // the mistake unlit-texture, on purpose: the texel as the colour
 #endif
 #ifdef GAMMA
     color = pow(color, vec3(InverseGamma));

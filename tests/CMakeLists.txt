@@ -118,3 +118,13 @@ set_tests_properties(cli.student_program_checked window.keys_match_render docs.r
 add_test(NAME cli.texture_images
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/texture_images_test.py $<TARGET_FILE:lightlab>)
 set_tests_properties(cli.texture_images PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
+
+# check on the materials chapters' mistakes, in pictures of the independent renderer
+# (tests/cli/independent_cube.py, extended from MATERIALS.md without lightlab's code), and that
+# renderer against lightlab on colours, maps, filters, wraps, gamma and the four mistakes.
+add_test(NAME cli.check_materials_mistakes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_materials_test.py $<TARGET_FILE:lightlab>)
+add_test(NAME cli.independent_renderer_agrees_with_materials
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/independent_materials_selftest.py $<TARGET_FILE:lightlab>)
+set_tests_properties(cli.check_materials_mistakes cli.independent_renderer_agrees_with_materials
+                     PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${LIGHTLAB_GL_ENV}")

@@ -45,6 +45,17 @@ std::vector<Hypothesis> hypotheses(const SceneState& base, bool rotationMistakes
         s.mistake = m;
         out.push_back({m, "", s, 0});
     }
+    // MATERIALS.md's mistakes, where the scene has what they concern: a named material's highlight (its fraction
+    // used as the exponent), a map (upside down), a diffuse map (unlit), a map under gamma.
+    const bool maps = base.textures.any();
+    for (auto [m, applies] : {std::pair{Mistake::ShininessFraction, base.material && base.hasSpecular()}, {Mistake::FlippedV, maps},
+                              {Mistake::UnlitTexture, bool(base.textures.diffuse)},
+                              {Mistake::DoubleGamma, maps && base.gamma != 1.0f}}) {
+        if (!applies) continue;
+        SceneState s = base;
+        s.mistake = m;
+        out.push_back({m, "", s, 0});
+    }
     if (!rotationMistakes) return out;
     // Those that turn the object otherwise, where they do here.
     const glm::mat4 model = modelMatrix(base);

@@ -86,6 +86,26 @@ constexpr MistakeText TEXTS[MISTAKES] = {
      "in eye space",
      "pass the camera's world position as a uniform and use it for v",
      "the view vector v: the camera's position uniform"},
+    {"the shininess is the table's fraction, not the exponent: the highlight spreads over the whole face",
+     "MATERIALS.md: a named material's exponent is the table's shininess, 128 times the fraction that teapots.c "
+     "writes (GL_SHININESS = 128 * 0.4 for gold)",
+     "multiply the table's shininess by 128 before passing it to pow (or take the table's exponent column)",
+     "where the material's shininess uniform is set: the fraction or 128 times it"},
+    {"the image is upside down on the surface: its top row is read at v = 1",
+     "MATERIALS.md, coordinates: the image's top-left texel is at (0, 0), v down; OpenGL's glTexImage2D takes the "
+     "first row as t = 0, so an image uploaded as a PNG stores it must be read with v as given",
+     "flip the image's rows when uploading it, or use 1 - v consistently, not both or neither",
+     "the texture upload (stbi_set_flip_vertically_on_load) and the texture coordinates' v"},
+    {"the texel is written as the colour: the lighting is left out, every face as bright as the image",
+     "MATERIALS.md, textures: a diffuse map replaces k_a and k_d by k_a * D and k_d * D; the sum is still lit",
+     "multiply the texel into the material's colours and keep the sum: C_f = k_e + sum C_i (k_a D A_i + k_d D d_i + ...)",
+     "the fragment shader's last line: fragColor = texture(...) alone"},
+    {"the image is corrected twice: its texels are not linearised, and gamma is still applied to the output, so "
+     "the image looks washed out",
+     "MATERIALS.md, gamma: where gamma != 1 each texel is linearised, T^gamma, before it is filtered (an sRGB "
+     "texture format does it), so that the output's C^(1/gamma) gives the image's colours back",
+     "upload the image as GL_SRGB8_ALPHA8 (or raise the texel to gamma) when the output is gamma corrected",
+     "the texture's internal format (GL_RGBA8 or GL_SRGB8_ALPHA8) and the pow at the end of the fragment shader"},
 };
 
 // rotation-order's rotate(I, y, Y) * rotate(.., x, X), radians.
@@ -112,7 +132,13 @@ SceneState mistakenState(const SceneState& s) {
         case Mistake::AbsMax: out.twoSided = !s.twoSided; break;
         case Mistake::NoAmbient: out.terms.ambient = false; break;
         case Mistake::AmbientOnly: out.terms = Terms{s.terms.ambient, false, false}; break;
-        case Mistake::Gamma: out.gamma = s.gamma == 1.0f ? MISTAKEN_GAMMA : 1.0f; break;
+        case Mistake::Gamma:
+            // The output's gamma added (or left out); the maps' texels linearised as the scene's own.
+            out.gamma = s.gamma == 1.0f ? MISTAKEN_GAMMA : 1.0f;
+            out.textures.texelGamma = s.gamma;
+            break;
+        case Mistake::ShininessFraction: out.shininess = s.shininess / 128.0f; break;
+        case Mistake::DoubleGamma: out.textures.texelGamma = 1.0f; break;
         default: break;
     }
     return out;
@@ -128,6 +154,7 @@ MistakenView mistakenView(const SceneState& s) {
     // Unit length under the object's scale too (eq. 5's matrix divides by it; the shader normalises).
     v.normalMatrix = s.scale == 1.0f ? normalMatrix(v.model) : normalMatrix(v.model) * s.scale;
     v.eye = s.eye;
+    v.textureGamma = s.textures.texelGamma.value_or(s.gamma);
     switch (s.mistake) {
         case Mistake::NormalMatrix: v.normalMatrix = glm::mat3(1.0f); break;
         case Mistake::InwardNormals: v.normalMatrix = -v.normalMatrix; break;
@@ -143,6 +170,8 @@ MistakenView mistakenView(const SceneState& s) {
         case Mistake::NoRenormalize: v.noRenormalize = true; break;
         case Mistake::ReflectSign: v.reflectSign = true; break;
         case Mistake::BackSpecular: v.backSpecular = true; break;
+        case Mistake::FlippedV: v.flippedV = true; break;
+        case Mistake::UnlitTexture: v.unlitTexture = true; break;
         default: break;
     }
     return v;

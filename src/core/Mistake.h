@@ -33,12 +33,18 @@ enum class Mistake {
     ReflectSign,    // reflect(l, n) instead of reflect(-l, n)
     BackSpecular,   // a highlight on faces turned away from the light
     EyeOrigin,      // the eye taken at the origin of world space
+    // MATERIALS.md's chapters:
+    ShininessFraction,  // the table's shininess fraction used as the exponent, without the factor 128
+    FlippedV,           // the image upside down on the surface: v read as 1 - v
+    UnlitTexture,       // the texel written as the colour, the lighting left out
+    DoubleGamma,        // the texels not linearised, and gamma still applied to the output
 };
-constexpr int MISTAKES = 15;  // None included
+constexpr int MISTAKES = 19;  // None included
 
 inline constexpr std::array<std::string_view, MISTAKES> MISTAKE_NAMES = {
     "none",   "normal-matrix",  "light-sign", "eye-space",      "no-renormalize", "abs-max",      "no-ambient", "ambient-only",
-    "inward-normals", "radians", "rotation-order", "gamma", "reflect-sign", "back-specular", "eye-origin"};
+    "inward-normals", "radians", "rotation-order", "gamma", "reflect-sign", "back-specular", "eye-origin",
+    "shininess-fraction", "flipped-v", "unlit-texture", "double-gamma"};
 
 std::string_view mistakeName(Mistake m);
 std::optional<Mistake> parseMistake(std::string_view name);
@@ -65,6 +71,8 @@ struct MistakenView {
     glm::mat3 normalMatrix{1.0f};   // object normals to that space (vNormal)
     glm::vec3 eye{5, 5, 5};         // the eye in that space
     bool lightSign = false, noRenormalize = false, reflectSign = false, backSpecular = false;
+    bool flippedV = false, unlitTexture = false;  // the maps' mistakes (lit.frag: FLIPPED_V, UNLIT_TEXTURE)
+    float textureGamma = 1.0f;  // what the maps' texels are linearised by (the gamma's; double-gamma's 1)
 };
 // The state a mistake draws (terms, two-sided, gamma changed; the mistake kept in it).
 SceneState mistakenState(const SceneState& s);

@@ -31,6 +31,7 @@ constexpr std::array<std::string_view, 10> EGG_PRESET_CHOICES = {"hen",         
 LightSource& light0(SceneState& s) { return s.lights[0]; }
 
 // A lighting map's row: a built-in image's name, a PNG or JPEG file, or "none".
+constexpr std::string_view MAP_SOURCES = "a PNG or JPEG file (a path of at most 4096 characters), grid, checker or none";
 void setMap(TextureMap& map, const std::string& source) {
     if (source == "none") {
         map = {};
@@ -180,19 +181,19 @@ const Parameter PARAMETERS[] = {
          return of(s.emission);
      },
      .mesh = true},
-    {.name = "texture", .type = T::Name, .valueName = "FILE", .defaultText = "none",
+    {.name = "texture", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
      .help = "the diffuse map (MATERIALS.md): a PNG or JPEG, or a built-in image (grid, checker), multiplies k_a and "
              "k_d; none: no map",
      .title = "texture",
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.diffuse, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.diffuse); },
      .mesh = true},
-    {.name = "specular-map", .type = T::Name, .valueName = "FILE", .defaultText = "none",
+    {.name = "specular-map", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
      .help = "the specular map: multiplies k_s, so that the highlight shows only where the image is bright",
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.specular, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.specular); },
      .mesh = true},
-    {.name = "emission-map", .type = T::Name, .valueName = "FILE", .defaultText = "none",
+    {.name = "emission-map", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
      .help = "the emission map: added to k_e, unlit (the image glows)",
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.emission, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.emission); },

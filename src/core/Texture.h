@@ -45,6 +45,8 @@ struct Textures {
     TextureFilter filter = TextureFilter::Mipmap;
     TextureWrap wrap = TextureWrap::Repeat;
     glm::vec2 repeat{1.0f};
+    // What the texels are linearised by where not the picture's gamma: a mistake's (core/Mistake.h).
+    std::optional<float> texelGamma;
     bool any() const { return diffuse || specular || emission; }
     bool operator==(const Textures&) const = default;
 };

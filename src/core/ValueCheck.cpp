@@ -68,6 +68,7 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
         case T::Choice:
         case T::Path: return "must be one of " + list(choices);
         case T::Name:
+            if (!rangeText.empty()) return "must be " + std::string(rangeText);
             return "must be the name of a species of the table, at most " + std::to_string(MAX_SPECIES_NAME) +
                    " characters (lightlab eggs lists them)";
         case T::Triple:
@@ -123,7 +124,8 @@ void check(ParameterType type, double lo, double hi, std::span<const std::string
         case T::Path:
         case T::Name:
             if (!std::holds_alternative<std::string>(value) || text(value).empty()) fail();
-            if (type == T::Name && text(value).size() > MAX_SPECIES_NAME) fail();
+            // A Name's longest: `hi` where the row gives one (a file's path), else a species name's.
+            if (type == T::Name && text(value).size() > (hi > 0 ? std::size_t(hi) : MAX_SPECIES_NAME)) fail();
             return;
         case T::Triple:
         case T::Pair: {

@@ -105,7 +105,7 @@ ProgramLight programLight(const core::LightSource& light) {
     }
     return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
 }
-constexpr std::uint32_t KEY_FLAGS = 15, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
+constexpr std::uint32_t KEY_FLAGS = 17, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
@@ -181,7 +181,8 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state, const c
            ProgramKey(mistaken.noRenormalize) << 8 | ProgramKey(phong && mistaken.reflectSign) << 9 |
            ProgramKey(specular && mistaken.backSpecular) << 10 | ProgramKey(material) << 11 |
            ProgramKey(bool(state.textures.diffuse)) << 12 | ProgramKey(bool(state.textures.specular)) << 13 |
-           ProgramKey(bool(state.textures.emission)) << 14 |
+           ProgramKey(bool(state.textures.emission)) << 14 | ProgramKey(state.textures.any() && mistaken.flippedV) << 15 |
+           ProgramKey(bool(state.textures.diffuse) && mistaken.unlitTexture) << 16 |
            ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
@@ -193,7 +194,8 @@ ShaderProgram litVariant(std::uint64_t key, std::string_view ornamentSource) {
     constexpr std::string_view FLAGS[KEY_FLAGS] = {"GAMMA",          "GOURAUD",      "SPECULAR",     "BLINN_PHONG",
                                                    "TWO_SIDED",      "SHEET",        "SMOOTH_ORNAMENT", "LIGHT_SIGN",
                                                    "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR", "MATERIAL",
-                                                   "DIFFUSE_MAP",    "SPECULAR_MAP", "EMISSION_MAP"};
+                                                   "DIFFUSE_MAP",    "SPECULAR_MAP", "EMISSION_MAP", "FLIPPED_V",
+                                                   "UNLIT_TEXTURE"};
     std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
@@ -354,7 +356,7 @@ void Renderer::render(const core::SceneState& given, int width, int height, std:
     const core::TextureMap* maps[3] = {&state.textures.diffuse, &state.textures.specular, &state.textures.emission};
     // Each prepared on unit 0 first (an upload binds there), then all bound to their units.
     for (int unit = 0; unit < 3; ++unit)
-        if (*maps[unit]) mMaps[unit].prepare(*maps[unit], state.textures.filter, state.textures.wrap, state.gamma);
+        if (*maps[unit]) mMaps[unit].prepare(*maps[unit], state.textures.filter, state.textures.wrap, mistaken.textureGamma);
     for (int unit = 0; unit < 3; ++unit)
         if (*maps[unit]) mMaps[unit].bind(unit);
     mObject->draw();

@@ -38,7 +38,7 @@ TEST(Mistake, NamesRoundTripAndEveryMistakeSaysWhatWhereAndWhatToChange) {
         if (m == Mistake::None) continue;
         const MistakeText& t = mistakeText(m);
         EXPECT_GT(t.what.size(), 20u) << mistakeName(m);
-        EXPECT_TRUE(t.sheet.starts_with("sheet ") || t.sheet.starts_with("LIGHTING.md") || t.sheet.starts_with("the conventions"))
+        EXPECT_TRUE(t.sheet.starts_with("sheet ") || t.sheet.starts_with("LIGHTING.md") || t.sheet.starts_with("MATERIALS.md") || t.sheet.starts_with("the conventions"))
             << mistakeName(m);
         EXPECT_GT(t.fix.size(), 10u) << mistakeName(m);
     }
