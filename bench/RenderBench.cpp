@@ -4,6 +4,9 @@
 // frame so that the time is the GPU's (or llvmpipe's) too.
 #include "core/SceneState.h"
 #include "io/Animation.h"
+#include "io/Jpeg.h"
+#include "io/Png.h"
+#include "render/MapTexture.h"
 #include "platform/EglContext.h"
 #include "render/Framebuffer.h"
 #include "render/GpuMesh.h"
@@ -111,6 +114,50 @@ void BM_RenderFrame8Lights(benchmark::State& state) {
     renderFrames(state, s);
 }
 BENCHMARK(BM_RenderFrame8Lights)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// MATERIALS.md's maps on BM_RenderFrameSpecular's scene: the built-in grid as the diffuse map and
+// the checker as the specular map, mipmapped (required: within 1.3 x BM_RenderFrameSpecular).
+void BM_RenderFrameTextured(benchmark::State& state) {
+    core::SceneState s = specularScene();
+    s.textures.diffuse = {"grid", core::builtinTexture("grid")};
+    s.textures.specular = {"checker", core::builtinTexture("checker")};
+    s.textures.filter = core::TextureFilter::Mipmap;
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFrameTextured)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A 4096 x 4096 PNG read (io::readPicture, as --texture reads it), uploaded and its mipmap chain
+// made (render::MapTexture), until the GPU has it (required: under 0.5 s). The picture: smooth
+// colours with fine noise, as a photograph's; gamma 1 (RGBA8) and 2.2 (linearised half floats).
+void BM_TextureImage4096(benchmark::State& state) {
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / ("lightlab-bench-4096-" + std::to_string(getpid()) + ".png");
+    {
+        core::Image image(4096, 4096);
+        std::uint32_t noise = 12345;
+        for (int y = 0; y < 4096; ++y)
+            for (int x = 0; x < 4096; ++x) {
+                noise = noise * 1664525u + 1013904223u;
+                std::uint8_t* p = &image.pixels[(std::size_t(y) * 4096 + std::size_t(x)) * 4];
+                p[0] = std::uint8_t(x / 16 + (noise >> 29));
+                p[1] = std::uint8_t(y / 16 + (noise >> 30));
+                p[2] = std::uint8_t((x + y) / 32);
+                p[3] = 255;
+            }
+        io::writePng(file, image);
+    }
+    platform::EglContext context;
+    const float gamma = float(state.range(0)) / 10.0f;
+    for (auto _ : state) {
+        render::MapTexture texture;
+        const core::TextureMap map{"bench", std::make_shared<const core::Image>(io::readPicture(file))};
+        texture.prepare(map, core::TextureFilter::Mipmap, core::TextureWrap::Repeat, gamma);
+        glFinish();
+    }
+    std::filesystem::remove(file);
+    state.counters["megatexels"] = 4096.0 * 4096.0 / 1e6;
+}
+BENCHMARK(BM_TextureImage4096)->Arg(10)->Arg(22)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The pisanka stage as it starts (96 x 96, the classic ornament, per fragment), for comparison.
 void BM_RenderFramePisanka(benchmark::State& state) {

@@ -117,11 +117,12 @@ for f in "$out"/.gallery/mistake-*.png; do
 done
 montage "${labels[@]}" -tile 4x -geometry +4+4 -background black -fill white "$out/gallery-mistakes.png"
 echo "Materials: the Red Book's 24 on the egg, laid out as its teapots' plate (a column a kind, top to bottom)"
-mapfile -t materials < <("$bin" help options | grep -o 'one of emerald[^|]*' | head -1 | sed 's/one of //; s/, /\n/g')
+mapfile -t materials < <("$bin" help options | grep -o 'one of emerald[^|]*' | head -1 | sed 's/one of //; s/ *$//; s/, /\n/g')
 for i in $(seq 0 23); do
   kind=$((i / 6)) row=$((i % 6))
   shot ".gallery/material-$row$kind-${materials[$i]}" --stage material --material "${materials[$i]}" --ambient 0.2 \
-    --specular-model blinn-phong --zoom 2.4 --rotate-x 10 --rotate-y 25 --no-axes --samples 4 --width 240 --height 180
+    --specular-model blinn-phong --zoom 2.4 --rotate-x 10 --rotate-y 25 --no-axes --background 0.35,0.35,0.35 --samples 4 \
+    --width 240 --height 180
 done
 labels=()
 for f in "$out"/.gallery/material-*.png; do base=$(basename "$f" .png); labels+=(-label "${base#material-??-}" "$f"); done

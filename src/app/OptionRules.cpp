@@ -58,9 +58,10 @@ std::vector<std::string> unusedOptions(Command command, const IsGiven& o, const 
         unused({"--light-dir", "--two-sided", "--normals", "--specular", "--shininess", "--specular-model"},
                "the ambient stage's eq. 1 is the ambient term alone");
         if (terms.ambient) unused({"--terms"}, "the ambient stage keeps the ambient term alone");
-    } else if (s.specular == 0.0f || !terms.specular) {
-        unused({"--shininess", "--specular-model"},
-               s.specular == 0.0f ? "k_s is 0 (--specular): no highlight" : "--terms leaves the specular term out");
+    } else if (!s.hasSpecular()) {
+        unused({"--shininess", "--specular-model"}, !terms.specular ? "--terms leaves the specular term out"
+                                                    : s.hasMaterial() ? "k_s is 0 (--specular-color): no highlight"
+                                                                      : "k_s is 0 (--specular): no highlight");
     }
     if (kind != core::LightKind::Directional && s.stage != core::Stage::Ambient)
         unused({"--light-dir"}, "light 0 is a " + std::string(core::lightKindName(kind)) +

@@ -5,6 +5,7 @@
 #include "app/WindowFrame.h"
 #include "core/Gizmos.h"
 #include "core/Input.h"
+#include "core/SceneBuild.h"
 #include "core/Text.h"
 #include "io/AtomicFile.h"
 #include "io/PatternFile.h"
@@ -126,6 +127,20 @@ int runView(const CommandLine& c) {
             if (changed) {
                 if (p.drag == core::Drag::Turn) window.setTitle(windowTitle(state));
                 dirty = true;
+            }
+        }
+        // An image dropped onto the window: the diffuse map (MATERIALS.md), as --texture FILE.
+        for (const std::string& file : window.takeDroppedFiles()) {
+            try {
+                core::editParameter(state, *core::findParameter("texture"), file,
+                                    [](const std::string&, const std::string&) -> core::PatternChoice {
+                                        throw core::ParameterError("is not a pattern");
+                                    });
+                std::cout << "lightlab: --texture " << core::quoted(file) << std::endl;
+                window.setTitle(windowTitle(state));
+                dirty = true;
+            } catch (const core::ParameterError& e) {
+                std::cerr << "lightlab: " << core::oneLine(e.what()) << std::endl;
             }
         }
         const bool panelHasKeys = panelShown && ui::ImGuiLayer::wantsKeyboard();

@@ -73,8 +73,8 @@ Image gridTexture() {
                     const bool line = x < 2 || y < 2;  // the cell's top and left edges: a line between cells
                     put(image, i * CELL + x, j * CELL + y, line ? glm::vec3(0.1f) : colour);
                 }
-            drawText(image, i * CELL + 8, j * CELL + 10, std::string("u").append(eighth(i)), 2, glm::vec3(0.05f));
-            drawText(image, i * CELL + 8, j * CELL + 26, std::string("v").append(eighth(j)), 2, glm::vec3(0.05f));
+            drawText(image, i * CELL + 5, j * CELL + 9, std::string("u").append(eighth(i)), 3, glm::vec3(0.05f));
+            drawText(image, i * CELL + 5, j * CELL + 35, std::string("v").append(eighth(j)), 3, glm::vec3(0.05f));
         }
     return image;
 }

@@ -124,6 +124,10 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
         self.mCursorX = x;
         self.mCursorY = y;
     });
+    glfwSetDropCallback(mWindow, [](GLFWwindow* w, int count, const char** paths) {
+        for (int i = 0; i < count; ++i) owner(w)->mDropped.emplace_back(paths[i]);
+        owner(w)->mActive = true;
+    });
     glfwSetScrollCallback(mWindow, [](GLFWwindow* w, double, double steps) {
         owner(w)->mActive = true;
         owner(w)->mPointer.push_back({Pointer::Kind::Wheel, core::Drag::Orbit, 0.0, 0.0, steps});
@@ -150,6 +154,12 @@ std::pair<double, double> GlfwWindow::cursor() const {
     glfwGetCursorPos(mWindow, &x, &y);
     const auto [sx, sy] = framebufferScale();
     return {x * sx, y * sy};
+}
+
+std::vector<std::string> GlfwWindow::takeDroppedFiles() {
+    std::vector<std::string> files;
+    files.swap(mDropped);
+    return files;
 }
 
 std::vector<core::Key> GlfwWindow::takeKeys() {

@@ -48,6 +48,8 @@ public:
     std::pair<double, double> cursor() const;
     // Keys pressed (and auto-repeated while held) since the last call, in order.
     std::vector<core::Key> takeKeys();
+    // The files dropped onto the window since the last call (their paths, in the order dropped).
+    std::vector<std::string> takeDroppedFiles();
     // What the mouse did since the last call, in order.
     std::vector<Pointer> takePointer();
     // Fills the monitor the window is on, or comes back to the size and place it had.
@@ -67,6 +69,7 @@ private:
     std::pair<double, double> framebufferScale() const;
     GLFWwindow* mWindow = nullptr;
     std::vector<core::Key> mKeys;
+    std::vector<std::string> mDropped;
     std::vector<Pointer> mPointer;
     std::optional<core::Drag> mDragging;  // the drag of the button held, if one is
     double mCursorX = 0.0, mCursorY = 0.0;

@@ -123,8 +123,8 @@ bool valueWidget(const char* label, ParameterType type, std::span<const std::str
             value = ordered;
             return true;
         }
-        case ParameterType::Name: {  // a species: typed, taken on Enter (the table's check says if it is one)
-            char text[128] = {};
+        case ParameterType::Name: {  // a species or a map's file: typed, taken on Enter (its row's check says if it is one)
+            char text[1024] = {};
             const std::string current = toText(value);
             current.copy(text, sizeof text - 1);
             if (!ImGui::InputTextWithHint(label, unset.c_str(), text, sizeof text, ImGuiInputTextFlags_EnterReturnsTrue))
