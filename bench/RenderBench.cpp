@@ -2,6 +2,7 @@
 // stage on a 14,280-triangle ellipsoid (stacks 120, slices 60; the sheet's quads with the poles
 // as fans), as glmark2's shading scene draws its 14,348-triangle model. glFinish closes each
 // frame so that the time is the GPU's (or llvmpipe's) too.
+#include "core/Materials.h"
 #include "core/SceneState.h"
 #include "io/Animation.h"
 #include "io/Jpeg.h"
@@ -115,16 +116,31 @@ void BM_RenderFrame8Lights(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderFrame8Lights)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// MATERIALS.md's maps on BM_RenderFrameSpecular's scene: the built-in grid as the diffuse map and
-// the checker as the specular map, mipmapped (required: within 1.3 x BM_RenderFrameSpecular).
+// MATERIALS.md on BM_RenderFrameSpecular's scene. BM_RenderFrameTextured: the built-in grid as the
+// diffuse map and the checker as the specular map, mipmapped (required: within 1.3 x
+// BM_RenderFrameSpecular); its argument the filter (0 nearest, 1 linear, 2 mipmap).
+// BM_RenderFrameDiffuseMap: the grid alone, mipmapped. BM_RenderFrameMaterial: colours per term
+// (gold's), no map.
 void BM_RenderFrameTextured(benchmark::State& state) {
     core::SceneState s = specularScene();
     s.textures.diffuse = {"grid", core::builtinTexture("grid")};
     s.textures.specular = {"checker", core::builtinTexture("checker")};
-    s.textures.filter = core::TextureFilter::Mipmap;
+    s.textures.filter = core::TextureFilter(state.range(0));
     renderFrames(state, s);
 }
-BENCHMARK(BM_RenderFrameTextured)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderFrameTextured)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_RenderFrameDiffuseMap(benchmark::State& state) {
+    core::SceneState s = specularScene();
+    s.textures.diffuse = {"grid", core::builtinTexture("grid")};
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFrameDiffuseMap)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_RenderFrameMaterial(benchmark::State& state) {
+    core::SceneState s = specularScene();
+    s.material = core::materialIndex("gold");
+    renderFrames(state, s);
+}
+BENCHMARK(BM_RenderFrameMaterial)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A 4096 x 4096 PNG read (io::readPicture, as --texture reads it), uploaded and its mipmap chain
 // made (render::MapTexture), until the GPU has it (required: under 0.5 s). The picture: smooth

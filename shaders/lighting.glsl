@@ -47,16 +47,22 @@ uniform float DiffuseWeight;
 uniform float SpecularStrength;
 uniform float Shininess;
 #ifdef MATERIAL
-// k_a = AmbientColor + C_m * AmbientFromCm: (k_a, 0) where k_a is given, (0, 1) where it is C_m,
-// exactly either (a sum with 0 and a product with 1); the same for k_d.
+// k_a is AmbientColor, or C_m where AMBIENT_CM is defined (not given); the same for k_d. A define,
+// not a uniform weight: llvmpipe would spend half a frame's lighting on the weighted sum.
 uniform vec3 AmbientColor;
-uniform float AmbientFromCm;
 uniform vec3 DiffuseColor;
-uniform float DiffuseFromCm;
 uniform vec3 SpecularColor;  // k_s (0 without the specular term)
 uniform vec3 Emission;       // k_e (0 without the emission term)
-vec3 ambientColor(vec3 materialColor) { return AmbientColor + materialColor * AmbientFromCm; }
-vec3 diffuseColor(vec3 materialColor) { return DiffuseColor + materialColor * DiffuseFromCm; }
+#ifdef AMBIENT_CM
+vec3 ambientColor(vec3 materialColor) { return materialColor; }
+#else
+vec3 ambientColor(vec3 materialColor) { return AmbientColor; }
+#endif
+#ifdef DIFFUSE_CM
+vec3 diffuseColor(vec3 materialColor) { return materialColor; }
+#else
+vec3 diffuseColor(vec3 materialColor) { return DiffuseColor; }
+#endif
 #endif
 
 // One light's share, given l (unit, towards the light) and its weight att_i * spot_i: the

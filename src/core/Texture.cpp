@@ -153,7 +153,20 @@ TextureSample sampleTexture(const Image& image, glm::dvec2 uv, TextureFilter fil
 }
 
 Image nextMipLevel(const Image& level) {
-    return shrunk(level, std::max(1, level.width / 2), std::max(1, level.height / 2));
+    if (level.width % 2 || level.height % 2)
+        return shrunk(level, std::max(1, level.width / 2), std::max(1, level.height / 2));
+    // Even sides (every level of a power of two): each texel the floor of its 2 x 2 block's mean,
+    // what shrunk gives, without its per-texel arithmetic in double.
+    Image out(level.width / 2, level.height / 2);
+    const std::size_t row = std::size_t(level.width) * 4;
+    for (int y = 0; y < out.height; ++y) {
+        const std::uint8_t* a = &level.pixels[std::size_t(2 * y) * row];
+        const std::uint8_t* b = a + row;
+        std::uint8_t* o = &out.pixels[std::size_t(y) * std::size_t(out.width) * 4];
+        for (int x = 0; x < out.width; ++x, a += 8, b += 8, o += 4)
+            for (int c = 0; c < 4; ++c) o[c] = std::uint8_t((unsigned(a[c]) + a[c + 4] + b[c] + b[c + 4]) / 4);
+    }
+    return out;
 }
 
 glm::dvec3 footprintMean(const Image& image, glm::dvec2 uv, glm::dvec2 du, glm::dvec2 dv, TextureWrap wrap,

@@ -59,6 +59,17 @@ FloatLevel linearised(const core::Image& image, float gamma) {
 FloatLevel nextLevel(const FloatLevel& in) {
     FloatLevel out{std::max(1, in.width / 2), std::max(1, in.height / 2), {}};
     out.texels.resize(std::size_t(out.width) * std::size_t(out.height) * 4);
+    if (in.width % 2 == 0 && in.height % 2 == 0) {  // each texel its 2 x 2 block's mean
+        const std::size_t row = std::size_t(in.width) * 4;
+        for (int y = 0; y < out.height; ++y) {
+            const float* a = &in.texels[std::size_t(2 * y) * row];
+            const float* b = a + row;
+            float* o = &out.texels[std::size_t(y) * std::size_t(out.width) * 4];
+            for (int x = 0; x < out.width; ++x, a += 8, b += 8, o += 4)
+                for (int c = 0; c < 4; ++c) o[c] = 0.25f * (a[c] + a[c + 4] + b[c] + b[c + 4]);
+        }
+        return out;
+    }
     const double kx = double(in.width) / out.width, ky = double(in.height) / out.height;
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {

@@ -32,9 +32,7 @@ enum LitUniform : std::size_t {
     SHININESS,
     INVERSE_GAMMA,
     AMBIENT_COLOR,
-    AMBIENT_FROM_CM,
     DIFFUSE_COLOR,
-    DIFFUSE_FROM_CM,
     SPECULAR_COLOR,
     EMISSION,
     TEXTURE_REPEAT,
@@ -47,7 +45,7 @@ enum LitUniform : std::size_t {
 constexpr std::string_view SCALAR_UNIFORMS[LIGHTS] = {
     "projectionMatrix", "modelViewMatrix", "normalMatrix", "modelMatrix",
     "Eye",              "DiffuseWeight",   "SpecularStrength", "Shininess", "InverseGamma",
-    "AmbientColor",     "AmbientFromCm",   "DiffuseColor",     "DiffuseFromCm", "SpecularColor", "Emission",
+    "AmbientColor",     "DiffuseColor",    "SpecularColor",    "Emission",
     "TextureRepeat",    "EmissionMapWeight", "DiffuseMap",     "SpecularMap",   "EmissionMap"};
 enum LightField : std::size_t { COLOR, AMBIENT, SOURCE, ATTENUATION, AXIS, SPOT, LIGHT_FIELDS };
 constexpr std::string_view LIGHT_FIELD_NAMES[LIGHT_FIELDS] = {"color",       "ambient", "source",
@@ -105,7 +103,7 @@ ProgramLight programLight(const core::LightSource& light) {
     }
     return light.innerDegrees == light.outerDegrees ? ProgramLight::HardSpot : ProgramLight::Spot;
 }
-constexpr std::uint32_t KEY_FLAGS = 17, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
+constexpr std::uint32_t KEY_FLAGS = 19, KEY_COUNT_BITS = 4, KEY_LIGHTS = KEY_FLAGS + KEY_COUNT_BITS;
 
 LightUniforms lightUniforms(const core::LightSource& light, bool ambientTerm) {
     LightUniforms u;
@@ -183,6 +181,8 @@ Renderer::ProgramKey Renderer::programKey(const core::SceneState& state, const c
            ProgramKey(bool(state.textures.diffuse)) << 12 | ProgramKey(bool(state.textures.specular)) << 13 |
            ProgramKey(bool(state.textures.emission)) << 14 | ProgramKey(state.textures.any() && mistaken.flippedV) << 15 |
            ProgramKey(bool(state.textures.diffuse) && mistaken.unlitTexture) << 16 |
+           ProgramKey(material && !state.effectiveAmbientColor()) << 17 |
+           ProgramKey(material && !state.effectiveDiffuseColor()) << 18 |
            ProgramKey(count) << KEY_FLAGS | layout << KEY_LIGHTS;
 }
 
@@ -195,7 +195,7 @@ ShaderProgram litVariant(std::uint64_t key, std::string_view ornamentSource) {
                                                    "TWO_SIDED",      "SHEET",        "SMOOTH_ORNAMENT", "LIGHT_SIGN",
                                                    "NO_RENORMALIZE", "REFLECT_SIGN", "BACK_SPECULAR", "MATERIAL",
                                                    "DIFFUSE_MAP",    "SPECULAR_MAP", "EMISSION_MAP", "FLIPPED_V",
-                                                   "UNLIT_TEXTURE"};
+                                                   "UNLIT_TEXTURE",  "AMBIENT_CM",   "DIFFUSE_CM"};
     std::array<std::string_view, KEY_FLAGS + 2> defines;
     std::size_t count = 0;
     if (!ornamentSource.empty()) defines[count++] = "ORNAMENT";
@@ -257,10 +257,8 @@ void Renderer::setLighting(const ShaderProgram& p, const core::SceneState& state
     p.setAt(INVERSE_GAMMA, 1.0f / state.gamma);
     if (!state.hasMaterial()) return;
     const auto ka = state.effectiveAmbientColor(), kd = state.effectiveDiffuseColor();
-    p.setAt(AMBIENT_COLOR, ka.value_or(glm::vec3(0.0f)));
-    p.setAt(AMBIENT_FROM_CM, ka ? 0.0f : 1.0f);
+    p.setAt(AMBIENT_COLOR, ka.value_or(glm::vec3(0.0f)));  // C_m where not given (the program's AMBIENT_CM)
     p.setAt(DIFFUSE_COLOR, kd.value_or(glm::vec3(0.0f)));
-    p.setAt(DIFFUSE_FROM_CM, kd ? 0.0f : 1.0f);
     p.setAt(SPECULAR_COLOR, terms.specular ? state.effectiveSpecularColor() : glm::vec3(0.0f));
     p.setAt(EMISSION, terms.emission ? state.emission : glm::vec3(0.0f));
     if (!state.textures.any()) return;

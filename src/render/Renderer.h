@@ -55,7 +55,7 @@ private:
     // gamma != 1, bit 1 vertex shading, bit 2 specular light, bit 3 Blinn-Phong (with specular
     // light), bit 4 two-sided, bit 5 the sheet's one light, bit 6 a pisanka's smooth ornament edges; bits 7
     // to 10 the mistakes' arithmetic; bit 11 MATERIALS.md's colours, 12 to 14 its diffuse, specular and emission maps, 15
-    // and 16 the maps' mistakes flipped-v and unlit-texture;
+    // and 16 the maps' mistakes flipped-v and unlit-texture, 17 and 18 k_a and k_d taken from C_m;
     // then four bits the number of lights and two bits a
     // light, its kind (the lights' layout, written into the program).
     using ProgramKey = std::uint64_t;

@@ -5,6 +5,8 @@
 #include "core/Materials.h"
 #include "core/Parameters.h"
 #include "core/SceneBuild.h"
+#include "core/Shapes.h"
+#include "core/Texture.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -132,4 +134,57 @@ TEST(Materials, ParametersSetThem) {
     EXPECT_EQ(s.effectiveObject(), ObjectKind::Hugelschaffer);
     applyStage(s, Stage::Diffuse);
     EXPECT_FALSE(s.hasMaterial());
+}
+
+TEST(Textures, AMipLevelIsTheBoxFilteredOneBefore) {
+    Image image(6, 4);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::uint8_t((i * 37) % 256);
+    for (Image level = image; level.width > 1 || level.height > 1;) {
+        const Image next = nextMipLevel(level);
+        EXPECT_EQ(next.pixels, shrunk(level, std::max(1, level.width / 2), std::max(1, level.height / 2)).pixels)
+            << level.width << " x " << level.height;
+        level = next;
+    }
+}
+
+TEST(Textures, WrapsAndFiltersAsGlDoes) {
+    // GL 4.6, 8.14.2: repeat i mod W, clamp to the edge texels, mirrored repeat.
+    EXPECT_EQ(wrapTexel(-1, 4, TextureWrap::Repeat), 3);
+    EXPECT_EQ(wrapTexel(5, 4, TextureWrap::Repeat), 1);
+    EXPECT_EQ(wrapTexel(-3, 4, TextureWrap::Clamp), 0);
+    EXPECT_EQ(wrapTexel(9, 4, TextureWrap::Clamp), 3);
+    EXPECT_EQ(wrapTexel(4, 4, TextureWrap::Mirror), 3);
+    EXPECT_EQ(wrapTexel(5, 4, TextureWrap::Mirror), 2);
+    EXPECT_EQ(wrapTexel(-1, 4, TextureWrap::Mirror), 0);
+    EXPECT_EQ(wrapTexel(-2, 4, TextureWrap::Mirror), 1);
+    Image two(2, 1);
+    two.pixels = {0, 0, 0, 255, 255, 255, 255, 255};
+    // Nearest: the texel whose square holds u; linear: between the centres 0.25 and 0.75.
+    EXPECT_EQ(sampleTexture(two, {0.49, 0.5}, TextureFilter::Nearest, TextureWrap::Clamp, 1.0).value.r, 0.0);
+    EXPECT_EQ(sampleTexture(two, {0.51, 0.5}, TextureFilter::Nearest, TextureWrap::Clamp, 1.0).value.r, 1.0);
+    EXPECT_NEAR(sampleTexture(two, {0.5, 0.5}, TextureFilter::Linear, TextureWrap::Clamp, 1.0).value.r, 0.5, 1e-12);
+    EXPECT_NEAR(sampleTexture(two, {0.0, 0.5}, TextureFilter::Linear, TextureWrap::Repeat, 1.0).value.r, 0.5, 1e-12);
+    EXPECT_NEAR(sampleTexture(two, {0.0, 0.5}, TextureFilter::Linear, TextureWrap::Clamp, 1.0).value.r, 0.0, 1e-12);
+    // Gamma: the texels linearised before filtering.
+    EXPECT_NEAR(sampleTexture(two, {0.5, 0.5}, TextureFilter::Linear, TextureWrap::Clamp, 2.2).value.r, 0.5, 1e-12);
+    EXPECT_NEAR(footprintMean(*builtinTexture("checker"), {0, 0}, {1, 0}, {0, 1}, TextureWrap::Repeat, 1.0).r, 0.5, 1e-9);
+}
+
+TEST(Textures, TheCubesFacesShowTheWholeImageUpright) {
+    // MATERIALS.md's table: seen from outside, u to the viewer's right, v down.
+    EXPECT_EQ(cubeTextureCoordinates({-1, 1, 1}, {0, 0, 1}), glm::vec2(0, 0));   // +Z: top left
+    EXPECT_EQ(cubeTextureCoordinates({1, -1, 1}, {0, 0, 1}), glm::vec2(1, 1));
+    EXPECT_EQ(cubeTextureCoordinates({1, 1, 1}, {1, 0, 0}), glm::vec2(0, 0));    // +X: top left at z = 1
+    EXPECT_EQ(cubeTextureCoordinates({-1, 1, -1}, {-1, 0, 0}), glm::vec2(0, 0)); // -X
+    EXPECT_EQ(cubeTextureCoordinates({-1, 1, -1}, {0, 1, 0}), glm::vec2(0, 0));  // +Y, seen with up -Z
+    EXPECT_EQ(cubeTextureCoordinates({-1, -1, 1}, {0, -1, 0}), glm::vec2(0, 0)); // -Y, seen with up +Z
+    // Every vertex of the cube carries its face's coordinates as (t, s).
+    for (const Vertex& v : makeCube({1, 1, 1}).vertices)
+        EXPECT_EQ(textureCoordinates(v), cubeTextureCoordinates(v.position, v.normal));
+    // The built-in images.
+    ASSERT_NE(builtinTexture("grid"), nullptr);
+    EXPECT_EQ(builtinTexture("grid")->width, 512);
+    EXPECT_EQ(builtinTexture("checker")->at(0, 0)[0], 255);
+    EXPECT_EQ(builtinTexture("checker")->at(32, 0)[0], 0);
+    EXPECT_EQ(builtinTexture("photo.png"), nullptr);
 }
