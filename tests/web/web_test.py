@@ -121,6 +121,9 @@ STAGES = [
     'stage=pisanka&samples=4&ornament-edges=sharp', 'stage=diffuse&background=transparent',
     'stage=diffuse&mistake=eye-space', 'stage=ellipsoid&normals=smooth&slices=6&mistake=no-renormalize',
     'stage=specular&shininess=4&mistake=reflect-sign', 'stage=specular&mistake=radians',
+    'stage=material', 'stage=material&material=jade&emission=0.1,0,0.2', 'stage=texture',
+    'stage=texture&texture=checker&texture-filter=nearest&texture-repeat=3,2&gamma=2.2',
+    'stage=diffuse&texture=grid&specular-map=checker&specular=0.8&texture-wrap=mirror&texture-repeat=1.5,1.5',
 ]
 
 
