@@ -191,19 +191,47 @@ glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core
         // MATERIALS.md: a colour per term, each said with where it comes from.
         const std::string named =
             s.material ? std::string(" (") + std::string(core::MATERIAL_NAMES[std::size_t(*s.material)]) + ")" : std::string();
+        const bool d = e.maps && e.maps->diffuse, sMap = e.maps && e.maps->specular, eMap = e.maps && e.maps->emission;
         const auto source = [&](bool given, bool fromMaterial) {
-            return given ? std::string(" (given)") : fromMaterial ? named : std::string(" (C_m)");
+            std::string from = given ? " (given" : fromMaterial ? named.substr(0, named.size() - 1) : " (C_m";
+            return from.append(d ? " * D)" : ")");
         };
-        const core::SurfaceInput in = s.surfaceInput(glm::dvec3(0.0), n, glm::dvec3(e.materialColor));
+        core::SurfaceInput in = s.surfaceInput(glm::dvec3(0.0), n, glm::dvec3(e.materialColor));
+        if (e.maps) in = core::mappedInput(in, *e.maps);  // the colours with the maps' texels
         out << "  material          k_a " << triple(in.ka()) << source(s.ambientColor.has_value(), s.material.has_value())
             << ", k_d " << triple(in.kd()) << source(s.diffuseColor.has_value(), s.material.has_value()) << "\n"
             << "                    k_s " << triple(in.ks())
-            << (s.specularColor ? " (given)" : s.material ? named : " (--specular, grey)") << ", k_e "
-            << triple(in.emission) << (terms.emission ? "" : ", not among the terms") << "\n";
+            << std::string(s.specularColor ? " (given" : s.material ? named.substr(0, named.size() - 1) : " (--specular, grey")
+                   .append(sMap ? " * S)" : ")")
+            << ", k_e " << triple(in.emission) << (eMap ? " (with E)" : "") << (terms.emission ? "" : ", not among the terms")
+            << "\n";
     }
     // k_s: a number where it is grey (LIGHTING.md's), else its colour.
     const glm::vec3 ks = s.effectiveSpecularColor();
     const std::string ksText = ks.r == ks.g && ks.g == ks.b ? number(ks.r) : triple(ks);
+    if (e.maps) {
+        // MATERIALS.md's maps at the point: the coordinates, each map's texel and value.
+        const core::Textures& t = s.textures;
+        out << "  maps              (u, v) = (t, s) * repeat = (" << number(e.maps->uv.x) << ", " << number(e.maps->uv.y)
+            << "), " << core::TEXTURE_WRAP_NAMES[std::size_t(t.wrap)] << ", "
+            << core::TEXTURE_FILTER_NAMES[std::size_t(t.filter)]
+            << (t.filter == core::TextureFilter::Mipmap ? " (level 0 where magnified)" : "")
+            << (s.gamma != 1.0f ? ", texels linearised T^gamma" : "") << "\n";
+        const auto map = [&](const char* name, const core::TextureMap& m, const std::optional<core::TextureSample>& sample) {
+            if (!sample) return;
+            out << "    " << name << " " << core::escaped(m.source) << " (" << m.image->width << " x " << m.image->height
+                << "): ";
+            if (t.filter == core::TextureFilter::Nearest)
+                out << "texel (" << sample->texel.x << ", " << sample->texel.y << ")";
+            else
+                out << "texels from (" << sample->texel.x << ", " << sample->texel.y << "), weights ("
+                    << number(sample->weight.x) << ", " << number(sample->weight.y) << ")";
+            out << " = " << triple(sample->value) << "\n";
+        };
+        map("D (diffuse)  ", t.diffuse, e.maps->diffuse);
+        map("S (specular) ", t.specular, e.maps->specular);
+        map("E (emission) ", t.emission, e.maps->emission);
+    }
     if (specular)
         out << "  k_s (specular)    " << ksText << ", alpha (shininess) " << number(s.shininess)
             << ", " << (s.specularModel == core::SpecularModel::Phong ? "Phong" : "Blinn-Phong") << "\n";

@@ -293,3 +293,19 @@ TEST_F(ProbeCli, VertexShadingInterpolatesTheCorners) {
     EXPECT_VEC_NEAR(lastTriple(after("C_f (Gouraud)")), sum, 2e-3);
     EXPECT_TRUE(has("(within 3/255 of the reference)")) << mOut;
 }
+
+// MATERIALS.md in the probe: the material's colours with where each comes from, the maps'
+// coordinates and texels, the share as k_a * A_i + k_d * d_i + k_s * s_i; the rendered pixel
+// within 3/255 of the reference.
+TEST_F(ProbeCli, MaterialAndMapsOfTheTextureStage) {
+    ASSERT_TRUE(probe({"--stage", "texture", "--rotate-x", "15", "--rotate-y", "25", "--at", "400,300", "--material", "gold",
+                       "--specular-map", "checker", "--texture-filter", "nearest"}));
+    EXPECT_TRUE(has("material          k_a (")) << mOut;
+    EXPECT_TRUE(has("(gold * D), k_d (")) << mOut;
+    EXPECT_TRUE(has("(gold * S), k_e (0.000, 0.000, 0.000)")) << mOut;
+    EXPECT_TRUE(has("maps              (u, v) = (t, s) * repeat = (")) << mOut;
+    EXPECT_TRUE(has("D (diffuse)   grid (512 x 512): texel (")) << mOut;
+    EXPECT_TRUE(has("S (specular)  checker (256 x 256): texel (")) << mOut;
+    EXPECT_TRUE(has("(k_a * A_0 + k_d * d_0 + k_s * s_0)")) << mOut;
+    EXPECT_TRUE(has("(within 3/255 of the reference)")) << mOut;
+}
