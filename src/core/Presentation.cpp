@@ -2,6 +2,7 @@
 
 #include "core/Parameters.h"
 #include "core/LightSpec.h"
+#include "core/Materials.h"
 
 #include <cstdio>
 #include <sstream>
@@ -23,7 +24,9 @@ const std::vector<ParameterGroup>& parameterGroups() {
         {"Scene", {"stage", "object", "object-color", "normals", "stacks", "slices", "rotate-x", "rotate-y"}},
         {"Egg and pattern", {"egg-a", "egg-b", "egg-length", "egg-preset", "egg-species", "egg-breadth", "egg-shift", "egg-d4",
                              "pattern"}},
-        {"Material and model", {"specular", "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
+        {"Material and model", {"material", "ambient-color", "diffuse-color", "specular", "specular-color", "emission",
+                                "shininess", "specular-model", "shading", "two-sided", "gamma", "terms"}},
+        {"Lighting maps", {"texture", "specular-map", "emission-map", "texture-filter", "texture-wrap", "texture-repeat"}},
         {"Camera and picture", {"eye", "zoom", "width", "height", "background", "no-axes", "show-normals"}},
     };
     return all;
@@ -33,21 +36,7 @@ std::string equationText(const SceneState& s) {
     std::ostringstream out;
     const Terms terms = s.effectiveTerms();
     const glm::vec3 cm = s.effectiveObjectColor();
-    const bool sheet = s.lights.size() == 1 && s.lights[0].kind == LightKind::Directional && s.specular == 0.0f;
-    if (sheet) {
-        const LightSource& l = s.lights[0];
-        if (s.stage == Stage::Ambient || !terms.diffuse)
-            out << "C_f = C_m * C_l * A_l   (eq. 1)\n";
-        else
-            out << "C_f = C_m * C_l * (A_l + A_d),  A_d = " << (s.twoSided ? "|dot(n, l)|" : "max(0, dot(n, l))")
-                << "   (eq. 3)\n";
-        out << "C_m = " << triple(cm) << (s.ornament() ? " (the ornament's where it lies)" : "") << ", C_l = "
-            << triple(l.color) << ", A_l = " << l.ambient << ", l = -L = " << triple(-l.direction);
-    } else {
-        out << "C_f = clamp(sum_i att_i * spot_i * (C_m * C_i * (A_i + d_i) + C_i * k_s * s_i))\n"
-            << "d_i = " << (s.twoSided ? "|dot(n, l_i)|" : "max(0, dot(n, l_i))") << ", s_i = "
-            << (s.specularModel == SpecularModel::Phong ? "max(0, dot(r_i, v))^alpha" : "max(0, dot(n, h_i))^alpha")
-            << "\nC_m = " << triple(cm) << ", k_s = " << s.specular << ", alpha = " << s.shininess;
+    const auto lightLines = [&] {
         for (std::size_t i = 0; i < s.lights.size(); ++i) {
             const LightSource& l = s.lights[i];
             out << "\nlight " << i << ": " << lightKindName(l.kind) << ", C = " << triple(l.color)
@@ -58,9 +47,40 @@ std::string equationText(const SceneState& s) {
             if (l.kind == LightKind::Spot)
                 out << ", cone " << l.innerDegrees << " to " << l.outerDegrees << " degrees";
         }
+    };
+    const bool sheet = s.lights.size() == 1 && s.lights[0].kind == LightKind::Directional && s.specular == 0.0f &&
+                       !s.hasMaterial();
+    if (sheet) {
+        const LightSource& l = s.lights[0];
+        if (s.stage == Stage::Ambient || !terms.diffuse)
+            out << "C_f = C_m * C_l * A_l   (eq. 1)\n";
+        else
+            out << "C_f = C_m * C_l * (A_l + A_d),  A_d = " << (s.twoSided ? "|dot(n, l)|" : "max(0, dot(n, l))")
+                << "   (eq. 3)\n";
+        out << "C_m = " << triple(cm) << (s.ornament() ? " (the ornament's where it lies)" : "") << ", C_l = "
+            << triple(l.color) << ", A_l = " << l.ambient << ", l = -L = " << triple(-l.direction);
+    } else if (s.hasMaterial()) {
+        // MATERIALS.md: a colour per term, the maps' texels in them.
+        const Textures& t = s.textures;
+        out << "C_f = clamp(k_e" << (t.emission ? " + E" : "")
+            << " + sum_i att_i * spot_i * C_i * (k_a" << (t.diffuse ? " D" : "") << " A_i + k_d" << (t.diffuse ? " D" : "")
+            << " d_i + k_s" << (t.specular ? " S" : "") << " s_i))\n"
+            << "k_a = " << triple(s.effectiveAmbientColor().value_or(cm)) << ", k_d = "
+            << triple(s.effectiveDiffuseColor().value_or(cm)) << "\nk_s = " << triple(s.effectiveSpecularColor())
+            << ", k_e = " << triple(s.emission) << ", alpha = " << s.shininess;
+        if (s.material) out << " (" << MATERIAL_NAMES[std::size_t(*s.material)] << ")";
+        for (auto [name, map] : {std::pair{"D", &t.diffuse}, {"S", &t.specular}, {"E", &t.emission}})
+            if (*map) out << "\n" << name << " = " << map->source << " at (u, v)";
+        lightLines();
+    } else {
+        out << "C_f = clamp(sum_i att_i * spot_i * (C_m * C_i * (A_i + d_i) + C_i * k_s * s_i))\n"
+            << "d_i = " << (s.twoSided ? "|dot(n, l_i)|" : "max(0, dot(n, l_i))") << ", s_i = "
+            << (s.specularModel == SpecularModel::Phong ? "max(0, dot(r_i, v))^alpha" : "max(0, dot(n, h_i))^alpha")
+            << "\nC_m = " << triple(cm) << ", k_s = " << s.specular << ", alpha = " << s.shininess;
+        lightLines();
     }
     if (!(terms == Terms{})) out << "\nterms: " << (terms.ambient ? "ambient " : "") << (terms.diffuse ? "diffuse " : "")
-                                       << (terms.specular ? "specular" : "");
+                                       << (terms.specular ? "specular " : "") << (terms.emission ? "emission" : "");
     if (s.shading == Shading::Vertex) out << "\nper vertex (Gouraud): the corners' C_f interpolated";
     if (s.gamma != 1.0f) out << "\nC_out = C_f^(1 / " << s.gamma << ")";
     // A mistake drawn on purpose: the equations above are the right ones, the picture is not.

@@ -216,6 +216,14 @@ screenshot_matches --stage lights --rotate-x 5 --rotate-y 10
 press F4 F6 v
 expect_title "| specular 0.6 phong, shininess 64 | vertex shading"
 screenshot_matches --stage lights --specular 0.6 --shininess 64 --shading vertex --rotate-x 5 --rotate-y 10
+# MATERIALS.md's stages: 9 gold on the egg, 0 the grid on the ellipsoid (the shading stays: per vertex,
+# so the texture stage's texels multiply the interpolated light).
+press 9
+expect_title "lightlab | material | ambient 0.5 | rotate 5, 10 | hugelschaffer"
+screenshot_matches --stage material --shading vertex --rotate-x 5 --rotate-y 10
+press 0
+expect_title "lightlab | texture | ambient 0.5 | rotate 5, 10 | ellipsoid"
+screenshot_matches --stage texture --shading vertex --rotate-x 5 --rotate-y 10
 # Back on the sheet's stage (after V: fragment shading) the title is the sheet's again: k_s 0, gamma 1.
 press v 2
 for _ in $(seq 50); do [ "$(title)" = "lightlab | diffuse | ambient 0.5 | rotate 5, 10 | cube, flat normals" ] && break; sleep 0.1; done
