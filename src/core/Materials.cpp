@@ -1,5 +1,6 @@
 #include "core/Materials.h"
 
+#include "core/Csv.h"
 #include "core/EmbeddedData.h"
 #include "core/NumberText.h"
 
@@ -23,20 +24,8 @@ std::vector<NamedMaterial> parseTable() {
     const char* csv = embeddedData("teapots-materials.csv");
     if (!csv) throw std::logic_error("the materials table is not embedded");
     std::vector<NamedMaterial> rows;
-    std::string_view rest(csv);
-    bool header = true;
-    while (!rest.empty()) {
-        const std::size_t end = rest.find('\n');
-        std::string_view line = rest.substr(0, end);
-        rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        if (line.empty() || std::exchange(header, false)) continue;
-        std::vector<std::string_view> f;
-        std::size_t start = 0;
-        for (std::size_t comma; (comma = line.find(',', start)) != std::string_view::npos; start = comma + 1)
-            f.push_back(line.substr(start, comma - start));
-        f.push_back(line.substr(start));
-        if (f.size() != 13) throw std::logic_error("the materials table's row '" + std::string(line) + "' has not 13 fields");
+    for (const std::vector<std::string_view>& f : csvRows(csv)) {
+        if (f.size() != 13) throw std::logic_error("the materials table's row " + std::to_string(rows.size() + 1) + " has not 13 fields");
         const std::size_t index = rows.size();
         if (index >= MATERIAL_NAMES.size() || f[0] != MATERIAL_NAMES[index])
             throw std::logic_error("the materials table's row " + std::to_string(index + 1) + " is not MATERIAL_NAMES'");

@@ -1,5 +1,6 @@
 #include "core/Species.h"
 
+#include "core/Csv.h"
 #include "core/EmbeddedData.h"
 #include "core/Text.h"
 
@@ -34,21 +35,9 @@ std::vector<Species> parseTable() {
     const char* csv = embeddedData("egg-shape-by-species.csv");
     if (!csv) throw std::logic_error("the species table is not embedded");
     std::vector<Species> rows;
-    std::string_view rest(csv);
-    bool header = true;
-    while (!rest.empty()) {
-        const std::size_t end = rest.find('\n');
-        std::string_view line = rest.substr(0, end);
-        rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        if (line.empty()) continue;
-        if (std::exchange(header, false)) continue;
-        std::vector<std::string> f;
-        std::size_t start = 0;
-        for (std::size_t comma; (comma = line.find(',', start)) != std::string_view::npos; start = comma + 1)
-            f.emplace_back(line.substr(start, comma - start));
-        f.emplace_back(line.substr(start));
-        if (f.size() != 9) throw std::logic_error("the species table's row '" + std::string(line) + "' has not 9 fields");
+    for (const std::vector<std::string_view>& fields : csvRows(csv)) {
+        const std::vector<std::string> f(fields.begin(), fields.end());
+        if (f.size() != 9) throw std::logic_error("the species table's row " + std::to_string(rows.size() + 1) + " has not 9 fields");
         Species s;
         s.order = f[0], s.family = f[1], s.museumName = f[2], s.name = f[3];
         s.asymmetry = std::strtod(f[4].c_str(), nullptr);
