@@ -157,7 +157,9 @@ SurfaceInput SceneState::surfaceInput(glm::dvec3 position, glm::dvec3 normal, gl
 std::span<const std::string_view> stageParameters() {
     static constexpr std::string_view NAMES[] = {"object",        "normals",        "object-color", "specular",
                                                  "shininess",     "material",       "ambient-color",
-                                                 "diffuse-color", "specular-color", "emission"};
+                                                 "diffuse-color", "specular-color", "emission",
+                                                 "texture",       "specular-map",   "emission-map",
+                                                 "texture-filter", "texture-wrap",  "texture-repeat"};
     return NAMES;
 }
 

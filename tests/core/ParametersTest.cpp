@@ -242,10 +242,16 @@ TEST(Parameters, AStageSetsExactlyItsParameters) {
             case ParameterType::Choice: candidates.assign(p.choices.rbegin(), p.choices.rend()); break;
             case ParameterType::Triple: candidates = {"0.25,0.5,0.75", "1,2,3"}; break;
             case ParameterType::Flag: candidates = {"true"}; break;
+            case ParameterType::Pair: candidates = {"2,3"}; break;
+            case ParameterType::Name:
+                if (p.name == "egg-species") continue;
+                candidates = {"grid"};  // a lighting map
+                break;
             default: continue;
         }
         for (const std::string& text : candidates) {
             SceneState s;
+            if (p.name.starts_with("texture-")) s.textures.diffuse = {"checker", builtinTexture("checker")};  // a map's sampling shows with a map
             try {
                 p.set(s, parseParameter(p, text));
             } catch (const ParameterError&) {
