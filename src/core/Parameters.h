@@ -52,6 +52,9 @@ struct Parameter {
     // Written into a mesh file by `export` (the object's shape and colours); every other
     // parameter belongs to the picture alone, and export notes that it changes nothing.
     bool mesh = false;
+    // A picture file or a built-in image's name (the lighting maps): a scene file's relative path
+    // is found beside the scene file, and written relative to the folder it is written to.
+    bool file = false;
     // What the state draws where `get` gives nothing (the stage's object, its normals, ...): the
     // panel shows it.
     std::optional<ParameterValue> (*effective)(const SceneState&) = nullptr;

@@ -1,5 +1,7 @@
 #include "io/SceneFile.h"
 
+#include "core/Texture.h"
+
 #include "core/Text.h"
 #include "io/AtomicFile.h"
 #include "io/Toml.h"
@@ -113,6 +115,13 @@ private:
                 core::checkParameter(p, *value);
         } catch (const core::ParameterError& e) {
             fail(node.source(), std::string(p.name) + must + e.hint);
+        }
+        if (p.file) {
+            // A map's image is found beside the scene file; a built-in image is a name.
+            std::string& path = std::get<std::string>(*value);
+            if (!core::builtinTexture(path) && path != "none" && std::filesystem::path(path).is_relative() &&
+                !mFolder.empty() && mFolder != ".")
+                path = (mFolder / path).string();
         }
         if (p.type == ParameterType::Path) {
             // A pattern file is found beside the scene file; a preset is a name.
@@ -234,6 +243,12 @@ std::string writeScene(const core::SceneState& s, const std::filesystem::path& f
             const auto file = std::filesystem::absolute(s.patternFile, error);
             const auto relative = std::filesystem::relative(file, std::filesystem::absolute(folder, error), error);
             value = relative.empty() || error ? file.string() : relative.string();
+        }
+        if (const auto* file = std::get_if<std::string>(&value); p.file && file && !core::builtinTexture(*file)) {
+            std::error_code error;
+            const auto absolute = std::filesystem::absolute(*file, error);
+            const auto relative = std::filesystem::relative(absolute, std::filesystem::absolute(folder, error), error);
+            value = relative.empty() || error ? absolute.string() : relative.string();
         }
         out.append(p.name).append(" = ").append(tomlValue(value, core::isDoubleParameter(p))).append("\n");
     }
