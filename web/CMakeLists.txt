@@ -21,7 +21,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/Embed.cmake)
 # -I/usr/include would put the host's C library in front of Emscripten's.
 set(HOST_HEADERS ${CMAKE_CURRENT_BINARY_DIR}/host-include)
 file(MAKE_DIRECTORY ${HOST_HEADERS})
-foreach(dir glm toml++ CLI)
+foreach(dir glm toml++ CLI stb)
   if(NOT EXISTS /usr/include/${dir})
     message(FATAL_ERROR "/usr/include/${dir} is missing: bash scripts/deps.sh installs it")
   endif()
@@ -39,11 +39,11 @@ target_compile_definitions(lightlab PRIVATE GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPER
 target_compile_options(lightlab PRIVATE -Wall -Wextra -fexceptions)
 set(EXPORTS _main _ll_init _ll_load _ll_resize _ll_draw _ll_key _ll_drag _ll_wheel _ll_click _ll_probe _ll_query
     _ll_title _ll_width _ll_height _ll_gizmos _ll_parameters _ll_set _ll_set_lights _ll_scene _ll_load_scene
-    _ll_load_pattern _ll_benchmark _ll_equation _ll_keys)
+    _ll_load_pattern _ll_load_image _ll_benchmark _ll_equation _ll_keys _malloc _free)
 list(JOIN EXPORTS "," EXPORT_LIST)
 target_link_options(lightlab PRIVATE -fexceptions -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
                     -sENVIRONMENT=web -sEXPORTED_FUNCTIONS=[${EXPORT_LIST}]
-                    -sEXPORTED_RUNTIME_METHODS=[ccall,cwrap,UTF8ToString] -sEXIT_RUNTIME=0)
+                    -sEXPORTED_RUNTIME_METHODS=[ccall,cwrap,UTF8ToString,HEAPU8] -sEXIT_RUNTIME=0)
 set_target_properties(lightlab PROPERTIES SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${LIGHTLAB_ROOT}/build/web)
 
 # The page around the module.

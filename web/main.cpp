@@ -16,10 +16,25 @@
 #include "core/LightSpec.h"
 #include "core/SceneBuild.h"
 
+#include "core/Texture.h"
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STBI_NO_STDIO
+#define STBI_FAILURE_USERMSG
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wunused-function"  // stb_image's own, static: what the page does not call
+#include <stb/stb_image.h>
+#pragma clang diagnostic pop
+
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
 
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -37,6 +52,8 @@ struct Page {
     unsigned gizmos = core::ALL_LIGHT_GIZMOS;  // L: the lights drawn over the picture
     std::string probe;                          // the pinned probe's text, empty without one
     std::string reply;                          // the last text handed to the script
+    // The images picked or dropped in the page, by the name the maps' fields show (/upload/NAME).
+    std::map<std::string, std::shared_ptr<const core::Image>> images;
 };
 Page page;
 
@@ -311,6 +328,27 @@ EMSCRIPTEN_KEEPALIVE const char* ll_load_scene(const char* name, const char* tex
     }
 }
 
+// An image the user picked or dropped (PNG or JPEG, its bytes), as a lighting map (`map`: texture,
+// specular-map or emission-map): an empty text, or the message. The image stays in the page: the
+// address leaves it out.
+EMSCRIPTEN_KEEPALIVE const char* ll_load_image(const char* map, const char* name, const unsigned char* bytes, int length) {
+    const std::string shown = std::filesystem::path(name).filename().string();
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(bytes, length, &width, &height, &channels))
+        return reply("--" + std::string(map) + " cannot read " + core::quoted(shown) + ": it is neither a PNG nor a JPEG file");
+    if (width > core::MAX_SIZE || height > core::MAX_SIZE)
+        return reply("--" + std::string(map) + " cannot read " + core::quoted(shown) + ": " + std::to_string(width) + " x " +
+                     std::to_string(height) + " pixels, larger than " + std::to_string(core::MAX_SIZE) + " a side");
+    stbi_uc* pixels = stbi_load_from_memory(bytes, length, &width, &height, &channels, 4);
+    if (!pixels) return reply("--" + std::string(map) + " cannot read " + core::quoted(shown) + ": " + stbi_failure_reason());
+    auto image = std::make_shared<core::Image>(width, height);
+    std::copy(pixels, pixels + image->pixels.size(), image->pixels.begin());
+    stbi_image_free(pixels);
+    // Kept under its name for the loader: the panel's field shows the name, an edit finds it again.
+    page.images["/upload/" + shown] = image;
+    return reply(edit(map, "/upload/" + shown));
+}
+
 // A pattern file the user picked, put on the pisanka: an empty text, or the message.
 EMSCRIPTEN_KEEPALIVE const char* ll_load_pattern(const char* name, const char* text) {
     const std::string path = writeFile(name, text);
@@ -335,4 +373,14 @@ EMSCRIPTEN_KEEPALIVE double ll_benchmark(int frames) {
 
 }  // extern "C"
 
-int main() { return 0; }  // the page's script calls the functions above once the module is ready
+int main() {
+    // The maps' images: those picked or dropped in the page (no other files are read here).
+    core::setTextureLoader([](const std::string& file) -> std::shared_ptr<const core::Image> {
+        const auto found = page.images.find(file);
+        if (found == page.images.end())
+            throw std::runtime_error("cannot read " + core::quoted(file) + ": the page reads only the images opened in it "
+                                     "(Open image..., or dropped on the picture) and the built-in grid and checker");
+        return found->second;
+    });
+    return 0;  // the page's script calls the functions above once the module is ready
+}

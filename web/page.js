@@ -42,6 +42,7 @@ function start() {
     scene: f('ll_scene', 'string', []),
     loadScene: f('ll_load_scene', 'string', ['string', 'string']),
     loadPattern: f('ll_load_pattern', 'string', ['string', 'string']),
+    loadImageAt: f('ll_load_image', 'string', ['string', 'string', 'number', 'number']),
     benchmark: f('ll_benchmark', 'number', ['number']),
     equation: f('ll_equation', 'string', []),
     keys: f('ll_keys', 'string', []),
@@ -263,6 +264,33 @@ function connect() {
     if (!message) changed();
   });
   $('add-light').onclick = () => setLights([...lightSpecs(), JSON.parse(ll.parameters()).newLight]);
+  // An image of one's own as the diffuse map: picked, or dropped on the picture. It stays in the
+  // page (the address cannot carry it).
+  $('open-image-button').onclick = () => $('image-file').click();
+  $('image-file').onchange = (e) => {
+    const file = e.target.files[0];
+    e.target.value = '';
+    if (file) useImage(file);
+  };
+  $('canvas').addEventListener('dragover', (e) => e.preventDefault());
+  $('canvas').addEventListener('drop', (e) => {
+    e.preventDefault();
+    const file = e.dataTransfer.files[0];
+    if (file) useImage(file);
+  });
+}
+
+function useImage(file) {
+  if (file.size > (256 << 20)) return showMessages([file.name + ': larger than 256 MiB, not an image lightlab takes']);
+  file.arrayBuffer().then((buffer) => {
+    const bytes = new Uint8Array(buffer);
+    const at = Module._malloc(Math.max(1, bytes.length));
+    Module.HEAPU8.set(bytes, at);
+    const message = ll.loadImageAt('texture', file.name, at, bytes.length);
+    Module._free(at);
+    showMessages(message ? [message] : []);
+    if (!message) changed();
+  });
 }
 
 function readPicked(input, use) {

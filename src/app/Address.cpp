@@ -1,5 +1,7 @@
 #include "app/Address.h"
 
+#include "core/Texture.h"
+
 #include "app/CommandTable.h"
 #include "app/Options.h"
 #include "core/LightModel.h"
@@ -185,6 +187,8 @@ std::string writeQuery(const core::SceneState& s) {
             add(p.name, s.patternFile);
             continue;
         }
+        // An image of one's own (a file, not a built-in one) stays in the page: a link cannot carry it.
+        if (const auto* file = std::get_if<std::string>(&value); p.file && file && !core::builtinTexture(*file)) continue;
         const std::string text = core::formatParameter(p, value);
         const auto own = p.get(stage);
         if (own && core::formatParameter(p, *own) == text) continue;

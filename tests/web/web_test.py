@@ -296,6 +296,43 @@ def panel_edits(browser, native):
     check(worst <= 3, 'after the refused edits the picture is the one before them (worst %d/255)' % worst)
 
 
+def own_images(browser, native):
+    """An image of one's own dropped on the picture and picked with Open image: the page's picture is
+    what lightlab render --texture FILE draws, and the address leaves the image out."""
+    import base64
+    import numpy as np
+    from PIL import Image
+    work = tempfile.mkdtemp(prefix='lightlab-web-image-')
+    texels = np.random.default_rng(5).integers(0, 256, (7, 9, 3), dtype=np.uint8)
+    path = os.path.join(work, 'mine.png')
+    Image.fromarray(texels).save(path)
+    query = 'stage=diffuse&rotate-x=20&rotate-y=30&texture-filter=nearest&width=400&height=300'
+    browser.open(query)
+    data = base64.b64encode(open(path, 'rb').read()).decode()
+    browser.driver.execute_script(
+        "const bytes = Uint8Array.from(atob(arguments[0]), (c) => c.charCodeAt(0));"
+        "const dt = new DataTransfer();"
+        "dt.items.add(new File([bytes], 'mine.png', {type: 'image/png'}));"
+        "document.getElementById('canvas').dispatchEvent(new DragEvent('drop', {dataTransfer: dt, bubbles: true}));",
+        data)
+    time.sleep(0.5)
+    browser.settle()
+    compared, left, worst, where = compare(browser.picture(), native.render(query_arguments(query) + ['--texture', path]))
+    check(worst <= 3 and 'texture=' not in browser.query().replace('-texture=', ''),
+          'an image dropped on the picture is its diffuse map, as lightlab render --texture draws it (worst %d/255), '
+          'and stays out of the address (%s)' % (worst, browser.query()))
+    # Picked with Open image: a file that is not an image is refused in the command line's words.
+    bad = os.path.join(work, 'notes.png')
+    with open(bad, 'w') as f:
+        f.write('not a picture')
+    picker = browser.driver.find_element(By.ID, 'image-file')
+    browser.driver.execute_script('arguments[0].hidden = false', picker)
+    picker.send_keys(bad)
+    time.sleep(0.5)
+    check(any("--texture cannot read 'notes.png': it is neither a PNG nor a JPEG file" in m for m in browser.messages()),
+          'a file that is not an image, picked with Open image, is refused: %s' % browser.messages())
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -303,7 +340,7 @@ def main():
     browser = Browser()
     started = time.time()
     try:
-        for test in (whole_pictures, random_states, keys_and_mouse, bad_inputs, scene_files, panel_edits):
+        for test in (whole_pictures, random_states, keys_and_mouse, bad_inputs, scene_files, panel_edits, own_images):
             try:
                 test(browser, native)
             except Exception as e:  # a test that cannot finish is a failure, and the others still run
