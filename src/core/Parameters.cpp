@@ -182,8 +182,7 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "texture", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
-     .help = "the diffuse map (MATERIALS.md): a PNG or JPEG, or a built-in image (grid, checker), multiplies k_a and "
-             "k_d; none: no map",
+     .help = "the diffuse map (docs/materials.md): the image multiplies k_a and k_d (the surface's colour, lit)",
      .title = "texture",
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.diffuse, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.diffuse); },
