@@ -283,7 +283,14 @@ glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core
             }
             out << ", weight " << number(weight) << "\n";
         }
-        if (ornament) {
+        if (e.maps && !ornament) {
+            // MATERIALS.md: the corners light with the untextured colours, the fragment adds its texels.
+            const core::GouraudMapped g = core::gouraudMapped(mesh, s, hit, *e.maps);
+            colour = g.color;
+            out << "  with maps         P (lit, clamped per corner) " << triple(g.lit) << ", H (highlight) "
+                << triple(g.highlight) << " by the corners' weights;\n"
+                << "  C_f (Gouraud)     clamp(k_e + E + D * P + S * H, 0, 1) = " << triple(colour) << "\n";
+        } else if (ornament) {
             colour = glm::clamp(glm::dvec3(e.materialColor) * factor + highlight, 0.0, 1.0);
             out << "  C_f (Gouraud)     clamp(C_m * factor + highlight, 0, 1), each by the corners' weights = "
                 << triple(colour) << "\n";

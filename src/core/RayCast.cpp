@@ -107,4 +107,28 @@ PixelExplanation explainHit(const SceneState& s, const RayHit& hit) {
     return e;
 }
 
+GouraudMapped gouraudMapped(const Mesh& mesh, const SceneState& s, const RayHit& hit, const MapSamples& m) {
+    const glm::mat4 model = modelMatrix(s);
+    const glm::mat3 normals = normalMatrix(model);
+    GouraudMapped g;
+    for (int k = 0; k < 3; ++k) {
+        const Vertex& v = mesh.vertices[mesh.indices[3 * hit.triangle + std::size_t(k)]];
+        const glm::dvec3 p(glm::vec3(model * glm::vec4(v.position, 1.0f)));
+        const glm::dvec3 n = glm::normalize(glm::dvec3(normals * v.normal));
+        SurfaceInput in = s.surfaceInput(p, n, glm::dvec3(v.color));
+        const Terms terms = in.terms;
+        in.emission = glm::dvec3(0.0);
+        in.terms.specular = false;
+        g.lit += double(hit.barycentric[k]) * glm::clamp(evaluateLighting(in, s.lights).sum, 0.0, 1.0);
+        in.terms = {false, false, terms.specular, false};
+        g.highlight += double(hit.barycentric[k]) * glm::clamp(evaluateLighting(in, s.lights).sum, 0.0, 1.0);
+    }
+    const glm::dvec3 d = m.diffuse ? m.diffuse->value : glm::dvec3(1.0);
+    const glm::dvec3 sMap = m.specular ? m.specular->value : glm::dvec3(1.0);
+    glm::dvec3 emission = glm::dvec3(s.emission) + (m.emission ? m.emission->value : glm::dvec3(0.0));
+    if (!s.effectiveTerms().emission) emission = glm::dvec3(0.0);
+    g.color = glm::clamp(emission + d * g.lit + sMap * g.highlight, 0.0, 1.0);
+    return g;
+}
+
 }  // namespace lightlab::core

@@ -55,4 +55,13 @@ struct PixelExplanation {
 
 PixelExplanation explainHit(const SceneState& state, const RayHit& hit);
 
+// Per vertex with maps (MATERIALS.md, not on a pisanka): each corner's P (the lit part with the
+// untextured k_a and k_d, clamped) and H (the highlight, clamped), interpolated with the hit's
+// barycentrics, and C_f = clamp(k_e + E + D * P + S * H, 0, 1) with the hit's texels (before gamma).
+struct GouraudMapped {
+    glm::dvec3 lit{0.0}, highlight{0.0};  // P and H at the hit
+    glm::dvec3 color{0.0};                // C_f
+};
+GouraudMapped gouraudMapped(const Mesh& mesh, const SceneState& state, const RayHit& hit, const MapSamples& maps);
+
 }  // namespace lightlab::core

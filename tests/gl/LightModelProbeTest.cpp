@@ -42,37 +42,9 @@ struct Sample {
 // vertex, as lit.vert computes them), interpolated with the perspective-correct barycentrics. On a
 // pisanka, whose C_m varies inside a triangle, the light factor and the highlight are interpolated
 // instead and C_f = clamp(C_m * factor + highlight) (as lit.vert documents).
-// With lighting maps (MATERIALS.md, no ornament): each corner's P (the lit part, untextured k_a
-// and k_d, clamped) and H (the highlight, clamped) interpolated, then clamp(k_e + E + D P + S H)
-// with the hit's own texels.
-glm::dvec3 gouraudMapped(const core::Mesh& mesh, const core::SceneState& s, const core::RayHit& hit,
-                         const core::PixelExplanation& e) {
-    const glm::mat4 model = core::modelMatrix(s);
-    const glm::mat3 normalMatrix = core::normalMatrix(model);
-    glm::dvec3 lit(0.0), highlight(0.0);
-    for (int k = 0; k < 3; ++k) {
-        const core::Vertex& v = mesh.vertices[mesh.indices[3 * hit.triangle + std::size_t(k)]];
-        const glm::dvec3 p(glm::vec3(model * glm::vec4(v.position, 1.0f)));
-        const glm::dvec3 n = glm::normalize(glm::dvec3(normalMatrix * v.normal));
-        core::SurfaceInput in = s.surfaceInput(p, n, glm::dvec3(v.color));
-        const core::Terms terms = in.terms;
-        in.emission = glm::dvec3(0.0);
-        in.terms.specular = false;
-        lit += double(hit.barycentric[k]) * glm::clamp(core::evaluateLighting(in, s.lights).sum, 0.0, 1.0);
-        in.terms = {false, false, terms.specular, false};
-        highlight += double(hit.barycentric[k]) * glm::clamp(core::evaluateLighting(in, s.lights).sum, 0.0, 1.0);
-    }
-    const core::MapSamples& m = *e.maps;
-    const glm::dvec3 D = m.diffuse ? m.diffuse->value : glm::dvec3(1.0);
-    const glm::dvec3 S = m.specular ? m.specular->value : glm::dvec3(1.0);
-    glm::dvec3 emission = glm::dvec3(s.emission) + (m.emission ? m.emission->value : glm::dvec3(0.0));
-    if (!s.effectiveTerms().emission) emission = glm::dvec3(0.0);
-    return core::applyGamma(glm::clamp(emission + D * lit + S * highlight, 0.0, 1.0), s.gamma);
-}
-
 glm::dvec3 gouraudOutput(const core::Mesh& mesh, const core::SceneState& s, const core::RayHit& hit,
                          const core::PixelExplanation& e) {
-    if (e.maps) return gouraudMapped(mesh, s, hit, e);
+    if (e.maps) return core::applyGamma(core::gouraudMapped(mesh, s, hit, *e.maps).color, s.gamma);
     const glm::mat4 model = core::modelMatrix(s);
     const glm::mat3 normalMatrix = core::normalMatrix(model);
     glm::dvec3 color(0.0), factor(0.0), highlight(0.0);
