@@ -291,9 +291,11 @@ glm::dvec3 explainModel(std::ostream& out, const core::SceneState& s, const core
                 << triple(g.highlight) << " by the corners' weights;\n"
                 << "  C_f (Gouraud)     clamp(k_e + E + D * P + S * H, 0, 1) = " << triple(colour) << "\n";
         } else if (ornament) {
-            colour = glm::clamp(glm::dvec3(e.materialColor) * factor + highlight, 0.0, 1.0);
-            out << "  C_f (Gouraud)     clamp(C_m * factor + highlight, 0, 1), each by the corners' weights = "
-                << triple(colour) << "\n";
+            colour = core::gouraudOrnament(mesh, s, hit, glm::dvec3(e.materialColor), e.maps);
+            out << "  C_f (Gouraud)     "
+                << (s.hasMaterial() ? "clamp(k_e + E + D * (k_a * ambient + k_d * diffuse) + S * highlight, 0, 1), the light's sums"
+                                    : "clamp(C_m * factor + highlight, 0, 1), each")
+                << " by the corners' weights = " << triple(colour) << "\n";
         } else {
             out << "  C_f (Gouraud)     the corners' C_f by their weights = " << triple(colour) << "\n";
         }

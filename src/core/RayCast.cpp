@@ -131,4 +131,35 @@ GouraudMapped gouraudMapped(const Mesh& mesh, const SceneState& s, const RayHit&
     return g;
 }
 
+glm::dvec3 gouraudOrnament(const Mesh& mesh, const SceneState& s, const RayHit& hit, glm::dvec3 cm,
+                           const std::optional<MapSamples>& maps) {
+    const glm::mat4 model = modelMatrix(s);
+    const glm::mat3 normals = normalMatrix(model);
+    glm::dvec3 ambient(0.0), diffuse(0.0), highlight(0.0);
+    for (int k = 0; k < 3; ++k) {
+        const Vertex& v = mesh.vertices[mesh.indices[3 * hit.triangle + std::size_t(k)]];
+        const glm::dvec3 p(glm::vec3(model * glm::vec4(v.position, 1.0f)));
+        const glm::dvec3 n = glm::normalize(glm::dvec3(normals * v.normal));
+        SurfaceInput in = s.surfaceInput(p, n, glm::dvec3(1.0));
+        const Terms terms = in.terms;
+        in.ambientColor = in.diffuseColor = glm::dvec3(1.0);  // the light's sums alone
+        in.emission = glm::dvec3(0.0);
+        const double w = hit.barycentric[k];
+        in.terms = {terms.ambient, false, false, false};
+        ambient += w * evaluateLighting(in, s.lights).sum;
+        in.terms = {false, terms.diffuse, false, false};
+        diffuse += w * evaluateLighting(in, s.lights).sum;
+        in.terms = {false, false, terms.specular, false};
+        highlight += w * evaluateLighting(in, s.lights).sum;
+    }
+    if (!s.hasMaterial()) return glm::clamp(cm * (ambient + diffuse) + highlight, 0.0, 1.0);
+    SurfaceInput at = s.surfaceInput(glm::dvec3(0.0), glm::dvec3(0, 1, 0), cm);
+    glm::dvec3 d(1.0), sMap(1.0), e(0.0);
+    if (maps && maps->diffuse) d = maps->diffuse->value;
+    if (maps && maps->specular) sMap = maps->specular->value;
+    if (maps && maps->emission) e = maps->emission->value;
+    const glm::dvec3 emission = s.effectiveTerms().emission ? at.emission + e : glm::dvec3(0.0);
+    return glm::clamp(emission + d * (at.ka() * ambient + at.kd() * diffuse) + sMap * highlight, 0.0, 1.0);
+}
+
 }  // namespace lightlab::core

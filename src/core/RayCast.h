@@ -64,4 +64,12 @@ struct GouraudMapped {
 };
 GouraudMapped gouraudMapped(const Mesh& mesh, const SceneState& state, const RayHit& hit, const MapSamples& maps);
 
+// Per vertex on a pisanka, whose C_m (the ornament's, `materialColor` at the hit) varies inside a
+// triangle: the corners' sums that do not depend on it interpolated (lit.vert): without material
+// colours C_f = clamp(C_m * factor + highlight); with them (and maps)
+// C_f = clamp(k_e + E + D * (k_a * ambient + k_d * diffuse) + S * highlight), k_a and k_d C_m's where
+// not given.
+glm::dvec3 gouraudOrnament(const Mesh& mesh, const SceneState& state, const RayHit& hit, glm::dvec3 materialColor,
+                           const std::optional<MapSamples>& maps);
+
 }  // namespace lightlab::core

@@ -44,27 +44,18 @@ struct Sample {
 // instead and C_f = clamp(C_m * factor + highlight) (as lit.vert documents).
 glm::dvec3 gouraudOutput(const core::Mesh& mesh, const core::SceneState& s, const core::RayHit& hit,
                          const core::PixelExplanation& e) {
+    if (s.ornament())
+        return core::applyGamma(core::gouraudOrnament(mesh, s, hit, glm::dvec3(e.materialColor), e.maps), s.gamma);
     if (e.maps) return core::applyGamma(core::gouraudMapped(mesh, s, hit, *e.maps).color, s.gamma);
     const glm::mat4 model = core::modelMatrix(s);
     const glm::mat3 normalMatrix = core::normalMatrix(model);
-    glm::dvec3 color(0.0), factor(0.0), highlight(0.0);
+    glm::dvec3 color(0.0);
     for (int k = 0; k < 3; ++k) {
         const core::Vertex& v = mesh.vertices[mesh.indices[3 * hit.triangle + std::size_t(k)]];
         const glm::dvec3 p(glm::vec3(model * glm::vec4(v.position, 1.0f)));
         const glm::dvec3 n = glm::normalize(glm::dvec3(normalMatrix * v.normal));
-        const double w = hit.barycentric[k];
-        if (s.ornament()) {
-            core::SurfaceInput in = s.surfaceInput(p, n, glm::dvec3(1.0));
-            const core::Terms terms = in.terms;
-            in.terms.specular = false;
-            factor += w * core::evaluateLighting(in, s.lights).sum;
-            in.terms = {false, false, terms.specular};
-            highlight += w * core::evaluateLighting(in, s.lights).sum;
-        } else {
-            color += w * core::evaluateLighting(s.surfaceInput(p, n, glm::dvec3(v.color)), s.lights).color;
-        }
+        color += double(hit.barycentric[k]) * core::evaluateLighting(s.surfaceInput(p, n, glm::dvec3(v.color)), s.lights).color;
     }
-    if (s.ornament()) color = glm::clamp(glm::dvec3(e.materialColor) * factor + highlight, 0.0, 1.0);
     return core::applyGamma(color, s.gamma);
 }
 
@@ -373,6 +364,32 @@ TEST_F(LightModelProbe, MapsOnAnEllipsoidMatchTheReference) {
         if (HasFatalFailure()) return;
     }
     expectMostKept(tally, 10 * 30);
+}
+
+// The pisanka with material colours and maps (the ornament is C_m, a diffuse map multiplies it),
+// per fragment and per vertex (the light's sums interpolated, lit.vert).
+TEST_F(LightModelProbe, MaterialsAndMapsOnThePisankaMatchTheReference) {
+    std::mt19937 random(20261226);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Tally tally;
+    for (int i = 0; i < 8; ++i) {
+        core::SceneState s;
+        s.stage = core::Stage::Pisanka;
+        s.axes = false;
+        s.zoom = 2.0f;
+        s.rotateY = 360.0f * unit(random);
+        s.specular = 0.5f;
+        s.lights[0].direction = glm::normalize(glm::vec3(0.3f, -1, -0.5f));
+        if (i % 2) s.specularColor = glm::vec3(0.9f, 0.6f, 0.2f);
+        if (i % 4 >= 2) s.diffuseColor = glm::vec3(0.3f, 0.5f, 0.9f);
+        s.emission = i % 3 == 0 ? glm::vec3(0.1f, 0.0f, 0.05f) : glm::vec3(0.0f);
+        if (i >= 4) randomMaps(s, random);
+        s.textures.filter = core::TextureFilter::Linear;
+        s.shading = i % 2 ? core::Shading::Vertex : core::Shading::Fragment;
+        checkPixels(s, 40, random, false, tally, "pisanka material scene " + std::to_string(i) + ": " + describe(s));
+        if (HasFatalFailure()) return;
+    }
+    expectMostKept(tally, 8 * 30, 3);
 }
 
 // Each of the 24 named materials on the egg under the Red Book's light, per fragment.
