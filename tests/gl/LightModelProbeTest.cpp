@@ -347,7 +347,7 @@ TEST_F(LightModelProbe, RandomMapsOnCubesMatchTheReference) {
     expectMostKept(tally, 40 * 30, 3);
 }
 
-// The maps on a finely tessellated ellipsoid (the solids' coordinates: u around, v along).
+// The maps on a finely tessellated ellipsoid (96 x 96) (the solids' coordinates: u around, v along).
 TEST_F(LightModelProbe, MapsOnAnEllipsoidMatchTheReference) {
     std::mt19937 random(20261225);
     Tally tally;
@@ -356,8 +356,8 @@ TEST_F(LightModelProbe, MapsOnAnEllipsoidMatchTheReference) {
         s.stage = core::Stage::Diffuse;
         s.object = core::ObjectKind::Ellipsoid;
         s.normals = core::NormalMode::Smooth;
-        s.stacks = 160;
-        s.slices = 160;
+        s.stacks = 96;
+        s.slices = 96;
         randomMaps(s, random);
         s.shading = core::Shading::Fragment;
         checkPixels(s, 40, random, false, tally, "ellipsoid maps scene " + std::to_string(i) + ": " + describe(s));
