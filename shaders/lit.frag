@@ -4,7 +4,9 @@
 // the ambient stage has no diffuse term: eq. 1), bit for bit.
 //
 // GOURAUD: the sum comes from the vertex shader (see lit.vert), interpolated; gamma is still
-// applied here, per fragment, after interpolation. GAMMA: gamma != 1.
+// applied here, per fragment, after interpolation. GAMMA: gamma != 1. MAPS (MATERIALS.md): the
+// diffuse, specular and emission maps sampled at (u, v) = (t, s) * repeat: k_e + E + D * (k_a sums +
+// k_d sums) + S * highlight per fragment, k_e + E + D * P + S * H per vertex.
 in vec3 vNormal;
 in vec3 vPosition;
 in vec3 kolorek;

@@ -9,6 +9,9 @@
 // passes on the two parts that do not depend on C_m instead: the light factor
 // sum_i att_i * spot_i * C_i * (A_i + d_i) and the highlight sum_i att_i * spot_i * C_i * k_s * s_i
 // (each with the chosen terms), and the fragment forms C_f = clamp(C_m * factor + highlight).
+// With MATERIALS.md's colours (MATERIAL) the pisanka's vertex passes the ambient and diffuse sums
+// apart (k_a and k_d may differ); with maps (MAPS, no ornament) it passes P, the lit part with the
+// untextured colours, and H, the highlight, each clamped, for the fragment's texels.
 layout(location = POSITION_LOCATION) in vec3 position;
 layout(location = COLOR_LOCATION) in vec3 color;
 layout(location = NORMAL_LOCATION) in vec3 normal;
