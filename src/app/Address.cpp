@@ -188,7 +188,7 @@ std::string writeQuery(const core::SceneState& s) {
             continue;
         }
         // An image of one's own (a file, not a built-in one) stays in the page: a link cannot carry it.
-        if (const auto* file = std::get_if<std::string>(&value); p.file && file && !core::builtinTexture(*file)) continue;
+        if (const auto* file = std::get_if<std::string>(&value); p.file && file && core::isTextureFile(*file)) continue;
         const std::string text = core::formatParameter(p, value);
         const auto own = p.get(stage);
         if (own && core::formatParameter(p, *own) == text) continue;

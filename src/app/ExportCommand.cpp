@@ -35,7 +35,7 @@ int runExport(const CommandLine& c) {
         material.specularMap = maps.specular.image.get();
         material.emissionMap = maps.emission.image.get();
         material.repeat = maps.repeat;
-        material.wrap = int(maps.wrap);
+        material.wrap = maps.wrap;
         // A glTF's base colour texture: the diffuse map (the pisanka's baked ornament comes first).
         // (A pisanka's glTF keeps its ornament's texture: its diffuse map is not written there.)
         if (format == io::MeshFormat::Glb && c.state.ornament()) material.diffuseMap = nullptr;

@@ -64,6 +64,9 @@ std::shared_ptr<const Image> loadTexture(const std::string& source);
 //            written in it ("u.375" over "v.5"), dark lines between the cells
 //   checker  256 x 256, 8 x 8 squares, black and white, the top-left square white
 std::shared_ptr<const Image> builtinTexture(std::string_view name);
+// Whether a map's source names a file (not a built-in image, not "none"): what a scene file finds
+// beside itself and a link cannot carry.
+inline bool isTextureFile(std::string_view source) { return source != "none" && !builtinTexture(source); }
 
 // One texel's value in [0, 1], linearised where gamma != 1.
 glm::dvec3 texelValue(const Image& image, int x, int y, double gamma);

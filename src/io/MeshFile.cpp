@@ -299,7 +299,9 @@ std::string glbJson(const core::Mesh& mesh, const GlbLayout& layout, glm::vec3 m
         // Around the egg the texture repeats (the seam at t = 0 = 1); along it, it stops at the poles.
         if (material && material->diffuseMap) {
             // A diffuse map: mipmapped, wrapped as the state wraps it (GL's REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT).
-            const char* wrap = material->wrap == 1 ? "33071" : material->wrap == 2 ? "33648" : "10497";
+            const char* wrap = material->wrap == core::TextureWrap::Clamp    ? "33071"
+                               : material->wrap == core::TextureWrap::Mirror ? "33648"
+                                                                             : "10497";
             json += R"("samplers":[{"magFilter":9729,"minFilter":9987,"wrapS":)" + std::string(wrap) + R"(,"wrapT":)" +
                     wrap + "}],";
         } else {

@@ -27,6 +27,7 @@
 // copying it whole.
 #include "core/Image.h"
 #include "core/Mesh.h"
+#include "core/Texture.h"
 
 #include "io/MeshFormat.h"
 
@@ -48,7 +49,7 @@ struct MeshMaterial {
     // (MeshFileOptions::texture), TEXCOORD_0 times the repeats, its sampler wrapping as `wrap`.
     const core::Image *diffuseMap = nullptr, *specularMap = nullptr, *emissionMap = nullptr;
     glm::vec2 repeat{1.0f};
-    int wrap = 0;  // core::TextureWrap: 0 repeat, 1 clamp, 2 mirror
+    core::TextureWrap wrap = core::TextureWrap::Repeat;
     bool hasMaps() const { return diffuseMap || specularMap || emissionMap; }
 };
 

@@ -119,7 +119,7 @@ private:
         if (p.file) {
             // A map's image is found beside the scene file; a built-in image is a name.
             std::string& path = std::get<std::string>(*value);
-            if (!core::builtinTexture(path) && path != "none" && std::filesystem::path(path).is_relative() &&
+            if (core::isTextureFile(path) && std::filesystem::path(path).is_relative() &&
                 !mFolder.empty() && mFolder != ".")
                 path = (mFolder / path).string();
         }
@@ -244,7 +244,7 @@ std::string writeScene(const core::SceneState& s, const std::filesystem::path& f
             const auto relative = std::filesystem::relative(file, std::filesystem::absolute(folder, error), error);
             value = relative.empty() || error ? file.string() : relative.string();
         }
-        if (const auto* file = std::get_if<std::string>(&value); p.file && file && !core::builtinTexture(*file)) {
+        if (const auto* file = std::get_if<std::string>(&value); p.file && file && core::isTextureFile(*file)) {
             std::error_code error;
             const auto absolute = std::filesystem::absolute(*file, error);
             const auto relative = std::filesystem::relative(absolute, std::filesystem::absolute(folder, error), error);
