@@ -137,7 +137,7 @@ void BM_RenderFrameDiffuseMap(benchmark::State& state) {
 BENCHMARK(BM_RenderFrameDiffuseMap)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_RenderFrameMaterial(benchmark::State& state) {
     core::SceneState s = specularScene();
-    s.material = core::materialIndex("gold");
+    s.material = core::materialIndex("gold");  // its colours; the shininess stays the specular scene's
     renderFrames(state, s);
 }
 BENCHMARK(BM_RenderFrameMaterial)->Unit(benchmark::kMillisecond)->UseRealTime();

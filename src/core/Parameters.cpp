@@ -136,11 +136,7 @@ const Parameter PARAMETERS[] = {
              "(the table's 128 * fraction); the colour options given with it replace its",
      .title = "material",
      .set =
-         [](SceneState& s, const Value& v) {
-             s.material = int(indexOf(MATERIAL_NAMES, v));
-             s.shininess = namedMaterial(*s.material).shininess;
-             s.ambientColor.reset(), s.diffuseColor.reset(), s.specularColor.reset();
-         },
+         [](SceneState& s, const Value& v) { s.useMaterial(int(indexOf(MATERIAL_NAMES, v))); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.material) return std::nullopt;
          return std::string(MATERIAL_NAMES[std::size_t(*s.material)]);

@@ -104,6 +104,12 @@ float SceneState::pictureLineWidth() const {
 
 float SceneState::figureLineWidth() const { return lineWidth > 0.0f ? lineWidth : std::max(2.0f, float(height) / 300.0f); }
 
+void SceneState::useMaterial(int index) {
+    material = index;
+    shininess = namedMaterial(index).shininess;
+    ambientColor.reset(), diffuseColor.reset(), specularColor.reset();
+}
+
 std::optional<glm::vec3> SceneState::effectiveAmbientColor() const {
     if (ambientColor) return ambientColor;
     if (material) return namedMaterial(*material).ambient;
@@ -235,9 +241,7 @@ void applyStage(SceneState& s, Stage stage) {
         case Stage::Material: {
             // MATERIALS.md: gold on the egg under the Red Book's light (white, from (0, 3, 3)
             // towards the origin), where the highlight is yellow, not white.
-            constexpr int gold = materialIndex("gold");
-            s.material = gold;
-            s.shininess = namedMaterial(gold).shininess;
+            s.useMaterial(materialIndex("gold"));
             s.lights[0].direction = redBookLightDirection();
             break;
         }

@@ -113,6 +113,9 @@ struct SceneState {
     int effectiveSlices() const;
     LightingModel lightingModel() const;  // the sheet's model of light 0 (Lighting.h)
     Light light() const { return {lights[0].color, lights[0].direction, lights[0].ambient}; }
+    // A named material (an index into MATERIAL_NAMES): its colours and its shininess, the colours
+    // given one by one taken back (--material, the material stage).
+    void useMaterial(int index);
     // MATERIALS.md's k_a, k_d (nothing: C_m), k_s and k_e as the picture uses them: the one given,
     // else the named material's, else the default.
     std::optional<glm::vec3> effectiveAmbientColor() const;

@@ -249,10 +249,7 @@ core::SceneState randomScene(std::mt19937& random, float radius, int index) {
 void randomMaterial(core::SceneState& s, std::mt19937& random) {
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const auto colour = [&] { return glm::vec3(unit(random), unit(random), unit(random)); };
-    if (unit(random) < 0.4f) {
-        s.material = int(unit(random) * float(core::MATERIAL_COUNT)) % core::MATERIAL_COUNT;
-        s.shininess = core::namedMaterial(*s.material).shininess;
-    }
+    if (unit(random) < 0.4f) s.useMaterial(int(unit(random) * float(core::MATERIAL_COUNT)) % core::MATERIAL_COUNT);
     if (unit(random) < 0.5f) s.ambientColor = colour();
     if (unit(random) < 0.5f) s.diffuseColor = colour();
     if (unit(random) < 0.5f) s.specularColor = colour();
@@ -401,8 +398,7 @@ TEST_F(LightModelProbe, NamedMaterialsOnTheEggMatchTheReference) {
         core::applyStage(s, core::Stage::Material);
         s.axes = false;
         s.zoom = 2.0f;
-        s.material = m;
-        s.shininess = core::namedMaterial(m).shininess;
+        s.useMaterial(m);
         s.lights[0].ambient = core::REDBOOK_AMBIENT;
         s.rotateY = float(15 * m);
         checkPixels(s, 30, random, false, tally, std::string("material ") + std::string(core::MATERIAL_NAMES[std::size_t(m)]));
