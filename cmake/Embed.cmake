@@ -25,3 +25,6 @@ lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatt
 lightlab_embed(LIGHTLAB_DATA_CPP lightlab::core embeddedData core/EmbeddedData.h
                ${LIGHTLAB_ROOT}/data/stoddard2017/egg-shape-by-species.csv
                ${LIGHTLAB_ROOT}/data/materials/teapots-materials.csv)
+# The species' table is one literal of 125 kB, longer than the 65,536 characters a compiler must
+# take (all of them take it): not a warning worth reading in the pedantic builds.
+set_source_files_properties(${LIGHTLAB_DATA_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
