@@ -54,10 +54,10 @@ endif()
 
 # The sources the native program and the web page (web/CMakeLists.txt) share.
 include(cmake/Sources.cmake)
-include(cmake/Embed.cmake)  # LIGHTLAB_SHADER_CPP, LIGHTLAB_PATTERN_CPP, LIGHTLAB_DATA_CPP
+include(cmake/Embed.cmake)  # LIGHTLAB_SHADER_CPP, LIGHTLAB_PATTERN_CPP, LIGHTLAB_DATA_CPP, LIGHTLAB_CATALOGUE_CPP
 
 # ---- core: no GL, no window ----------------------------------------------------------------
-add_library(lightlab_core STATIC ${LIGHTLAB_CORE_SOURCES} ${LIGHTLAB_DATA_CPP})
+add_library(lightlab_core STATIC ${LIGHTLAB_CORE_SOURCES} ${LIGHTLAB_DATA_CPP} ${LIGHTLAB_CATALOGUE_CPP})
 target_include_directories(lightlab_core PUBLIC src)
 target_link_libraries(lightlab_core PUBLIC glm::glm)
 target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)

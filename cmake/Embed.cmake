@@ -25,6 +25,10 @@ lightlab_embed(LIGHTLAB_PATTERN_CPP lightlab::io embeddedPattern io/EmbeddedPatt
 lightlab_embed(LIGHTLAB_DATA_CPP lightlab::core embeddedData core/EmbeddedData.h
                ${LIGHTLAB_ROOT}/data/stoddard2017/egg-shape-by-species.csv
                ${LIGHTLAB_ROOT}/data/materials/teapots-materials.csv)
-# The species' table is one literal of 125 kB, longer than the 65,536 characters a compiler must
+# The catalogues of the languages other than English (po/LANG.po, gettext's source format, read by
+# core/Translate.cpp): a language more is a file more.
+file(GLOB LIGHTLAB_CATALOGUES CONFIGURE_DEPENDS ${LIGHTLAB_ROOT}/po/*.po)
+lightlab_embed(LIGHTLAB_CATALOGUE_CPP lightlab::core embeddedCatalogue core/EmbeddedCatalogues.h ${LIGHTLAB_CATALOGUES})
+# The species' table is one literal of 125 kB (and a catalogue about as long), longer than the 65,536 characters a compiler must
 # take (all of them take it): not a warning worth reading in the pedantic builds.
-set_source_files_properties(${LIGHTLAB_DATA_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+set_source_files_properties(${LIGHTLAB_DATA_CPP} ${LIGHTLAB_CATALOGUE_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

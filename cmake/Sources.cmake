@@ -33,6 +33,7 @@ set(LIGHTLAB_CORE_SOURCES
   src/core/CheckMasks.cpp
   src/core/Materials.cpp
   src/core/Texture.cpp
+  src/core/Translate.cpp
 )
 set(LIGHTLAB_IO_SOURCES
   src/io/AtomicFile.cpp

@@ -9,7 +9,7 @@ PACKAGES=(
   libpng-dev libgif-dev libwebp-dev libcli11-dev libtomlplusplus-dev
   libimgui-dev libgtest-dev libgmock-dev libbenchmark-dev libstb-dev libtinyobjloader-dev libassimp-dev nlohmann-json3-dev
   xvfb xauth xdotool x11-utils x11-apps x11-xserver-utils twm imagemagick fonts-dejavu-core python3-pil python3-numpy
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev gettext locales
 )
 # `deps.sh web`: also what the web page needs (Emscripten) and its tests (Chromium, its driver,
 # selenium).
@@ -20,7 +20,18 @@ missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+# The locales the tests run lightlab under (its pictures and numbers must not change with them).
+locales() {
+  locale -a 2>/dev/null | grep -qx pl_PL.utf8 && locale -a | grep -qx en_US.utf8 && return 0
+  local s=""
+  [ "$(id -u)" -eq 0 ] || s="sudo"
+  $s sed -i -E 's/^# *(pl_PL.UTF-8 UTF-8|en_US.UTF-8 UTF-8)$/\1/' /etc/locale.gen
+  $s locale-gen >/dev/null
+}
+if [ ${#missing[@]} -eq 0 ]; then
+  locales
+  exit 0
+fi
 echo "lightlab: installing Debian packages: ${missing[*]}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
@@ -29,3 +40,4 @@ $SUDO apt-get update -qq
 # With their recommended packages: a fresh machine gets what the GL drivers and ImageMagick
 # expect to find, not only what they link against.
 $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+locales

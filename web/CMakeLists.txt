@@ -30,7 +30,7 @@ endforeach()
 
 add_executable(lightlab ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${LIGHTLAB_CORE_SOURCES} ${LIGHTLAB_IO_SOURCES}
                ${LIGHTLAB_RENDER_SOURCES} ${LIGHTLAB_APP_SOURCES} ${LIGHTLAB_SHADER_CPP} ${LIGHTLAB_PATTERN_CPP}
-               ${LIGHTLAB_DATA_CPP})
+               ${LIGHTLAB_DATA_CPP} ${LIGHTLAB_CATALOGUE_CPP})
 target_include_directories(lightlab PRIVATE ${LIGHTLAB_ROOT}/src ${CMAKE_CURRENT_BINARY_DIR}/generated ${HOST_HEADERS})
 target_compile_definitions(lightlab PRIVATE GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL TOML_HEADER_ONLY=1
                            TOML_EXCEPTIONS=1)

@@ -35,6 +35,8 @@ struct OptionSpec {
 std::span<const OptionSpec> commandOptions();
 // The options of `lightlab eggs`: --search, --sort, --format, --plot, in this order.
 std::span<const OptionSpec> eggsOptions();
+// An option's help in the language of the messages.
+std::string helpText(const OptionSpec& spec);
 
 // "--ambient" for core's "ambient".
 std::string optionName(const core::Parameter& p);

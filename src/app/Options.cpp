@@ -7,6 +7,8 @@
 #include "app/Outputs.h"
 #include "core/Parameters.h"
 #include "core/Text.h"
+#include "core/Translate.h"
+#include "core/ValueCheck.h"
 #include "io/MeshFormat.h"
 
 #include <CLI/CLI.hpp>
@@ -28,25 +30,25 @@ public:
         for (const OptionSpec& spec : options()) {
             if (!(spec.commands & command)) continue;
             if (spec.value.empty()) {  // a flag among the commands' options
-                mCommandFlags[spec.name] = app.add_flag(spec.name, spec.help);
+                mCommandFlags[spec.name] = app.add_flag(spec.name)->description(helpText(spec));
                 continue;
             }
             if (spec.name == "--light") {  // the one option given more than once on purpose
-                mLightOption = app.add_option(spec.name, mLights, spec.help)
+                mLightOption = app.add_option(spec.name, mLights, helpText(spec))
                                    ->type_name(spec.value)
                                    ->allow_extra_args(false)
                                    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
                 continue;
             }
             // Given twice, the last one counts (a script may append an override).
-            mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], spec.help)
+            mOptions[spec.name] = app.add_option(spec.name, mValues[spec.name], helpText(spec))
                                       ->type_name(spec.value)
                                       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         }
         // A flag takes --two-sided, --two-sided=true or --two-sided=false (and refuses other values).
         for (const core::Parameter& p : core::parameters())
             if (p.type == core::ParameterType::Flag)
-                mFlags[optionName(p)] = app.add_flag(optionName(p), mFlagValues[optionName(p)], std::string(p.help));
+                mFlags[optionName(p)] = app.add_flag(optionName(p), mFlagValues[optionName(p)], std::string(core::tr(p.help)));
     }
     // What was given, once CLI11 has parsed.
     GivenOptions read() const {
@@ -76,7 +78,7 @@ private:
 std::string didYouMean(const std::string& written, const std::vector<std::string>& known) {
     if (written.size() <= 3) return "";  // "-w", "--h": too short to guess from
     const std::string best = core::closest(written, std::vector<std::string_view>(known.begin(), known.end()));
-    return best.empty() ? "" : " (did you mean " + best + "?)";
+    return best.empty() ? "" : core::fill(core::tr(" (did you mean %s?)"), {best});
 }
 
 // What CLI11 left over (allow_extras): an unknown option, one of another command, a misspelt
@@ -90,22 +92,22 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
         for (const OptionSpec& spec : options())
             for (const std::string& spelling : spellings(spec.name)) {
                 if (spelling == name && !commandGiven)
-                    throw UsageError(name + " is not an option of the window: it is for " + commandsOf(spec.commands) +
-                                     ", written after the command (lightlab " + commandsOf(spec.commands & ~VIEW) + " " +
-                                     name + " ...)");
+                    throw UsageError(core::fill(core::tr("%s is not an option of the window: it is for %s, written after the "
+                                                         "command (lightlab %s %s ...)"),
+                                                {name, commandsOf(spec.commands), commandsOf(spec.commands & ~VIEW), name}));
                 if (spelling == name)
-                    throw UsageError(name + " is not an option of " + where + ": it is for " + commandsOf(spec.commands) +
-                                     " (see " + help + ")");
+                    throw UsageError(core::fill(core::tr("%s is not an option of %s: it is for %s (see %s)"),
+                                                {name, where, commandsOf(spec.commands), help}));
                 if (spec.commands & (1u << int(command))) here.push_back(spelling);
             }
         for (const std::string& flag : flagNames()) here.push_back(flag);
         here.emplace_back("--help");
-        throw UsageError("unknown option " + core::quoted(name) + didYouMean(name, here) + "; see " + help);
+        throw UsageError(core::fill(core::tr("unknown option %s%s; see %s"), {core::quoted(name), didYouMean(name, here), help}));
     }
     if (!commandGiven) {
         const std::vector<std::string> commands{"view", "render", "export", "probe", "check", "eggs", "help"};
-        throw UsageError("unknown command " + core::quoted(arg) + didYouMean(arg, commands) +
-                         "; the commands are view, render, export, probe, check, eggs and help");
+        throw UsageError(core::fill(core::tr("unknown command %s%s; the commands are view, render, export, probe, check, eggs and help"),
+                                    {core::quoted(arg), didYouMean(arg, commands)}));
     }
     // A file where none is taken: a second scene file, or an output without its -o.
     const bool output = command == Command::Export ? io::meshFormatFromPath(arg).has_value()
@@ -114,33 +116,65 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
                                                            core::endsWithIgnoringCase(arg, ".webp")
                                                      : false;
     const std::string hint = core::endsWithIgnoringCase(arg, ".toml")
-                                 ? " (a command reads one scene file, --scene FILE.toml; options after it override it)"
-                             : output ? " (to name the file, write -o " + core::quoted(arg) + ")"
+                                 ? std::string(core::tr(" (a command reads one scene file, --scene FILE.toml; options after it override it)"))
+                             : output ? core::fill(core::tr(" (to name the file, write -o %s)"), {core::quoted(arg)})
                                       : "";
-    throw UsageError("unexpected argument " + core::quoted(arg) + " after " + where + hint + "; see " + help);
+    throw UsageError(core::fill(core::tr("unexpected argument %s after %s%s; see %s"), {core::quoted(arg), where, hint, help}));
 }
 
 }  // namespace
 
-std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
-    CLI::App app{"lightlab: the lighting model of real-time graphics, after the lab sheet "
+// --lang LANG, anywhere on the line, taken out before the options are read: the language of every
+// message (else the environment's, as gettext reads it).
+static std::vector<const char*> takeLanguage(int argc, const char* const* argv) {
+    std::vector<const char*> rest;
+    std::optional<std::string> chosen;
+    for (int i = 0; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        if (i == 0 || (arg != "--lang" && !arg.starts_with("--lang="))) {
+            rest.push_back(argv[i]);
+            continue;
+        }
+        if (arg == "--lang" && i + 1 == argc) chosen = "";
+        else chosen = arg == "--lang" ? std::string(argv[++i]) : std::string(arg.substr(7));
+    }
+    if (!chosen) {
+        core::setLanguage(core::languageFromEnvironment());
+        return rest;
+    }
+    std::vector<std::string_view> codes(core::languages().begin(), core::languages().end());
+    if (*chosen != "auto" && (chosen->find_first_of("_.@-") != std::string::npos || !core::setLanguage(*chosen))) {
+        core::setLanguage(core::languageFromEnvironment());
+        throw UsageError(core::fill(core::tr("--lang must be one of %s or auto%s"), {core::values::list(codes), got(*chosen)}));
+    }
+    if (*chosen == "auto") core::setLanguage(core::languageFromEnvironment());
+    return rest;
+}
+
+std::optional<CommandLine> parseCommandLine(int argcGiven, const char* const* argvGiven) {
+    const std::vector<const char*> args = takeLanguage(argcGiven, argvGiven);
+    const int argc = int(args.size());
+    const char* const* argv = args.data();
+    CLI::App app{core::tr("lightlab: the lighting model of real-time graphics, after the lab sheet "
                  "\"Basics of the OpenGL lighting model\" (docs/lab.md).\n"
                  "With no command it opens the window; render draws headless into a PNG; export writes the "
                  "object as OBJ, PLY, STL or glTF binary; probe explains one pixel; check compares a screenshot of your own "
                  "program with the equations and names the mistake it shows; eggs lists the 1,400 measured "
-                 "species' eggs.",
+                 "species' eggs.\n"
+                 "--lang LANG, before or after the command: the language of the messages, en or pl (else the "
+                 "environment's: LANGUAGE, LC_ALL, LC_MESSAGES, LANG)."),
                  "lightlab"};
     app.set_version_flag("--version", "lightlab 0.1.0");
     app.allow_extras();
     RawOptions top(app, VIEW);
     CLI::App* subcommands[COMMANDS] = {
-        app.add_subcommand("view", "open the window (the default)"),
-        app.add_subcommand("render", "draw the scene headless (EGL) into a PNG (-o)"),
-        app.add_subcommand("export", "write the object to a mesh file (-o): .obj, .ply, .stl or .glb, by extension"),
-        app.add_subcommand("probe", "explain one pixel (--at X,Y): the surface point, its normal and every term of the "
-                                    "equations, beside the pixel lightlab renders"),
-        app.add_subcommand("check", "compare screenshots of your own program (PNG files) with lightlab's picture of the same "
-                                    "scene: right or not, and the mistake that explains it"),
+        app.add_subcommand("view", core::tr("open the window (the default)")),
+        app.add_subcommand("render", core::tr("draw the scene headless (EGL) into a PNG (-o)")),
+        app.add_subcommand("export", core::tr("write the object to a mesh file (-o): .obj, .ply, .stl or .glb, by extension")),
+        app.add_subcommand("probe", core::tr("explain one pixel (--at X,Y): the surface point, its normal and every term of the "
+                                    "equations, beside the pixel lightlab renders")),
+        app.add_subcommand("check", core::tr("compare screenshots of your own program (PNG files) with lightlab's picture of the same "
+                                    "scene: right or not, and the mistake that explains it")),
     };
     std::vector<std::unique_ptr<RawOptions>> raw;
     for (unsigned i = 0; i < COMMANDS; ++i) {
@@ -148,28 +182,28 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         raw.push_back(std::make_unique<RawOptions>(*subcommands[i], 1u << i));
     }
     // The species' table: no scene, options of its own.
-    CLI::App* eggs = app.add_subcommand("eggs", "list the measured eggs of 1,400 bird species (Stoddard et al. 2017) that "
-                                                "--egg-species makes");
+    CLI::App* eggs = app.add_subcommand("eggs", core::tr("list the measured eggs of 1,400 bird species (Stoddard et al. 2017) that "
+                                                "--egg-species makes"));
     eggs->allow_extras();
     std::string eggsValues[4];  // --search, --sort, --format, --plot, in the table's order
     std::string &eggsSearch = eggsValues[0], &eggsSort = eggsValues[1], &eggsFormat = eggsValues[2], &eggsPlot = eggsValues[3];
     std::vector<CLI::Option*> eggsOptions;
     for (const OptionSpec& spec : app::eggsOptions())
-        eggsOptions.push_back(eggs->add_option(spec.name, eggsValues[eggsOptions.size()], spec.help)
+        eggsOptions.push_back(eggs->add_option(spec.name, eggsValues[eggsOptions.size()], helpText(spec))
                                   ->type_name(spec.value)
                                   ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast));  // the last counts
-    eggs->footer("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv");
-    CLI::App* help = app.add_subcommand("help", "show the help of lightlab or of one command (lightlab help render)");
+    eggs->footer(core::tr("Example:\n  lightlab eggs --search uria\n  lightlab eggs --sort asymmetry --format csv > eggs.csv"));
+    CLI::App* help = app.add_subcommand("help", core::tr("show the help of lightlab or of one command (lightlab help render)"));
     std::string topic;
-    help->add_option("command", topic, "view, render, export, probe, check or eggs")->type_name("COMMAND");
-    subcommands[1]->footer("Example:\n  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png");
-    subcommands[2]->footer("Example:\n  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl");
-    subcommands[3]->footer("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250");
-    subcommands[4]->footer("The screenshots are named after the command: lightlab check SCREENSHOT.png... [scene options, "
+    help->add_option("command", topic, core::tr("view, render, export, probe, check or eggs"))->type_name("COMMAND");
+    subcommands[1]->footer(core::tr("Example:\n  lightlab render --stage pisanka --pattern hutsul --zoom 2.4 -o hutsul.png"));
+    subcommands[2]->footer(core::tr("Example:\n  lightlab export --object pisanka --egg-preset hen --scale 20 -o hen.stl"));
+    subcommands[3]->footer(core::tr("Example:\n  lightlab probe --stage diffuse --rotate-y 30 --at 400,250"));
+    subcommands[4]->footer(core::tr("The screenshots are named after the command: lightlab check SCREENSHOT.png... [scene options, "
                            "--scene FILE.toml] [--json] [-o DIFF.png]\nExamples:\n  lightlab check mine.png --stage diffuse --rotate-x 20 --rotate-y 30 -o mine-check.png\n"
                            "  lightlab check --json submissions/*.png --scene lab.toml > grades.jsonl\n"
                            "Exit status: 0 every screenshot right, 1 one is not (its diagnosis printed), 2 a usage error "
-                           "(an option, or a file that is not a PNG).");
+                           "(an option, or a file that is not a PNG)."));
     app.footer(
         "Examples:\n"
         "  lightlab                                        the window (keys: arrows, F1/F2, 1-9, 0, N, O, E, P, M, V, G, F3-F6, F12, Esc)\n"
@@ -190,23 +224,23 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
     if (std::find_if(argv + 1, argv + argc, [](const char* a) { return std::string_view(a) == "eggs"; }) != argv + argc)
         for (const OptionSpec& spec : app::eggsOptions()) takes[spec.name] = spec.value;
     for (const core::Parameter& p : core::parameters())
-        if (p.type != core::ParameterType::Flag) takes[optionName(p)] = core::allowedText(p).substr(std::string_view("must be ").size());
+        if (p.type != core::ParameterType::Flag) takes[optionName(p)] = core::values::afterMustBe(core::allowedText(p));
     for (const OptionSpec& spec : commandOptions())
         if (!spec.value.empty())
             for (const std::string& spelling : spellings(spec.name)) takes[spelling] = spec.value;
     for (int i = 1; i < argc; ++i) {
         const std::string_view arg(argv[i]);
         if (arg == "--")
-            throw UsageError("'--' means nothing to lightlab: every argument is an option with its value, or a command");
+            throw UsageError(std::string(core::tr("'--' means nothing to lightlab: every argument is an option with its value, or a command")));
         if (const auto what = takes.find(arg); what != takes.end() && (i + 1 == argc || std::string_view(argv[i + 1]).starts_with("--")))
-            throw UsageError(std::string(arg) + " needs a value: " + what->second);
+            throw UsageError(core::fill(core::tr("%s needs a value: %s"), {arg, what->second}));
         // A flag's value is true or false, exactly (CLI11 would also take yes, on, 2 and -1).
         const std::size_t eq = arg.find('=');
         if (eq == std::string_view::npos || !arg.starts_with("--")) continue;
         const std::string name(arg.substr(0, eq));
         const std::string_view value = arg.substr(eq + 1);
         if (std::find(flags.begin(), flags.end(), name) != flags.end() && value != "true" && value != "false")
-            throw UsageError(name + " takes true or false (" + name + " alone is " + name + "=true)" + got(std::string(value)));
+            throw UsageError(core::fill(core::tr("%s takes true or false (%s alone is %s=true)%s"), {name, name, name, got(std::string(value))}));
     }
     try {
         app.parse(argc, argv);
@@ -219,7 +253,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         for (int i = 1; i < argc && help == "lightlab --help"; ++i)
             for (const char* name : COMMAND_NAMES)
                 if (std::string_view(argv[i]) == name) help = "lightlab " + std::string(name) + " --help";
-        throw UsageError(std::string(e.what()) + " (see " + help + ")");
+        throw UsageError(core::fill(core::tr("%s (see %s)"), {e.what(), help}));
     }
     if (help->parsed()) {
         if (topic.empty()) {
@@ -239,25 +273,24 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
             std::cout << optionsReference();
             return std::nullopt;
         }
-        throw UsageError("help: unknown command " + core::quoted(topic) +
-                         didYouMean(topic, {"view", "render", "export", "probe", "check", "eggs", "options"}) +
-                         "; the commands are view, render, export, probe, check and eggs (help options: every option)");
+        throw UsageError(core::fill(core::tr("help: unknown command %s%s; the commands are view, render, export, probe, check and "
+                                             "eggs (help options: every option)"),
+                                    {core::quoted(topic), didYouMean(topic, {"view", "render", "export", "probe", "check", "eggs", "options"})}));
     }
     if (eggs->parsed()) {
         if (!eggs->remaining().empty()) {
             const std::string arg = eggs->remaining().front();  // remaining() returns a copy
-            throw UsageError("eggs takes --search, --sort, --format and --plot, not " + core::quoted(arg) +
-                             didYouMean(arg.substr(0, arg.find('=')), {"--search", "--sort", "--format", "--plot"}) +
-                             " (lightlab eggs --help)");
+            throw UsageError(core::fill(core::tr("eggs takes --search, --sort, --format and --plot, not %s%s (lightlab eggs --help)"),
+                                        {core::quoted(arg), didYouMean(arg.substr(0, arg.find('=')), {"--search", "--sort", "--format", "--plot"})}));
         }
         for (const CLI::Option* option : eggsOptions)
             if (option->count() > 0 && option->as<std::string>().empty())
-                throw UsageError(option->get_name() + " needs a value: " + option->get_type_name() + got(""));
+                throw UsageError(core::fill(core::tr("%s needs a value: %s"), {option->get_name(), option->get_type_name() + got("")}));
         CommandLine c = interpretEggs(eggsSearch, eggsSort, eggsFormat, eggsPlot);
         for (const CLI::Option* option : eggsOptions)  // the last counts, and a note says so
             if (option->count() > 1)
-                c.notes.push_back(option->get_name() + " is given " + std::to_string(option->count()) + " times: the last, " +
-                                  core::quoted(option->as<std::string>()) + ", counts");
+                c.notes.push_back(core::fill(core::tr("%s is given %s times: the last, %s, counts"),
+                                             {option->get_name(), std::to_string(option->count()), core::quoted(option->as<std::string>())}));
         return c;
     }
     int index = 0;
@@ -278,8 +311,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const* argv) {
         for (const std::string& name : top.read().names())
             for (const OptionSpec& spec : options())
                 if (spec.name == name && !(spec.commands & (1u << index)))
-                    throw UsageError(spellings(spec.name).back() + " is not an option of " + COMMAND_NAMES[index] +
-                                     ": it is for " + commandsOf(spec.commands));
+                    throw UsageError(core::fill(core::tr("%s is not an option of %s: it is for %s"),
+                                                {spellings(spec.name).back(), COMMAND_NAMES[index], commandsOf(spec.commands)}));
     const GivenOptions topGiven = top.read(), commandGiven_ = raw[std::size_t(index)]->read();
     CommandLine c =
         commandGiven ? interpret(command, Given(commandGiven_, &topGiven)) : interpret(command, Given(topGiven, nullptr));

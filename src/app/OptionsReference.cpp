@@ -3,6 +3,7 @@
 #include "app/CommandTable.h"
 #include "core/Parameters.h"
 #include "core/LightSpec.h"
+#include "core/ValueCheck.h"
 
 #include <initializer_list>
 
@@ -26,11 +27,6 @@ std::string row(std::initializer_list<std::string> cells) {
     std::string out("|");
     for (const std::string& c : cells) out.append(" ").append(c).append(" |");
     return out.append("\n");
-}
-
-std::string afterMustBe(const std::string& allowed) {
-    const std::size_t at = allowed.find("must be ");
-    return at == std::string::npos ? allowed : allowed.substr(at + 8);
 }
 
 std::string kindsOf(unsigned kinds) {
@@ -59,7 +55,7 @@ std::string optionsReference() {
     for (const core::Parameter& p : core::parameters()) {
         std::string name = optionName(p);
         if (p.type != core::ParameterType::Flag) name.append(" ").append(p.valueName);
-        out += row({code(name), cell(p.help), cell(afterMustBe(core::allowedText(p))),
+        out += row({code(name), cell(p.help), cell(core::values::afterMustBe(core::allowedText(p))),
                     cell(p.defaultText.empty() ? "-" : p.defaultText), p.mesh ? "in the mesh" : "ignored"});
     }
     out += "\n## The keys of a light\n\n"
@@ -68,7 +64,7 @@ std::string optionsReference() {
            + std::to_string(core::MAX_LIGHTS) + " lights).\n\n"
            "| key | meaning | allowed | lights |\n|---|---|---|---|\n";
     for (const core::LightField& f : core::lightFields())
-        out += row({code(f.name), cell(f.help), cell(afterMustBe(core::allowedText(f))), kindsOf(f.kinds)});
+        out += row({code(f.name), cell(f.help), cell(core::values::afterMustBe(core::allowedText(f))), kindsOf(f.kinds)});
     out += "\n## The commands' own options\n\n| option | commands | meaning |\n|---|---|---|\n";
     for (const OptionSpec& spec : commandOptions()) {
         std::string names;
@@ -76,10 +72,10 @@ std::string optionsReference() {
             if (!spec.value.empty()) spelling.append(" ").append(spec.value);
             names.append(names.empty() ? "" : ", ").append(code(spelling));
         }
-        out += row({names, commandsOf(spec.commands), cell(spec.help)});
+        out += row({names, commandsOf(spec.commands), cell(helpText(spec))});
     }
     out += "\n## `lightlab eggs`\n\n| option | meaning |\n|---|---|\n";
-    for (const OptionSpec& spec : eggsOptions()) out += row({code(spec.name + " " + spec.value), cell(spec.help)});
+    for (const OptionSpec& spec : eggsOptions()) out += row({code(spec.name + " " + spec.value), cell(helpText(spec))});
     return out;
 }
 

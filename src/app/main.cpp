@@ -6,6 +6,7 @@
 #include "app/Options.h"
 #include "core/Text.h"
 #include "core/Texture.h"
+#include "core/Translate.h"
 #include "io/Jpeg.h"
 
 #include <csignal>
@@ -32,12 +33,12 @@ int run(int argc, char** argv) {
     } catch (const UsageError& e) {
         return fail(2, e.what());
     } catch (const std::bad_alloc&) {
-        return fail(1, "out of memory reading the command line and its files; free some memory or raise ulimit -v");
+        return fail(1, lightlab::core::tr("out of memory reading the command line and its files; free some memory or raise ulimit -v"));
     } catch (const std::exception& e) {
         return fail(1, e.what());
     }
     if (!commandLine) return 0;
-    for (const std::string& note : commandLine->notes) std::cerr << "lightlab: note: " << lightlab::core::oneLine(note) << "\n";
+    for (const std::string& note : commandLine->notes) std::cerr << lightlab::core::fill(lightlab::core::tr("lightlab: note: %s"), {lightlab::core::oneLine(note)}) << "\n";
     try {
         switch (commandLine->command) {
             case Command::View: return runView(*commandLine);
@@ -48,11 +49,11 @@ int run(int argc, char** argv) {
             case Command::Eggs: return runEggs(*commandLine);
         }
     } catch (const std::bad_alloc&) {
-        return fail(1, "out of memory; try smaller --stacks, --slices, --width or --height, or raise ulimit -v");
+        return fail(1, lightlab::core::tr("out of memory; try smaller --stacks, --slices, --width or --height, or raise ulimit -v"));
     } catch (const std::exception& e) {
         return fail(1, e.what());
     } catch (...) {
-        return fail(1, "an unexpected failure");
+        return fail(1, lightlab::core::tr("an unexpected failure"));
     }
     return 1;
 }
@@ -66,6 +67,6 @@ int main(int argc, char** argv) {
     const int status = run(argc, argv);
     // A full or closed standard output is a failure too.
     if (std::cout.flush()) return status;
-    std::cerr << "lightlab: cannot write to standard output (a full disk, or a closed pipe?)" << std::endl;
+    std::cerr << "lightlab: " << lightlab::core::tr("cannot write to standard output (a full disk, or a closed pipe?)") << std::endl;
     return status == 0 ? 1 : status;
 }

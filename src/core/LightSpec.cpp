@@ -3,6 +3,7 @@
 #include "core/LightModel.h"
 #include "core/NumberText.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "core/ValueCheck.h"
 
 #include <algorithm>
@@ -18,27 +19,27 @@ using namespace values;
 constexpr std::array<std::string_view, 3> LIGHT_KIND_CHOICES = {"directional", "point", "spot"};
 
 const LightField LIGHT_FIELDS[] = {
-    {.name = "type", .type = T::Choice, .choices = LIGHT_KIND_CHOICES, .help = "directional, point or spot",
+    {.name = "type", .type = T::Choice, .choices = LIGHT_KIND_CHOICES, .help = N_("directional, point or spot"),
      .set = [](LightSource& l, const Value& v) { l.kind = LightKind(indexOf(LIGHT_KIND_CHOICES, v)); },
      .get = [](const LightSource& l) -> Value { return std::string(lightKindName(l.kind)); }},
-    {.name = "color", .type = T::Triple, .lo = 0, .hi = LIGHT_COLOR_REACH, .help = "C_i, each 0..1, or above (default 1, 1, 1)",
+    {.name = "color", .type = T::Triple, .lo = 0, .hi = LIGHT_COLOR_REACH, .help = N_("C_i, each 0..1, or above (default 1, 1, 1)"),
      .set = [](LightSource& l, const Value& v) { l.color = vec(v); },
      .get = [](const LightSource& l) { return of(l.color); }},
     {.name = "ambient", .type = T::Number, .lo = -AMBIENT_REACH, .hi = AMBIENT_REACH, .sliderLo = 0, .sliderHi = 1,
-     .help = "A_i, 0..1, or beyond (default 0.5 for the first light, 0 for the others)",
+     .help = N_("A_i, 0..1, or beyond (default 0.5 for the first light, 0 for the others)"),
      .set = [](LightSource& l, const Value& v) { l.ambient = float(number(v)); },
      .get = [](const LightSource& l) -> Value { return double(l.ambient); }},
-    {.name = "position", .type = T::Triple, .lo = -1000, .hi = 1000, .help = "P_i (point and spot, required)",
+    {.name = "position", .type = T::Triple, .lo = -1000, .hi = 1000, .help = N_("P_i (point and spot, required)"),
      .kinds = 6, .set = [](LightSource& l, const Value& v) { l.position = vec(v); },
      .get = [](const LightSource& l) { return of(l.position); }},
     {.name = "direction", .type = T::Triple, .lo = -INF, .hi = INF,
-     .help = "directional: where the light travels (required); spot: its axis (required)", .nonZero = true,
+     .help = N_("directional: where the light travels (required); spot: its axis (required)"), .nonZero = true,
      .kinds = 5, .set = [](LightSource& l, const Value& v) { l.direction = unit(v); },
      .get = [](const LightSource& l) { return of(l.direction); }},
-    {.name = "attenuation", .type = T::Triple, .lo = 0, .hi = 1000, .help = "k_c, k_l, k_q (default 1, 0, 0)",
+    {.name = "attenuation", .type = T::Triple, .lo = 0, .hi = 1000, .help = N_("k_c, k_l, k_q (default 1, 0, 0)"),
      .nonZero = true, .kinds = 6, .set = [](LightSource& l, const Value& v) { l.attenuation = vec(v); },
      .get = [](const LightSource& l) { return of(l.attenuation); }},
-    {.name = "angles", .type = T::Pair, .lo = 0, .hi = 90, .help = "inner and outer half-angles in degrees (default 20, 30)",
+    {.name = "angles", .type = T::Pair, .lo = 0, .hi = 90, .help = N_("inner and outer half-angles in degrees (default 20, 30)"),
      .ordered = true, .upperOpen = true, .kinds = 4,
      .set =
          [](LightSource& l, const Value& v) {

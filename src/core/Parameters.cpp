@@ -8,6 +8,7 @@
 #include "core/Shapes.h"
 #include "core/Species.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "core/ValueCheck.h"
 
 #include <algorithm>
@@ -31,7 +32,7 @@ constexpr std::array<std::string_view, 10> EGG_PRESET_CHOICES = {"hen",         
 LightSource& light0(SceneState& s) { return s.lights[0]; }
 
 // A lighting map's row: a built-in image's name, a PNG or JPEG file, or "none".
-constexpr std::string_view MAP_SOURCES = "a PNG or JPEG file (a path of at most 4096 characters), grid, checker or none";
+constexpr std::string_view MAP_SOURCES = N_("a PNG or JPEG file (a path of at most 4096 characters), grid, checker or none");
 void setMap(TextureMap& map, const std::string& source) {
     if (source == "none") {
         map = {};
@@ -52,12 +53,12 @@ std::optional<ParameterValue> mapSource(const TextureMap& map) {
 // The rows. Setters get values already checked against the row's type and range.
 const Parameter PARAMETERS[] = {
     {.name = "stage", .type = T::Choice, .valueName = "S", .choices = STAGE_NAMES, .defaultText = "diffuse",
-     .help = "the lab's stage: the sheet's four, then specular, point and spot lights, several lights",
+     .help = N_("the lab's stage: the sheet's four, then specular, point and spot lights, several lights"),
      .set = [](SceneState& s, const Value& v) { applyStage(s, *parseStage(text(v))); },
      .get = [](const SceneState& s) -> std::optional<Value> { return std::string(stageName(s.stage)); },
      .mesh = true},
     {.name = "object", .type = T::Choice, .valueName = "O", .choices = OBJECT_NAMES,
-     .help = "overrides the stage's object",
+     .help = N_("overrides the stage's object"),
      .set = [](SceneState& s, const Value& v) { s.object = *parseObject(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.object) return std::nullopt;
@@ -67,16 +68,16 @@ const Parameter PARAMETERS[] = {
      .effective = [](const SceneState& s) -> std::optional<Value> { return std::string(objectName(s.effectiveObject())); }},
     {.name = "ambient", .type = T::Number, .valueName = "A", .lo = -AMBIENT_REACH, .hi = AMBIENT_REACH, .sliderLo = 0,
      .sliderHi = 1, .defaultText = "0.5",
-     .help = "A_l, light 0's ambient light (outside [0, 1], where F1/F2 without a clamp take it, the colour is clamped as a GPU does)", .title = "ambient",
+     .help = N_("A_l, light 0's ambient light (outside [0, 1], where F1/F2 without a clamp take it, the colour is clamped as a GPU does)"), .title = "ambient",
      .set = [](SceneState& s, const Value& v) { light0(s).ambient = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.lights[0].ambient); }, .lightZero = true, .lightField = "ambient"},
     {.name = "light-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = LIGHT_COLOR_REACH, .sliderLo = 0,
      .sliderHi = 1, .defaultText = "1,1,1",
-     .help = "C_l, light 0's colour (above 1 the colour is clamped as a GPU does)",
+     .help = N_("C_l, light 0's colour (above 1 the colour is clamped as a GPU does)"),
      .set = [](SceneState& s, const Value& v) { light0(s).color = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].color); }, .lightZero = true, .lightField = "color"},
     {.name = "light-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF, .defaultText = "0,-1,0",
-     .help = "L, the direction light 0 travels (a directional light), normalised", .nonZero = true,
+     .help = N_("L, the direction light 0 travels (a directional light), normalised"), .nonZero = true,
      .set =
          [](SceneState& s, const Value& v) {
              // A spot light's axis is --spot-dir: this is a directional light's direction only.
@@ -84,7 +85,7 @@ const Parameter PARAMETERS[] = {
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true, .lightField = "direction", .lightKinds = 3},
     {.name = "light-pos", .type = T::Triple, .valueName = "X,Y,Z", .lo = -1000, .hi = 1000,
-     .help = "makes light 0 a point light at this position (world space)",
+     .help = N_("makes light 0 a point light at this position (world space)"),
      .set =
          [](SceneState& s, const Value& v) {
              if (light0(s).kind == LightKind::Directional) light0(s).kind = LightKind::Point;
@@ -92,7 +93,7 @@ const Parameter PARAMETERS[] = {
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].position); }, .lightZero = true, .lightField = "position"},
     {.name = "attenuation", .type = T::Triple, .valueName = "C,L,Q", .lo = 0, .hi = 1000, .defaultText = "1,0,0",
-     .help = "light 0's k_c, k_l, k_q: att = 1 / (k_c + k_l d + k_q d^2) (point and spot lights)", .nonZero = true,
+     .help = N_("light 0's k_c, k_l, k_q: att = 1 / (k_c + k_l d + k_q d^2) (point and spot lights)"), .nonZero = true,
      .set =
          [](SceneState& s, const Value& v) {
              // A directional light has none (what it holds would be lost on writing the scene).
@@ -100,7 +101,7 @@ const Parameter PARAMETERS[] = {
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].attenuation); }, .lightZero = true, .lightField = "attenuation"},
     {.name = "spot-dir", .type = T::Triple, .valueName = "X,Y,Z", .lo = -INF, .hi = INF,
-     .help = "with --light-pos: makes light 0 a spot light pointing this way", .nonZero = true,
+     .help = N_("with --light-pos: makes light 0 a spot light pointing this way"), .nonZero = true,
      .set =
          [](SceneState& s, const Value& v) {
              if (light0(s).kind == LightKind::Directional)
@@ -111,7 +112,7 @@ const Parameter PARAMETERS[] = {
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.lights[0].direction); }, .lightZero = true, .lightField = "direction", .lightKinds = 4},
     {.name = "spot-angles", .type = T::Pair, .valueName = "INNER,OUTER", .lo = 0, .hi = 90, .defaultText = "20,30",
-     .help = "light 0's spot half-angles in degrees, soft between them", .ordered = true, .upperOpen = true,
+     .help = N_("light 0's spot half-angles in degrees, soft between them"), .ordered = true, .upperOpen = true,
      .set =
          [](SceneState& s, const Value& v) {
              if (light0(s).kind != LightKind::Spot) return;  // only a spot light has a cone
@@ -123,7 +124,7 @@ const Parameter PARAMETERS[] = {
      },
      .lightZero = true, .lightField = "angles"},
     {.name = "object-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "the stage's",
-     .help = "C_m, the material colour (the pisanka's last dye)",
+     .help = N_("C_m, the material colour (the pisanka's last dye)"),
      .set = [](SceneState& s, const Value& v) { s.objectColor = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.objectColor) return std::nullopt;
@@ -132,8 +133,8 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveObjectColor()); }},
     {.name = "material", .type = T::Choice, .valueName = "NAME", .choices = MATERIAL_NAMES, .defaultText = "none: C_m",
-     .help = "one of the Red Book's 24 materials (docs/materials.md): sets k_a, k_d, k_s and the shininess at once "
-             "(the table's 128 * fraction); the colour options given with it replace its",
+     .help = N_("one of the Red Book's 24 materials (docs/materials.md): sets k_a, k_d, k_s and the shininess at once "
+             "(the table's 128 * fraction); the colour options given with it replace its"),
      .title = "material",
      .set =
          [](SceneState& s, const Value& v) { s.useMaterial(int(indexOf(MATERIAL_NAMES, v))); },
@@ -143,7 +144,7 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "ambient-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "C_m",
-     .help = "k_a, the material's ambient colour (MATERIALS.md): the ambient term is k_a * A_i",
+     .help = N_("k_a, the material's ambient colour (MATERIALS.md): the ambient term is k_a * A_i"),
      .set = [](SceneState& s, const Value& v) { s.ambientColor = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.ambientColor) return std::nullopt;
@@ -152,7 +153,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveAmbientColor().value_or(s.effectiveObjectColor())); }},
     {.name = "diffuse-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "C_m",
-     .help = "k_d, the material's diffuse colour: the diffuse term is k_d * d_i",
+     .help = N_("k_d, the material's diffuse colour: the diffuse term is k_d * d_i"),
      .set = [](SceneState& s, const Value& v) { s.diffuseColor = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.diffuseColor) return std::nullopt;
@@ -161,7 +162,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveDiffuseColor().value_or(s.effectiveObjectColor())); }},
     {.name = "specular-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "k_s,k_s,k_s",
-     .help = "k_s as a colour (a metal's highlight has its colour, a plastic's is white); replaces --specular's grey",
+     .help = N_("k_s as a colour (a metal's highlight has its colour, a plastic's is white); replaces --specular's grey"),
      .set = [](SceneState& s, const Value& v) { s.specularColor = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.specularColor) return std::nullopt;
@@ -170,7 +171,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return of(s.effectiveSpecularColor()); }},
     {.name = "emission", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
-     .help = "k_e, light the surface gives itself: added unlit and unattenuated",
+     .help = N_("k_e, light the surface gives itself: added unlit and unattenuated"),
      .set = [](SceneState& s, const Value& v) { s.emission = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.emission == glm::vec3(0.0f)) return std::nullopt;
@@ -178,38 +179,38 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "texture", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
-     .help = "the diffuse map (docs/materials.md): the image multiplies k_a and k_d (the surface's colour, lit)",
+     .help = N_("the diffuse map (docs/materials.md): the image multiplies k_a and k_d (the surface's colour, lit)"),
      .title = "texture",
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.diffuse, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.diffuse); },
      .mesh = true, .file = true},
     {.name = "specular-map", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
-     .help = "the specular map: multiplies k_s, so that the highlight shows only where the image is bright",
+     .help = N_("the specular map: multiplies k_s, so that the highlight shows only where the image is bright"),
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.specular, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.specular); },
      .mesh = true, .file = true},
     {.name = "emission-map", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
-     .help = "the emission map: added to k_e, unlit (the image glows)",
+     .help = N_("the emission map: added to k_e, unlit (the image glows)"),
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.emission, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.emission); },
      .mesh = true, .file = true},
     {.name = "texture-filter", .type = T::Choice, .valueName = "F", .choices = TEXTURE_FILTER_NAMES,
      .defaultText = "mipmap",
-     .help = "how the maps are sampled: nearest texel, linear (bilinear) or mipmap (trilinear over box-filtered levels)",
+     .help = N_("how the maps are sampled: nearest texel, linear (bilinear) or mipmap (trilinear over box-filtered levels)"),
      .set = [](SceneState& s, const Value& v) { s.textures.filter = TextureFilter(indexOf(TEXTURE_FILTER_NAMES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.textures.any()) return std::nullopt;
          return std::string(TEXTURE_FILTER_NAMES[std::size_t(s.textures.filter)]);
      }},
     {.name = "texture-wrap", .type = T::Choice, .valueName = "W", .choices = TEXTURE_WRAP_NAMES, .defaultText = "repeat",
-     .help = "outside [0, 1]: the image repeated, its edge texels clamped, or mirrored",
+     .help = N_("outside [0, 1]: the image repeated, its edge texels clamped, or mirrored"),
      .set = [](SceneState& s, const Value& v) { s.textures.wrap = TextureWrap(indexOf(TEXTURE_WRAP_NAMES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.textures.any()) return std::nullopt;
          return std::string(TEXTURE_WRAP_NAMES[std::size_t(s.textures.wrap)]);
      }},
     {.name = "texture-repeat", .type = T::Pair, .valueName = "U,V", .lo = 0.01, .hi = 1000, .defaultText = "1,1",
-     .help = "the image repeated U times around (a cube face: across) and V times along",
+     .help = N_("the image repeated U times around (a cube face: across) and V times along"),
      .set =
          [](SceneState& s, const Value& v) {
              s.textures.repeat = {float(numbers(v)[0]), float(numbers(v)[1])};
@@ -219,32 +220,32 @@ const Parameter PARAMETERS[] = {
          return std::vector<double>{s.textures.repeat.x, s.textures.repeat.y};
      }},
     {.name = "rotate-x", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
-     .help = "rot_x in degrees",
+     .help = N_("rot_x in degrees"),
      .set = [](SceneState& s, const Value& v) { s.rotateX = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.rotateX); }},
     {.name = "rotate-y", .type = T::Number, .valueName = "DEG", .lo = -36000, .hi = 36000, .defaultText = "0",
-     .help = "rot_y in degrees",
+     .help = N_("rot_y in degrees"),
      .set = [](SceneState& s, const Value& v) { s.rotateY = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.rotateY); }},
     {.name = "object-scale", .type = T::Number, .valueName = "S", .lo = 0.01, .hi = 100, .defaultText = "1",
-     .help = "the object's size: scaled by S about its centre (the sheet gives none; lightlab's cube is 2 wide, 2 * S with it)",
+     .help = N_("the object's size: scaled by S about its centre (the sheet gives none; lightlab's cube is 2 wide, 2 * S with it)"),
      .set = [](SceneState& s, const Value& v) { s.scale = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.scale == 1.0f) return std::nullopt;
          return double(s.scale);
      }},
     {.name = "egg-a", .type = T::Number, .valueName = "A", .lo = 0.001, .hi = 100, .defaultText = "1.3",
-     .help = "the ellipsoid's a, half its length along X",
+     .help = N_("the ellipsoid's a, half its length along X"),
      .set = [](SceneState& s, const Value& v) { s.eggA = number(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.eggA; },
      .mesh = true},
     {.name = "egg-b", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 100, .defaultText = "0.7",
-     .help = "the ellipsoid's b, its largest radius",
+     .help = N_("the ellipsoid's b, its largest radius"),
      .set = [](SceneState& s, const Value& v) { s.eggB = number(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.eggB; },
      .mesh = true},
     {.name = "egg-length", .type = T::Number, .valueName = "L", .lo = 0.001, .hi = 1000, .defaultText = "2.6",
-     .help = "the egg's length along X",
+     .help = N_("the egg's length along X"),
      .set =
          [](SceneState& s, const Value& v) {
              s.egg.length = number(v);
@@ -254,7 +255,7 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.length; },
      .mesh = true},
     {.name = "egg-preset", .type = T::Choice, .valueName = "NAME", .choices = EGG_PRESET_CHOICES,
-     .help = "an egg shape (docs/eggs.md), scaled to the egg's length",
+     .help = N_("an egg shape (docs/eggs.md), scaled to the egg's length"),
      .set =
          [](SceneState& s, const Value& v) {
              s.egg = scaledEgg(*findEggPreset(text(v)), s.egg.length);
@@ -266,9 +267,9 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "egg-species", .type = T::Name, .valueName = "NAME",
-     .help = "a bird species' average egg, measured (Stoddard et al. 2017; lightlab eggs lists the 1,400): Baker's "
+     .help = N_("a bird species' average egg, measured (Stoddard et al. 2017; lightlab eggs lists the 1,400): Baker's "
              "profile of its asymmetry and ellipticity at the egg's length; the paper's or the museum's scientific name, "
-             "without case (\"Uria aalge\")",
+             "without case (\"Uria aalge\")"),
      .set =
          [](SceneState& s, const Value& v) {
              const Species* species = findSpecies(text(v));
@@ -283,16 +284,16 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "egg-breadth", .type = T::Number, .valueName = "B", .lo = 0.001, .hi = 1000, .defaultText = "1.9",
-     .help = "the egg's largest diameter",
+     .help = N_("the egg's largest diameter"),
      .set =
          [](SceneState& s, const Value& v) {
              if (s.egg.species.empty()) s.egg.breadth = number(v);  // a species' breadth is the table's
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.breadth; },
      .mesh = true},
-    {.name = "egg-shift", .type = T::Number, .valueName = "W", .lo = 0, .hi = 1000, .rangeText = "[0, L/2)",
+    {.name = "egg-shift", .type = T::Number, .valueName = "W", .lo = 0, .hi = 1000, .rangeText = N_("[0, L/2)"),
      .defaultText = "0.15",
-     .help = "how far the widest point lies towards the blunt end",
+     .help = N_("how far the widest point lies towards the blunt end"),
      .set =
          [](SceneState& s, const Value& v) {
              if (number(v) >= s.egg.length / 2)
@@ -303,7 +304,7 @@ const Parameter PARAMETERS[] = {
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.shift; },
      .mesh = true},
     {.name = "egg-d4", .type = T::Number, .valueName = "D", .lo = 0.001, .hi = 1000, .defaultText = "Hugelschaffer's",
-     .help = "the diameter at L/4 from the pointed end (universal egg and pisanka)",
+     .help = N_("the diameter at L/4 from the pointed end (universal egg and pisanka)"),
      .set =
          [](SceneState& s, const Value& v) {
              if (s.egg.species.empty()) s.egg.d4 = number(v);
@@ -315,21 +316,21 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return s.egg.effectiveD4(); }},
     {.name = "pattern", .type = T::Path, .valueName = "P", .defaultText = "classic",
-     .help = "the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
-             ".toml file (docs/patterns.md)",
+     .help = N_("the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
+             ".toml file (docs/patterns.md)"),
      .title = "pattern",
      .get = [](const SceneState& s) -> std::optional<Value> { return s.patternFile.empty() ? s.patternName : s.patternFile; },
      .mesh = true},
     {.name = "ornament-edges", .type = T::Choice, .valueName = "E", .choices = ORNAMENT_EDGES_CHOICES,
      .defaultText = "smooth",
-     .help = "the pisanka's motif edges: smooth (each filtered over its pixels; lines thinner than a pixel fade) or "
-             "sharp (every pixel the reference's colour at its centre, for checking)",
+     .help = N_("the pisanka's motif edges: smooth (each filtered over its pixels; lines thinner than a pixel fade) or "
+             "sharp (every pixel the reference's colour at its centre, for checking)"),
      .set = [](SceneState& s, const Value& v) { s.ornamentEdges = OrnamentEdges(indexOf(ORNAMENT_EDGES_CHOICES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          return std::string(ORNAMENT_EDGES_CHOICES[std::size_t(s.ornamentEdges)]);
      }},
     {.name = "stacks", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
-     .defaultText = "50; eggs 96", .help = "segments along X",
+     .defaultText = "50; eggs 96", .help = N_("segments along X"),
      .set = [](SceneState& s, const Value& v) { s.stacks = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.stacks) return std::nullopt;
@@ -338,7 +339,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.effectiveStacks()); }},
     {.name = "slices", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
-     .defaultText = "10; eggs 96", .help = "segments around X",
+     .defaultText = "10; eggs 96", .help = N_("segments around X"),
      .set = [](SceneState& s, const Value& v) { s.slices = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.slices) return std::nullopt;
@@ -347,7 +348,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.effectiveSlices()); }},
     {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_NAMES,
-     .defaultText = "flat; eggs smooth", .help = "flat (per quad, eq. 7-12) or smooth (analytic)",
+     .defaultText = "flat; eggs smooth", .help = N_("flat (per quad, eq. 7-12) or smooth (analytic)"),
      .set = [](SceneState& s, const Value& v) { s.normals = *parseNormals(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.normals) return std::nullopt;
@@ -355,55 +356,55 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return std::string(normalsName(s.effectiveNormals())); }},
-    {.name = "two-sided", .type = T::Flag, .help = "|A_d| as eq. 3 writes it instead of max(0, A_d): n flipped per light",
+    {.name = "two-sided", .type = T::Flag, .help = N_("|A_d| as eq. 3 writes it instead of max(0, A_d): n flipped per light"),
      .set = [](SceneState& s, const Value& v) { s.twoSided = std::get<bool>(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.twoSided; }},
-    {.name = "show-normals", .type = T::Flag, .help = "draws the normals the lighting uses as short orange lines",
+    {.name = "show-normals", .type = T::Flag, .help = N_("draws the normals the lighting uses as short orange lines"),
      .set = [](SceneState& s, const Value& v) { s.showNormals = std::get<bool>(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.showNormals; }},
-    {.name = "no-axes", .type = T::Flag, .help = "do not draw the axes",
+    {.name = "no-axes", .type = T::Flag, .help = N_("do not draw the axes"),
      .set = [](SceneState& s, const Value& v) { s.axes = !std::get<bool>(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return !s.axes; }},
     {.name = "width", .type = T::Integer, .valueName = "W", .lo = MIN_SIZE, .hi = MAX_SIZE, .defaultText = "800",
-     .help = "picture or window width in pixels",
+     .help = N_("picture or window width in pixels"),
      .set = [](SceneState& s, const Value& v) { s.width = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.width); }},
     {.name = "height", .type = T::Integer, .valueName = "H", .lo = MIN_SIZE, .hi = MAX_SIZE, .defaultText = "600",
-     .help = "picture or window height in pixels",
+     .help = N_("picture or window height in pixels"),
      .set = [](SceneState& s, const Value& v) { s.height = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.height); }},
     {.name = "zoom", .type = T::Number, .valueName = "Z", .lo = MIN_ZOOM, .hi = MAX_ZOOM, .defaultText = "1: 45 degrees",
-     .help = "narrows the field of view for close-ups",
+     .help = N_("narrows the field of view for close-ups"),
      .set = [](SceneState& s, const Value& v) { s.zoom = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.zoom); }},
     {.name = "specular", .type = T::Number, .valueName = "KS", .lo = 0, .hi = 1, .defaultText = "0; the stage's",
-     .help = "k_s, the specular strength", .title = "specular",
+     .help = N_("k_s, the specular strength"), .title = "specular",
      .set = [](SceneState& s, const Value& v) { s.specular = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.specular); }},
     {.name = "shininess", .type = T::Number, .valueName = "N", .lo = 1, .hi = 1024, .defaultText = "32",
-     .help = "alpha, the specular exponent", .title = "shininess",
+     .help = N_("alpha, the specular exponent"), .title = "shininess",
      .set = [](SceneState& s, const Value& v) { s.shininess = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.shininess); }},
     {.name = "specular-model", .type = T::Choice, .valueName = "M", .choices = SPECULAR_MODEL_CHOICES,
-     .defaultText = "phong", .help = "Phong's reflected vector r or Blinn-Phong's half vector h", .title = "",
+     .defaultText = "phong", .help = N_("Phong's reflected vector r or Blinn-Phong's half vector h"), .title = "",
      .set = [](SceneState& s, const Value& v) { s.specularModel = SpecularModel(indexOf(SPECULAR_MODEL_CHOICES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          return std::string(SPECULAR_MODEL_CHOICES[std::size_t(s.specularModel)]);
      }},
     {.name = "shading", .type = T::Choice, .valueName = "S", .choices = SHADING_CHOICES, .defaultText = "fragment",
-     .help = "where the sum is evaluated: per fragment (Phong shading) or per vertex (Gouraud)", .title = "shading",
+     .help = N_("where the sum is evaluated: per fragment (Phong shading) or per vertex (Gouraud)"), .title = "shading",
      .set = [](SceneState& s, const Value& v) { s.shading = Shading(indexOf(SHADING_CHOICES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return std::string(SHADING_CHOICES[std::size_t(s.shading)]); }},
     {.name = "eye", .type = T::Triple, .valueName = "X,Y,Z", .lo = -50, .hi = 50, .defaultText = "5,5,5",
-     .help = "the camera's position; it looks at the origin", .nonZero = true,
+     .help = N_("the camera's position; it looks at the origin"), .nonZero = true,
      .set = [](SceneState& s, const Value& v) { s.eye = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.eye); }},
     {.name = "gamma", .type = T::Number, .valueName = "G", .lo = 1, .hi = 3, .defaultText = "1: none",
-     .help = "C_out = C_f^(1/G); 2.2 approximates a display's sRGB curve", .title = "gamma",
+     .help = N_("C_out = C_f^(1/G); 2.2 approximates a display's sRGB curve"), .title = "gamma",
      .set = [](SceneState& s, const Value& v) { s.gamma = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.gamma); }},
     {.name = "mistake", .type = T::Choice, .valueName = "NAME", .choices = MISTAKE_NAMES, .defaultText = "none",
-     .help = "draws a student's mistake on purpose, the ones lightlab check names (docs/check.md)",
+     .help = N_("draws a student's mistake on purpose, the ones lightlab check names (docs/check.md)"),
      .title = "mistake",
      .set = [](SceneState& s, const Value& v) { s.mistake = Mistake(indexOf(MISTAKE_NAMES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
@@ -412,7 +413,7 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "terms", .type = T::List, .valueName = "LIST", .choices = TERM_CHOICES,
-     .defaultText = "ambient,diffuse,specular,emission", .help = "the terms the sum keeps (emission: k_e, MATERIALS.md)", .title = "terms",
+     .defaultText = "ambient,diffuse,specular,emission", .help = N_("the terms the sum keeps (emission: k_e, MATERIALS.md)"), .title = "terms",
      .set =
          [](SceneState& s, const Value& v) {
              const auto& names = std::get<std::vector<std::string>>(v);
@@ -421,8 +422,8 @@ const Parameter PARAMETERS[] = {
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return termNames(s.terms); }},
     {.name = "background", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "0,0,0",
-     .help = "the background colour (1,1,1 for printed handouts), or transparent: a PNG with alpha, clear where "
-             "nothing is drawn",
+     .help = N_("the background colour (1,1,1 for printed handouts), or transparent: a PNG with alpha, clear where "
+             "nothing is drawn"),
      .word = "transparent",
      .set = [](SceneState& s, const Value& v) {
          s.transparentBackground = std::holds_alternative<std::string>(v);
@@ -434,8 +435,8 @@ const Parameter PARAMETERS[] = {
      }},
     {.name = "line-width", .type = T::Number, .valueName = "PX", .lo = 0, .hi = MAX_LINE_WIDTH,
      .defaultText = "0: by the height (the axes 1 pixel below 1500 rows, height/750 above; a figure's lines max(2, height/300))",
-     .help = "the width in pixels of the axes, the normals' lines, the gizmos and the vectors, outlined where wider "
-             "than 1 (figures for print)",
+     .help = N_("the width in pixels of the axes, the normals' lines, the gizmos and the vectors, outlined where wider "
+             "than 1 (figures for print)"),
      .set = [](SceneState& s, const Value& v) { s.lineWidth = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.lineWidth == 0.0f) return std::nullopt;
@@ -443,15 +444,15 @@ const Parameter PARAMETERS[] = {
      },
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.pictureLineWidth()); }},
     {.name = "vector-length", .type = T::Number, .valueName = "L", .lo = 0.1, .hi = 5, .defaultText = "0.6",
-     .help = "the length of the probe's and --show-vectors' arrows n, l, v, r, h, in world units (the cube's side is 2)",
+     .help = N_("the length of the probe's and --show-vectors' arrows n, l, v, r, h, in world units (the cube's side is 2)"),
      .set = [](SceneState& s, const Value& v) { s.vectorLength = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.vectorLength == DEFAULT_VECTOR_LENGTH) return std::nullopt;  // scene files keep their lines
          return double(s.vectorLength);
      },
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.vectorLength); }},
-    {.name = "samples", .type = T::Integer, .valueName = "N", .lo = 1, .hi = 8, .rangeText = "{1, 2, 4, 8}",
-     .defaultText = "1: the exact pixels", .help = "samples a pixel for smooth silhouettes and edges (multisampling)",
+    {.name = "samples", .type = T::Integer, .valueName = "N", .lo = 1, .hi = 8, .rangeText = N_("{1, 2, 4, 8}"),
+     .defaultText = "1: the exact pixels", .help = N_("samples a pixel for smooth silhouettes and edges (multisampling)"),
      .set = [](SceneState& s, const Value& v) {
          const int n = int(number(v));
          if (n != 1 && n != 2 && n != 4 && n != 8) throw ParameterError("must be 1, 2, 4 or 8");

@@ -2,6 +2,7 @@
 
 #include "core/NumberText.h"
 #include "core/Species.h"
+#include "core/Translate.h"
 
 #include <cmath>
 #include <cstdio>
@@ -54,33 +55,48 @@ std::string interval(double lo, double hi, bool upperOpen) {
 }
 
 // The words after "must be", from the fields a parameter and a light field share.
-std::string allowed(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
-                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays) {
+std::string allowedValue(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
+                         std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays) {
     const bool bounded = std::isfinite(lo);
-    const std::string range = !rangeText.empty() ? " in " + std::string(rangeText)
-                              : bounded          ? " in " + interval(lo, hi, upperOpen)
+    const std::string range = !rangeText.empty() ? fill(tr(" in %s"), {tr(rangeText)})
+                              : bounded          ? fill(tr(" in %s"), {interval(lo, hi, upperOpen)})
                                                  : "";
-    const std::string names = arrays ? "an array of " : valueName.empty() ? "" : std::string(valueName) + ", ";
+    // "X,Y,Z, three numbers", "an array of three numbers" or "three numbers", and the same of two.
+    const auto some = [&](std::string_view numbers, std::string_view rest) {
+        if (arrays) return fill(tr("an array of %s%s%s"), {numbers, range, rest});
+        if (valueName.empty()) return fill("%s%s%s", {numbers, range, rest});
+        return fill(tr("%s, %s%s%s"), {valueName, numbers, range, rest});
+    };
     switch (type) {
-        case T::Number: return "must be a number" + range;
-        case T::Integer: return "must be an integer" + range;
-        case T::Flag: return "must be true or false";
+        case T::Number: return fill(tr("a number%s"), {range});
+        case T::Integer: return fill(tr("an integer%s"), {range});
+        case T::Flag: return std::string(tr("true or false"));
         case T::Choice:
-        case T::Path: return "must be one of " + list(choices);
+        case T::Path: return fill(tr("one of %s"), {list(choices)});
         case T::Name:
-            if (!rangeText.empty()) return "must be " + std::string(rangeText);
-            return "must be the name of a species of the table, at most " + std::to_string(MAX_SPECIES_NAME) +
-                   " characters (lightlab eggs lists them)";
+            if (!rangeText.empty()) return std::string(tr(rangeText));
+            return fill(tr("the name of a species of the table, at most %s characters (lightlab eggs lists them)"),
+                        {std::to_string(MAX_SPECIES_NAME)});
         case T::Triple:
-            if (valueName == "R,G,B") return (arrays ? "must be [r, g, b] with each a number" : "must be R,G,B with each a number") + range;
-            return "must be " + names + "three numbers" + range + (nonZero ? (bounded ? ", not all zero" : " not all zero") : "");
-        case T::Pair:
-            return "must be " + names + "two numbers" + range + (ordered ? ", the first <= the second" : "");
+            if (valueName == "R,G,B") return fill(arrays ? tr("[r, g, b] with each a number%s") : tr("R,G,B with each a number%s"), {range});
+            return some(tr("three numbers"), nonZero ? (bounded ? tr(", not all zero") : tr(" not all zero")) : "");
+        case T::Pair: return some(tr("two numbers"), ordered ? tr(", the first <= the second") : "");
         case T::List:
-            return (arrays ? "must be an array of strings, each one of " : "must be a comma-separated list of ") + list(choices) +
-                   " (at least one)";
+            return fill(arrays ? tr("an array of strings, each one of %s (at least one)") : tr("a comma-separated list of %s (at least one)"),
+                        {list(choices)});
     }
     return "";
+}
+
+std::string allowed(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
+                    std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays) {
+    return fill(tr("must be %s"), {allowedValue(type, valueName, rangeText, lo, hi, choices, nonZero, ordered, upperOpen, arrays)});
+}
+
+std::string afterMustBe(const std::string& allowed) {
+    const std::string mustBe = fill(tr("must be %s"), {""});
+    const std::size_t at = allowed.find(mustBe);
+    return at == std::string::npos ? allowed : allowed.substr(at + mustBe.size());
 }
 
 // Checks a number against a range.
@@ -215,8 +231,7 @@ std::string colourHint(const std::vector<double>& parts) {
         fractions.append(fractions.empty() ? "" : ",").append(part);
     }
     if (!over) return "";
-    std::string hint(" (a colour's parts are fractions of 1, not 0-255: write ");
-    return hint.append(fractions).append(")");
+    return fill(tr(" (a colour's parts are fractions of 1, not 0-255: write %s)"), {fractions});
 }
 
 }  // namespace lightlab::core::values

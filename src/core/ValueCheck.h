@@ -44,6 +44,8 @@ std::string interval(double lo, double hi, bool upperOpen);
 // a scene file's (arrays where the command line writes commas: "must be an array of three numbers").
 std::string allowed(ParameterType type, std::string_view valueName, std::string_view rangeText, double lo, double hi,
                     std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays = false);
+// What allowed() says after its "must be" (in the language of the messages): "a number in [0, 1]".
+std::string afterMustBe(const std::string& allowed);
 // Checks a value against its type and range (a float field as that float: the value becomes
 // it); throws ParameterError(message).
 void check(ParameterType type, double lo, double hi, std::span<const std::string_view> choices, bool nonZero,
