@@ -85,10 +85,21 @@ add_library(lightlab_platform STATIC
 target_link_libraries(lightlab_platform PUBLIC lightlab_core PkgConfig::EPOXY glfw PkgConfig::IMGUI)
 
 # ---- ui: the teacher's panel (Dear ImGui), GL-free but for its renderer ---------------------
+# The font of the letters ProggyClean (Dear ImGui's own) lacks: data/fonts/SOURCE.md.
+set(LIGHTLAB_FONT_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedFont.cpp)
+add_custom_command(
+  OUTPUT ${LIGHTLAB_FONT_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${LIGHTLAB_ROOT}/data/fonts/DejaVuSans-lightlab.ttf -DOUTPUT=${LIGHTLAB_FONT_CPP}
+          -DNAMESPACE=lightlab::ui -DFUNCTION=embeddedFont -DHEADER=ui/Fonts.h -P ${LIGHTLAB_ROOT}/cmake/EmbedBinary.cmake
+  DEPENDS ${LIGHTLAB_ROOT}/data/fonts/DejaVuSans-lightlab.ttf ${LIGHTLAB_ROOT}/cmake/EmbedBinary.cmake
+  COMMENT "Embedding data/fonts/DejaVuSans-lightlab.ttf"
+  VERBATIM)
 add_library(lightlab_ui STATIC
   src/ui/Panel.cpp
   src/ui/ImGuiLayer.cpp
   src/ui/Label.cpp
+  src/ui/Fonts.cpp
+  ${LIGHTLAB_FONT_CPP}
 )
 target_link_libraries(lightlab_ui PUBLIC lightlab_core lightlab_io lightlab_render PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 

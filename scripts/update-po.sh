@@ -14,6 +14,15 @@ common=(--from-code=UTF-8 --no-wrap --add-location=file --sort-by-file --add-com
 # The C++: tr, trc (a context first), trn (singular, plural), N_ and NC_ (in tables).
 xgettext "${common[@]}" --language=C++ --keyword= --keyword=tr --keyword=trc:1c,2 --keyword=trn:1,2 \
   --keyword=N_ --keyword=NC_:1c,2 --flag=fill:1:c-format -o "$pot" $(git ls-files 'src/*.cpp' 'src/*.h' 'web/main.cpp' | sort)
+# The parameters' and the lights' names, which the panels show as their labels (trc("parameter",
+# name)): taken from the table's rows, as if each were marked there.
+names=$(mktemp -d)
+trap 'rm -f "$pot" "$pot.js"; rm -rf "$names"' EXIT
+for table in src/core/Parameters.cpp src/core/LightSpec.cpp; do
+  mkdir -p "$names/$(dirname "$table")"
+  grep -o '{\.name = "[a-z0-9-]*"' "$table" | sed 's/{\.name = \(".*"\)/NC_("parameter", \1);/' > "$names/$table"
+done
+(cd "$names" && xgettext "${common[@]}" --language=C++ --keyword= --keyword=NC_:1c,2 -j -o "$pot" src/core/Parameters.cpp src/core/LightSpec.cpp)
 # The page's script: tr and trc, as in the C++.
 xgettext "${common[@]}" --language=JavaScript --keyword= --keyword=tr --keyword=trc:1c,2 -j -o "$pot" web/page.js
 # The header's date changes with every extraction: the check compares the rest.
@@ -33,7 +42,7 @@ else
   echo "po/lightlab.pot: $(grep -c '^msgid ' po/lightlab.pot) messages (the header's included)"
 fi
 for po in po/*.po; do
-  msgmerge --quiet --update --backup=none --no-wrap --add-location=file --sort-by-file "$po" po/lightlab.pot
+  msgmerge --quiet --update --backup=none --no-wrap --no-fuzzy-matching --add-location=file --sort-by-file "$po" po/lightlab.pot
   printf '%s: ' "$po"
   msgfmt --check --statistics -o /dev/null "$po"
 done

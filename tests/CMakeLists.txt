@@ -21,6 +21,7 @@ add_executable(lightlab_core_tests
   core/MistakeTest.cpp
   core/TextTest.cpp
   core/MaterialsTest.cpp
+  core/TranslateTest.cpp
 )
 target_include_directories(lightlab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_core_tests PRIVATE lightlab_core lightlab_render GTest::gtest_main)
@@ -37,6 +38,7 @@ add_executable(lightlab_gl_tests
   gl/LightModelProbeTest.cpp
   gl/FigureTest.cpp
   ui/PanelTest.cpp
+  ui/FontsTest.cpp
   ui/WindowFrameTest.cpp
 )
 target_include_directories(lightlab_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -128,3 +130,12 @@ add_test(NAME cli.independent_renderer_agrees_with_materials
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/independent_materials_selftest.py $<TARGET_FILE:lightlab>)
 set_tests_properties(cli.check_materials_mistakes cli.independent_renderer_agrees_with_materials
                      PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${LIGHTLAB_GL_ENV}")
+
+# The languages (po/, core/Translate): the catalogues complete and valid, the template what the
+# sources give; the pictures and numbers the same under three locales.
+find_program(LIGHTLAB_MSGFMT msgfmt REQUIRED)
+add_test(NAME i18n.catalogues COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/i18n/catalogues_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME i18n.locales_change_no_number
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale_test.sh $<TARGET_FILE:lightlab>)
+set_tests_properties(i18n.catalogues i18n.locales_change_no_number PROPERTIES LABELS i18n TIMEOUT 300
+                     ENVIRONMENT "${LIGHTLAB_GL_ENV}")

@@ -39,7 +39,7 @@ target_compile_definitions(lightlab PRIVATE GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPER
 target_compile_options(lightlab PRIVATE -Wall -Wextra -fexceptions)
 set(EXPORTS _main _ll_init _ll_load _ll_resize _ll_draw _ll_key _ll_drag _ll_wheel _ll_click _ll_probe _ll_query
     _ll_title _ll_width _ll_height _ll_gizmos _ll_parameters _ll_set _ll_set_lights _ll_scene _ll_load_scene
-    _ll_load_pattern _ll_load_image _ll_benchmark _ll_equation _ll_keys _malloc _free)
+    _ll_load_pattern _ll_load_image _ll_benchmark _ll_equation _ll_keys _ll_set_language _ll_languages _ll_translate _malloc _free)
 list(JOIN EXPORTS "," EXPORT_LIST)
 target_link_options(lightlab PRIVATE -fexceptions -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
                     -sENVIRONMENT=web -sEXPORTED_FUNCTIONS=[${EXPORT_LIST}]

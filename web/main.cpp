@@ -17,6 +17,7 @@
 #include "core/SceneBuild.h"
 
 #include "core/Texture.h"
+#include "core/Translate.h"
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_STATIC
@@ -236,8 +237,24 @@ EMSCRIPTEN_KEEPALIVE const char* ll_equation() { return reply(core::equationText
 EMSCRIPTEN_KEEPALIVE const char* ll_keys() {
     std::string out = "[";
     for (const core::KeyHelp& k : core::keyHelp())
-        out.append(out.size() > 1 ? "," : "").append("[").append(json(k.keys)).append(",").append(json(k.does)).append("]");
+        out.append(out.size() > 1 ? "," : "").append("[").append(json(core::tr(k.keys))).append(",").append(json(core::tr(k.does))).append("]");
     return reply(out + "]");
+}
+// The language of every message (core::setLanguage): "en", "pl", or a browser's "pl-PL"; the
+// language now, which stays as it was for one lightlab does not speak.
+EMSCRIPTEN_KEEPALIVE const char* ll_set_language(const char* code) {
+    core::setLanguage(code);
+    return reply(core::language());
+}
+// The languages lightlab speaks, comma-separated ("en,pl"), for the page's menu.
+EMSCRIPTEN_KEEPALIVE const char* ll_languages() {
+    std::string out;
+    for (const std::string& code : core::languages()) out.append(out.empty() ? "" : ",").append(code);
+    return reply(out);
+}
+// A message of the page's own (web/page.js's tr and trc) in the language now.
+EMSCRIPTEN_KEEPALIVE const char* ll_translate(const char* context, const char* message) {
+    return reply(core::trc(context, message));
 }
 EMSCRIPTEN_KEEPALIVE const char* ll_query() { return reply(app::writeQuery(page.state)); }
 EMSCRIPTEN_KEEPALIVE const char* ll_title() { return reply(app::windowTitle(page.state)); }
@@ -266,7 +283,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
             .append(",\"choices\":[").append(choices).append("]")
             .append(",\"value\":").append(value ? json(core::formatParameter(p, *value)) : "null")
             .append(",\"valueName\":").append(json(p.valueName))
-            .append(",\"help\":").append(json(p.help))
+            .append(",\"help\":").append(json(core::tr(p.help)))
             .append(",\"allowed\":").append(json(core::allowedText(p)))
             .append("}");
         first = false;
@@ -276,7 +293,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_parameters() {
         std::string names;
         for (std::string_view n : g.names) names.append(names.empty() ? "" : ",").append(json(n));
         out.append(&g == core::parameterGroups().data() ? "" : ",")
-            .append("{\"title\":").append(json(g.title)).append(",\"names\":[").append(names).append("]}");
+            .append("{\"title\":").append(json(core::tr(g.title))).append(",\"names\":[").append(names).append("]}");
     }
     out += "],\"newLight\":" + json(core::formatLightSpec(core::SceneState::addedLight())) + ",\"lights\":[";
     for (std::size_t i = 0; i < page.state.lights.size(); ++i)
@@ -297,7 +314,7 @@ EMSCRIPTEN_KEEPALIVE const char* ll_set_lights(const char* specs) {
         if (end != 0) lights.emplace_back(rest.substr(0, end));
         rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
     }
-    if (lights.empty()) return reply("a scene has at least one light");
+    if (lights.empty()) return reply(core::tr("a scene has at least one light"));
     if (lights.size() > std::size_t(core::MAX_LIGHTS))
         return reply("a scene has at most " + std::to_string(core::MAX_LIGHTS) + " lights");
     core::SceneState next = page.state;

@@ -46,16 +46,20 @@ function start() {
     benchmark: f('ll_benchmark', 'number', ['number']),
     equation: f('ll_equation', 'string', []),
     keys: f('ll_keys', 'string', []),
+    setLanguage: f('ll_set_language', 'string', ['string']),
+    languages: f('ll_languages', 'string', []),
+    translate: f('ll_translate', 'string', ['string', 'string']),
   };
+  chooseLanguage();
   const problem = ll.init();
   if (problem) {
     showMessages([problem]);
     return;
   }
   // The window's list, where the page does otherwise said so, and the page's own key.
-  const here = { 'Esc': 'nothing here (close the tab to leave)', 'Shift+F12': 'as F12 (the panel is the page\'s, not the picture\'s)',
-                 'F12': 'download the picture as render writes it (PNG)', 'Ctrl+S': 'download the scene file' };
-  for (const [keys, does] of [...JSON.parse(ll.keys()), ['U / Ctrl+L', 'copy the address of this picture']]) {
+  const here = { 'Esc': tr('nothing here (close the tab to leave)'), 'Shift+F12': tr('as F12 (the panel is the page\'s, not the picture\'s)'),
+                 'F12': tr('download the picture as render writes it (PNG)'), 'Ctrl+S': tr('download the scene file') };
+  for (const [keys, does] of [...JSON.parse(ll.keys()), ['U / Ctrl+L', tr('copy the address of this picture')]]) {
     const row = $('key-table').insertRow();
     row.insertCell().textContent = keys;
     row.insertCell().textContent = here[keys] || does;
@@ -78,7 +82,73 @@ function start() {
 
 // ---- the state -------------------------------------------------------------------------------
 
+// ---- the language ----------------------------------------------------------------------------
+
+// The page's language: the address's ?lang=, else the first of the browser's languages that
+// lightlab speaks, else English; lang= stays in the address only where the address or the menu
+// gave it. The messages, the panel and the page's own words follow it.
+let addressLanguage = '';
+const LANGUAGE_NAMES = { en: 'English', pl: 'polski' };
+
+function tr(message) { return ll.translate('', message); }
+function trc(context, message) { return ll.translate(context, message); }
+
+function chooseLanguage() {
+  const speaks = ll.languages().split(',');
+  addressLanguage = new URLSearchParams(location.search).get('lang') || '';
+  const wanted = addressLanguage ? [addressLanguage] : [...(navigator.languages || []), navigator.language || ''];
+  let language = 'en';
+  for (const code of wanted) {
+    const base = (code || '').toLowerCase().split(/[-_]/)[0];
+    if (speaks.includes(base)) {
+      language = base;
+      break;
+    }
+  }
+  ll.setLanguage(language);
+  document.documentElement.lang = language;
+  const menu = $('language-menu');
+  menu.replaceChildren(...speaks.map((code) => new Option(LANGUAGE_NAMES[code] || code, code, false, code === language)));
+  menu.title = tr('the language of the page and its messages');
+  menu.onchange = () => {
+    const params = new URLSearchParams(location.search);
+    params.set('lang', menu.value);
+    location.search = params.toString();  // the page again, in that language
+  };
+  // The page's own words (index.html holds the English, for a page whose script never ran).
+  const words = {
+    'panel-button': [tr('Panel'), tr('the parameter panel (Tab)')],
+    'link-button': [tr('Link'), tr('copy the address of this picture (U or Ctrl+L)')],
+    'png-button': [tr('PNG'), tr('download the picture as a PNG (F12)')],
+    'scene-button': [tr('Scene'), tr('download the scene file (Ctrl+S)')],
+    'open-scene-button': [tr('Open scene…'), tr('load a scene file (.toml)')],
+    'open-pattern-button': [tr('Open pattern…'), tr('put a pattern file (.toml) on the pisanka')],
+    'open-image-button': [tr('Open image…'), tr('an image (PNG or JPEG) as the diffuse map; or drop one on the picture')],
+    'keys-button': [tr('Keys'), tr('every key and mouse action (H)')],
+    'add-light': [tr('add a light'), ''],
+    'lights-title': [tr('Lights'), ''],
+  };
+  for (const [id, [text, title]] of Object.entries(words)) {
+    $(id).textContent = text;
+    if (title) $(id).title = title;
+  }
+  canvas.setAttribute('aria-label', tr('the scene: arrows rotate, F1 and F2 change the ambient light, H lists every key'));
+  $('panel').setAttribute('aria-label', tr('parameters'));
+}
+
+// The address without lang=, which is the page's and not the scene's.
+function sceneSearch(search) {
+  const params = new URLSearchParams(search);
+  params.delete('lang');
+  return params.toString();
+}
+
+function withLanguage(query) {
+  return addressLanguage ? query + (query ? '&' : '') + 'lang=' + encodeURIComponent(addressLanguage) : query;
+}
+
 function loadAddress(search) {
+  search = sceneSearch(search);
   const params = new URLSearchParams(search);
   fixedSize = params.has('width') || params.has('height');
   const errors = JSON.parse(ll.load(search));
@@ -111,7 +181,7 @@ function changed() {
   dirty = true;
   let query = ll.query();
   if (!fixedSize) query = query.replace(/&width=\d+&height=\d+$/, '');  // the canvas follows the window
-  history.replaceState(null, '', '?' + query);
+  history.replaceState(null, '', '?' + withLanguage(query));
   document.title = ll.title();
   if (!$('panel').hidden) refreshPanel();
 }
@@ -167,12 +237,12 @@ function downloadScene() {
 }
 
 function copyLink() {
-  const address = location.origin + location.pathname + '?' + ll.query();  // with the picture's size
+  const address = location.origin + location.pathname + '?' + withLanguage(ll.query());  // with the picture's size
   const done = () => showMessages(['copied: ' + address]);
   if (navigator.clipboard && window.isSecureContext) {
-    navigator.clipboard.writeText(address).then(done, () => prompt('the address of this picture', address));
+    navigator.clipboard.writeText(address).then(done, () => prompt(tr('the address of this picture'), address));
   } else {
-    prompt('the address of this picture', address);
+    prompt(tr('the address of this picture'), address);
   }
 }
 
@@ -189,7 +259,7 @@ function pageAction(action) {
       break;
     case 'save-scene': downloadScene(); break;
     case 'screenshot': case 'screenshot-window': downloadPicture(); break;
-    case 'quit': showMessages(['Esc closes the native window; close the tab to leave the page']); break;
+    case 'quit': showMessages([tr('Esc closes the native window; close the tab to leave the page')]); break;
   }
 }
 
@@ -357,7 +427,7 @@ function control(p) {
   } else {  // triple, pair, list: as the command line writes them
     field = document.createElement('input');
     field.type = 'text';
-    field.placeholder = p.value === null ? 'the stage\'s' : p.valueName;
+    field.placeholder = p.value === null ? tr('the stage\'s') : p.valueName;
     field.value = value;
     field.onchange = () => set(p.name, field.value, field);
   }
@@ -369,11 +439,11 @@ function control(p) {
         return;
       }
       if (field.tagName === 'SELECT' && ![...field.options].some((o) => o.value === v))
-        field.add(new Option(v === '' ? 'the stage\'s' : v, v));  // a pattern file, or left to the stage
+        field.add(new Option(v === '' ? tr('the stage\'s') : v, v));  // a pattern file, or left to the stage
       field.value = v;
     };
   }
-  field.title = p.help + (p.allowed ? ' (' + p.allowed + ')' : '');
+  field.title = '--' + p.name + ': ' + p.help + (p.allowed ? ' (' + p.allowed + ')' : '');
   return field;
 }
 
@@ -383,7 +453,7 @@ function buildPanel() {
   const fields = $('fields');
   fields.replaceChildren();
   const shown = new Set();
-  const groups = [...table.groups, { title: 'More', names: table.parameters.map((p) => p.name) }];
+  const groups = [...table.groups, { title: tr('More'), names: table.parameters.map((p) => p.name) }];
   for (const g of groups) {
     const names = g.names.filter((n) => byName.has(n) && !shown.has(n));
     if (!names.length) continue;
@@ -395,7 +465,7 @@ function buildPanel() {
       const p = byName.get(name);
       const label = document.createElement('label');
       const text = document.createElement('span');
-      text.textContent = name;
+      text.textContent = ll.translate('parameter', name);  // the panel's label, as the window's
       const field = control(p);
       field.dataset.name = name;
       label.append(text, field);
@@ -431,10 +501,10 @@ function refreshPanel() {
     const input = document.createElement('input');
     input.type = 'text';
     input.value = spec;
-    input.title = 'light ' + i + ': type, color, ambient, position, direction, attenuation, angles (KEY:VALUE joined by ;)';
+    input.title = tr('light %s: type, color, ambient, position, direction, attenuation, angles (KEY:VALUE joined by ;)').replace('%s', i);
     input.onchange = () => setLights(lightSpecs());
     const remove = document.createElement('button');
-    remove.textContent = 'remove';
+    remove.textContent = tr('remove');
     remove.disabled = now.lights.length === 1;
     remove.onclick = () => setLights(now.lights.filter((_, j) => j !== i));
     row.append(input, remove);

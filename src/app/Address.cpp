@@ -3,11 +3,13 @@
 #include "core/Texture.h"
 
 #include "app/CommandTable.h"
+#include "app/Interpret.h"
 #include "app/Options.h"
 #include "core/LightModel.h"
 #include "core/Parameters.h"
 #include "io/PatternFile.h"
 #include "core/LightSpec.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <cctype>
@@ -39,15 +41,21 @@ std::string percentDecoded(std::string_view text) {
 }
 
 // The command line of these items, parsed as `lightlab render` parses it: the state, or the
-// one-line UsageError.
+// one-line UsageError, in the language of the messages now, which it leaves as it was (an item
+// lang=... would change it).
 core::SceneState parsed(const std::vector<QueryItem>& items) {
+    const std::string language = core::language();
+    const struct Restore {
+        const std::string& language;
+        ~Restore() { core::setLanguage(language); }
+    } restore{language};
     std::vector<std::string> args{"lightlab", "render"};
     for (const QueryItem& item : items)
         for (std::string& a : queryArguments(item)) args.push_back(std::move(a));
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
     const auto line = parseCommandLine(int(argv.size()), argv.data());
-    if (!line) throw UsageError("--help and --version are the command line's, not the address's");
+    if (!line) throw UsageError(core::tr("--help and --version are the command line's, not the address's"));
     return line->state;
 }
 
@@ -86,8 +94,9 @@ namespace {
 std::string notAParameter(const QueryItem& item, std::size_t& unknownParsed) {
     if (item.name == "light" || core::findParameter(item.name)) return "";
     if (isCommandOption(item.name))
-        return core::quoted(item.name) + " is an option of the command line, not a parameter of the picture: an address "
-               "holds the scene's parameters (stage, rotate-x, light, ...)";
+        return core::fill(core::tr("%s is an option of the command line, not a parameter of the picture: an address holds the "
+                                   "scene's parameters (stage, rotate-x, light, ...)"),
+                          {core::quoted(item.name)});
     if (unknownParsed++ < 8) {
         try {
             parsed({item});
@@ -95,7 +104,8 @@ std::string notAParameter(const QueryItem& item, std::size_t& unknownParsed) {
             return e.what();
         }
     }
-    return "unknown parameter " + core::quoted(item.name) + ": an address holds the scene's parameters (lightlab render --help)";
+    return core::fill(core::tr("unknown parameter %s: an address holds the scene's parameters (lightlab render --help)"),
+                      {core::quoted(item.name)});
 }
 
 }  // namespace
@@ -115,10 +125,10 @@ LoadedQuery loadQuery(std::string_view query) {
         std::string why = notAParameter(item, unknownParsed);
         const core::Parameter* p = core::findParameter(item.name);
         if (why.empty() && p && p->type == core::ParameterType::Flag && item.value != "1" && item.value != "0")
-            why = item.name + " takes 1 or 0 in an address (" + item.name + "=1)" + ", got " + core::quoted(item.value);
+            why = core::fill(core::tr("%s takes 1 or 0 in an address (%s=1)%s"), {item.name, item.name, got(item.value)});
         if (why.empty() && item.name == "light" && ++lights > std::size_t(core::MAX_LIGHTS))
-            why = "--light is given " + std::to_string(lights) + " times: a scene has at most " +
-                  std::to_string(core::MAX_LIGHTS) + " lights";
+            why = core::fill(core::tr("--light is given %s times: a scene has at most %s lights"),
+                             {std::to_string(lights), std::to_string(core::MAX_LIGHTS)});
         if (!why.empty()) {
             errors.push_back({place, {item.name, std::move(why)}});
         } else if (item.name == "light" || !at.count(item.name)) {

@@ -8,6 +8,7 @@
 #include "app/Outputs.h"
 #include "core/Check.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/Jpeg.h"
 #include "io/Png.h"
 #include "ui/Label.h"
@@ -25,10 +26,10 @@ namespace {
 void labelCheckPanels(core::Image& diff, const core::CheckResult& r) {
     const int panels = diff.width / std::max(1, r.found.width);
     const int scale = std::max(1, r.found.height / 300);
-    const std::string mistake = "with the mistake " + std::string(core::mistakeName(r.mistake));
-    const std::vector<std::string> names =
-        panels == 4 ? std::vector<std::string>{"yours", "lightlab's", mistake, "differences from lightlab's"}
-                    : std::vector<std::string>{"yours", "lightlab's", "differences from lightlab's"};
+    const std::string mistake = core::fill(core::tr("with the mistake %s"), {core::mistakeName(r.mistake)});
+    const std::string yours = core::tr("yours"), lightlab = core::tr("lightlab's"), differences = core::tr("differences from lightlab's");
+    const std::vector<std::string> names = panels == 4 ? std::vector<std::string>{yours, lightlab, mistake, differences}
+                                                       : std::vector<std::string>{yours, lightlab, differences};
     for (int i = 0; i < panels && i < int(names.size()); ++i) {
         const int x = i * r.found.width + 4 * scale, y = 4 * scale;
         ui::drawLabel(diff, x + scale, y + scale, names[std::size_t(i)], scale, i * r.found.width, (i + 1) * r.found.width, {0, 0, 0});
@@ -58,7 +59,7 @@ int runCheck(const CommandLine& c) {
         core::Image picture;
         try {
             if (!submission.sceneFile.empty() && c.studentSceneErrors.count(submission.sceneFile))
-                throw std::runtime_error("its scene file: " + c.studentSceneErrors.at(submission.sceneFile));
+                throw std::runtime_error(core::fill(core::tr("its scene file: %s"), {c.studentSceneErrors.at(submission.sceneFile)}));
             picture = io::readPicture(file, &options.lossy);
         } catch (const std::runtime_error& e) {
             // A file that cannot be read: said, and the others still checked; the exit status says 2.
@@ -92,17 +93,19 @@ int runCheck(const CommandLine& c) {
             rows.push_back(std::move(row));
         }
         if (several)
-            progress.report(i + 1, "checked " + std::to_string(i + 1) + " of " + std::to_string(c.checkSubmissions.size()) +
-                                       " screenshots (" + std::to_string(renders.drawn()) + " pictures drawn, " +
-                                       std::to_string(renders.reused()) + " reused)");
+            progress.report(i + 1, core::fill(core::tr("checked %s of %s screenshots (%s pictures drawn, %s reused)"),
+                                              {std::to_string(i + 1), std::to_string(c.checkSubmissions.size()),
+                                               std::to_string(renders.drawn()), std::to_string(renders.reused())}));
     }
     if (!c.report.empty()) {
         writeClassReport(c.report, rows);
-        std::cerr << "lightlab: check: wrote " << core::quoted(c.report) << " (the class's report: open it in a browser)" << std::endl;
+        std::cerr << "lightlab: check: "
+                  << core::fill(core::tr("wrote %s (the class's report: open it in a browser)"), {core::quoted(c.report)}) << std::endl;
     }
     if (!c.csv.empty()) {
         writeClassCsv(c.csv, rows);
-        std::cerr << "lightlab: check: wrote " << core::quoted(c.csv) << " (a row for each screenshot)" << std::endl;
+        std::cerr << "lightlab: check: " << core::fill(core::tr("wrote %s (a row for each screenshot)"), {core::quoted(c.csv)})
+                  << std::endl;
     }
     return status;
 }

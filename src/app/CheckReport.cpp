@@ -2,6 +2,7 @@
 
 #include "core/CheckHidden.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <cmath>
 #include <cstdio>
@@ -42,7 +43,7 @@ std::string colour(const std::array<std::uint8_t, 3>& c) {
 
 std::string mistakeLabel(const core::CheckResult& r) {
     std::string label(core::mistakeName(r.mistake));
-    if (!r.variant.empty()) label += " (" + r.variant + ")";
+    if (!r.variant.empty()) label.append(" (").append(core::tr(r.variant)).append(")");  // Check.cpp marks it
     return label;
 }
 
@@ -59,22 +60,27 @@ std::string colourText(glm::vec3 c) { return shortNumber(c.r) + ", " + shortNumb
 // "normal-matrix", "normal-matrix and abs-max", "a, b and c".
 std::string names(const std::vector<core::Mistake>& ms) {
     std::string out;
-    for (std::size_t i = 0; i < ms.size(); ++i)
-        out += (i == 0 ? "" : i + 1 == ms.size() ? " and " : ", ") + std::string(core::mistakeName(ms[i]));
-    return out;
+    for (std::size_t i = 0; i + 1 < ms.size(); ++i) out.append(i == 0 ? "" : ", ").append(core::mistakeName(ms[i]));
+    if (ms.empty()) return out;
+    return out.empty() ? std::string(core::mistakeName(ms.back())) : core::fill(core::tr("%s and %s"), {out, core::mistakeName(ms.back())});
 }
 
 // What this state cannot show, and the state that would: a sentence each (empty where nothing hides).
 std::vector<std::string> hiddenSentences(const core::CheckResult& r) {
     if (r.hidden.empty()) return {};
-    const bool one = r.hidden.size() == 1;
-    std::vector<std::string> out{"this picture cannot tell " + names(r.hidden) + " from right: " + (one ? "it draws" : "they draw") +
-                                 " exactly the correct picture in this state"};
+    const auto count = (long long)r.hidden.size();
+    std::vector<std::string> out{core::fill(core::trn("this picture cannot tell %s from right: it draws exactly the correct picture in this state",
+                                                      "this picture cannot tell %s from right: they draw exactly the correct picture in this state",
+                                                      count),
+                                            {names(r.hidden)})};
     if (r.reveal) {
         const std::string x = fixed(r.reveal->rotateX, 0), y = fixed(r.reveal->rotateY, 0);
-        out.push_back("to check for " + std::string(one ? "it" : "them") + " too, take a screenshot at rotations " + x + ", " + y +
-                      " (from the start: " + core::keyPresses(*r.reveal) + ") and check it with --rotate-x " + x +
-                      " --rotate-y " + y);
+        out.push_back(core::fill(core::trn("to check for it too, take a screenshot at rotations %s, %s (from the start: %s) and "
+                                           "check it with --rotate-x %s --rotate-y %s",
+                                           "to check for them too, take a screenshot at rotations %s, %s (from the start: %s) and "
+                                           "check it with --rotate-x %s --rotate-y %s",
+                                           count),
+                                 {x, y, core::keyPresses(*r.reveal), x, y}));
     }
     return out;
 }
@@ -92,21 +98,24 @@ std::vector<core::Mistake> candidates(const core::CheckResult& r) {
 std::string choicesFound(const core::Found& f) {
     std::string out;
     if (!f.rotationsGiven)
-        out = "rotations " + shortNumber(f.rotateX) + ", " + shortNumber(f.rotateY) +
-              " (found, not given: any of the rotations that draw this picture; the mistakes that depend on the rotation, "
-              "normal-matrix, eye-space, radians and rotation-order, cannot be told this way: give --rotate-x and --rotate-y "
-              "to check them)";
+        out = core::fill(core::tr("rotations %s, %s (found, not given: any of the rotations that draw this picture; the mistakes "
+                                  "that depend on the rotation, normal-matrix, eye-space, radians and rotation-order, cannot "
+                                  "be told this way: give --rotate-x and --rotate-y to check them)"),
+                         {shortNumber(f.rotateX), shortNumber(f.rotateY)});
     if (f.scale != 1.0f && !f.scaleGiven)
-        out += std::string(out.empty() ? "" : "; ") + "your object is " + shortNumber(f.scale) +
-               " times the size of lightlab's (a cube " + shortNumber(2.0 * f.scale) +
-               " wide where lightlab's is 2; the sheet leaves it to you: --object-scale " + shortNumber(f.scale) + " draws it)";
+        out.append(out.empty() ? "" : "; ")
+            .append(core::fill(core::tr("your object is %s times the size of lightlab's (a cube %s wide where lightlab's is 2; "
+                                        "the sheet leaves it to you: --object-scale %s draws it)"),
+                               {shortNumber(f.scale), shortNumber(2.0 * f.scale), shortNumber(f.scale)}));
     if (f.shapeFound)
-        out += std::string(out.empty() ? "" : "; ") + "your ellipsoid has a = " + shortNumber(f.eggA) + ", b = " +
-               shortNumber(f.eggB) + " (lightlab's are the sheet's example 1.3, 0.7: --egg-a " + shortNumber(f.eggA) +
-               " --egg-b " + shortNumber(f.eggB) + " draws it)";
+        out.append(out.empty() ? "" : "; ")
+            .append(core::fill(core::tr("your ellipsoid has a = %s, b = %s (lightlab's are the sheet's example 1.3, 0.7: "
+                                        "--egg-a %s --egg-b %s draws it)"),
+                               {shortNumber(f.eggA), shortNumber(f.eggB), shortNumber(f.eggA), shortNumber(f.eggB)}));
     if (f.objectColorGiven || f.objectColor == f.sceneObjectColor) return out;
-    return out + (out.empty() ? "" : "; ") + "object colour " + colourText(f.objectColor) + " (lightlab's " +
-           colourText(f.sceneObjectColor) + "; the sheet leaves it to you)";
+    return out.append(out.empty() ? "" : "; ")
+        .append(core::fill(core::tr("object colour %s (lightlab's %s; the sheet leaves it to you)"),
+                           {colourText(f.objectColor), colourText(f.sceneObjectColor)}));
 }
 
 std::string jsonNumber(double v, int digits) {
@@ -127,102 +136,142 @@ std::string foundText(const core::CheckResult& r) {
     const int pictureWidth = f.pictureWidth, pictureHeight = f.pictureHeight;
     std::string line;
     if (f.x == 0 && f.y == 0 && f.width == pictureWidth && f.height == pictureHeight)
-        line += "the drawing fills the picture, " + std::to_string(f.width) + " x " + std::to_string(f.height);
+        line = core::fill(core::tr("the drawing fills the picture, %s x %s"), {std::to_string(f.width), std::to_string(f.height)});
     else
-        line += "the drawing is the " + std::to_string(f.width) + " x " + std::to_string(f.height) + " area at (" +
-                std::to_string(f.x) + ", " + std::to_string(f.y) + ") of the " + std::to_string(pictureWidth) + " x " +
-                std::to_string(pictureHeight) + " picture";
-    line += "; background " + colour(f.background) + "; field of view " + fixed(f.fovy, 2) + " degrees" +
-            (f.fovy == 45.0 ? " (lightlab's)" : f.fovy == f.sceneFovy ? " (the scene's --zoom)" : "") + (f.flipped ? "; upside down (a glReadPixels without the flip)" : "");
-    if (f.shiftX || f.shiftY) line += "; moved by " + std::to_string(f.shiftX) + ", " + std::to_string(f.shiftY) + " pixels";
-    if (const std::string c = choicesFound(f); !c.empty()) line += "; " + c;
-    if (f.lossy) line += "; a JPEG (its compression's noise allowed: " + std::to_string(f.tolerance) + "/255, edges left out)";
+        line = core::fill(core::tr("the drawing is the %s x %s area at (%s, %s) of the %s x %s picture"),
+                          {std::to_string(f.width), std::to_string(f.height), std::to_string(f.x), std::to_string(f.y),
+                           std::to_string(pictureWidth), std::to_string(pictureHeight)});
+    line.append("; ").append(core::fill(core::tr("background %s"), {colour(f.background)}));
+    const std::string fovy = fixed(f.fovy, 2);
+    line.append("; ").append(f.fovy == 45.0 ? core::fill(core::tr("field of view %s degrees (lightlab's)"), {fovy})
+                             : f.fovy == f.sceneFovy ? core::fill(core::tr("field of view %s degrees (the scene's --zoom)"), {fovy})
+                                                     : core::fill(core::tr("field of view %s degrees"), {fovy}));
+    if (f.flipped) line.append("; ").append(core::tr("upside down (a glReadPixels without the flip)"));
+    if (f.shiftX || f.shiftY)
+        line.append("; ").append(core::fill(core::tr("moved by %s, %s pixels"), {std::to_string(f.shiftX), std::to_string(f.shiftY)}));
+    if (const std::string c = choicesFound(f); !c.empty()) line.append("; ").append(c);
+    if (f.lossy)
+        line.append("; ").append(
+            core::fill(core::tr("a JPEG (its compression's noise allowed: %s/255, edges left out)"), {std::to_string(f.tolerance)}));
     return line;
 }
 
 std::string checkMessage(const core::CheckResult& r) {
     std::string m;
     switch (r.verdict) {
-        case core::Verdict::NotTheScene: return "not a picture of this scene: " + r.reason;
-        case core::Verdict::Correct: m = "right"; break;
+        case core::Verdict::NotTheScene: return core::fill(core::tr("not a picture of this scene: %s"), {r.reason});
+        case core::Verdict::Correct: m = core::trc("verdict", "right"); break;
         case core::Verdict::Mistake: {
             const std::vector<core::Mistake> all = candidates(r);
-            m = all.size() == 1 ? "not right: the mistake is " : "not right: one of " + std::to_string(all.size()) +
-                                                                     " mistakes that draw this same picture here: ";
+            std::string each;
             for (std::size_t i = 0; i < all.size(); ++i) {
                 const core::MistakeText& t = core::mistakeText(all[i]);
-                m += (i ? "; or " : "") + std::string(core::mistakeName(all[i])) + " (" + std::string(t.what) + "; change: " +
-                     std::string(t.fix) + (all.size() > 1 ? "; look at " + std::string(t.look) : "") + ")";
+                const std::string one =
+                    all.size() > 1 ? core::fill(core::tr("%s (%s; change: %s; look at %s)"),
+                                                {core::mistakeName(all[i]), core::tr(t.what), core::tr(t.fix), core::tr(t.look)})
+                                   : core::fill(core::tr("%s (%s; change: %s)"), {core::mistakeName(all[i]), core::tr(t.what), core::tr(t.fix)});
+                each = i == 0 ? one : core::fill(core::tr("%s; or %s"), {each, one});
             }
+            m = all.size() == 1 ? core::fill(core::tr("not right: the mistake is %s"), {each})
+                                : core::fill(core::tr("not right: one of %s mistakes that draw this same picture here: %s"),
+                                             {std::to_string(all.size()), each});
             break;
         }
         case core::Verdict::Unexplained:
-            m = "not right, and no known mistake explains it: compare your picture with lightlab's where they differ "
-                "(the differences' picture, -o DIFF.png)";
-            if (r.mistake != core::Mistake::None) m += "; the closest is " + mistakeLabel(r) + ", which fits " + percent(r.mistakeFit.within) + " of the pixels";
+            m = r.mistake == core::Mistake::None
+                    ? core::tr("not right, and no known mistake explains it: compare your picture with lightlab's where they "
+                               "differ (the differences' picture, -o DIFF.png)")
+                    : core::fill(core::tr("not right, and no known mistake explains it: compare your picture with lightlab's "
+                                          "where they differ (the differences' picture, -o DIFF.png); the closest is %s, "
+                                          "which fits %s of the pixels"),
+                                 {mistakeLabel(r), percent(r.mistakeFit.within)});
             break;
     }
-    if (const std::string c = choicesFound(r.found); !c.empty()) m += "; found: " + c;
-    for (const std::string& h : hiddenSentences(r)) m += "; " + h;
+    if (const std::string c = choicesFound(r.found); !c.empty()) m.append("; ").append(core::fill(core::tr("found: %s"), {c}));
+    for (const std::string& h : hiddenSentences(r)) m.append("; ").append(h);
     return m;
 }
 
 std::string checkReport(const std::string& file, const core::CheckResult& r, const std::string& diffPath, bool wantedDiff) {
     std::ostringstream out;
     const std::string name = core::escaped(file);
-    const std::string within = percent(r.correct.within) + " of the object's " + thousands(r.correct.pixels) +
-                               " pixels are within " + std::to_string(r.found.tolerance) + "/255 of lightlab's picture";
-    const std::string mean = "mean difference " + fixed(r.correct.meanError, 1) + "/255";
+    const std::string within = core::fill(core::tr("%s of the object's %s pixels are within %s/255 of lightlab's picture"),
+                                          {percent(r.correct.within), thousands(r.correct.pixels), std::to_string(r.found.tolerance)});
+    const std::string mean = core::fill(core::tr("mean difference %s/255"), {fixed(r.correct.meanError, 1)});
     switch (r.verdict) {
         case core::Verdict::NotTheScene:
-            out << name << ": not a picture of this scene: " << r.reason << "\n";
-            if (wantedDiff) out << "  no differences' picture: there is nothing of the scene to compare\n";
+            out << name << ": " << core::fill(core::tr("not a picture of this scene: %s"), {r.reason}) << "\n";
+            if (wantedDiff) out << "  " << core::tr("no differences' picture: there is nothing of the scene to compare") << "\n";
             return out.str();
         case core::Verdict::Correct:
-            out << name << ": right. " << within << ".\n";
+            out << name << ": " << core::fill(core::tr("right. %s."), {within}) << "\n";
             break;
         case core::Verdict::Mistake: {
-            out << name << ": not right. " << within << " (" << mean << ").\n";
+            out << name << ": " << core::fill(core::tr("not right. %s (%s)."), {within, mean}) << "\n";
             const std::vector<core::Mistake> all = candidates(r);
             const auto explain = [&](core::Mistake m, const std::string& indent) {
                 const core::MistakeText& t = core::mistakeText(m);
-                out << indent << "where: " << t.sheet << ".\n" << indent << "change: " << t.fix << ".\n";
-                if (all.size() > 1) out << indent << "look at: " << t.look << ".\n";
+                out << indent << core::fill(core::tr("where: %s."), {core::tr(t.sheet)}) << "\n"
+                    << indent << core::fill(core::tr("change: %s."), {core::tr(t.fix)}) << "\n";
+                if (all.size() > 1) out << indent << core::fill(core::tr("look at: %s."), {core::tr(t.look)}) << "\n";
             };
             if (all.size() == 1) {
-                out << "  the mistake: " << mistakeLabel(r) << ": " << core::mistakeText(r.mistake).what << ".\n";
+                out << "  " << core::fill(core::tr("the mistake: %s: %s."), {mistakeLabel(r), core::tr(core::mistakeText(r.mistake).what)})
+                    << "\n";
                 explain(r.mistake, "  ");
             } else {
-                out << "  one of " << all.size() << " mistakes that draw this same picture here; which one it is, the "
-                    << "picture cannot tell: look in your program for each.\n";
+                out << "  "
+                    << core::fill(core::tr("one of %s mistakes that draw this same picture here; which one it is, the picture "
+                                           "cannot tell: look in your program for each."),
+                                  {std::to_string(all.size())})
+                    << "\n";
                 for (std::size_t i = 0; i < all.size(); ++i) {
                     out << "  " << i + 1 << ". " << (i == 0 ? mistakeLabel(r) : std::string(core::mistakeName(all[i]))) << ": "
-                        << core::mistakeText(all[i]).what << ".\n";
+                        << core::tr(core::mistakeText(all[i]).what) << ".\n";
                     explain(all[i], "     ");
                 }
             }
-            out << "  with " << (all.size() == 1 ? "that mistake " : "these mistakes ") << percent(r.mistakeFit.within)
-                << " of the pixels fit (mean difference " << fixed(r.mistakeFit.meanError, 1) << "/255), against "
-                << percent(r.correct.within) << " for the correct picture.\n";
+            out << "  "
+                << core::fill(core::trn("with that mistake %s of the pixels fit (mean difference %s/255), against %s for the "
+                                        "correct picture.",
+                                        "with these mistakes %s of the pixels fit (mean difference %s/255), against %s for the "
+                                        "correct picture.",
+                                        (long long)all.size()),
+                              {percent(r.mistakeFit.within), fixed(r.mistakeFit.meanError, 1), percent(r.correct.within)})
+                << "\n";
             break;
         }
         case core::Verdict::Unexplained:
-            out << name << ": not right. " << within << " (" << mean << ").\n";
+            out << name << ": " << core::fill(core::tr("not right. %s (%s)."), {within, mean}) << "\n";
             if (r.mistake != core::Mistake::None)
-                out << "  no known mistake explains it well: the closest, " << mistakeLabel(r) << ", fits "
-                    << percent(r.mistakeFit.within) << " of the pixels.\n";
+                out << "  "
+                    << core::fill(core::tr("no known mistake explains it well: the closest, %s, fits %s of the pixels."),
+                                  {mistakeLabel(r), percent(r.mistakeFit.within)})
+                    << "\n";
             else
-                out << "  it differs from lightlab's picture, but not as any known mistake would: look at where it differs"
-                    << (diffPath.empty() ? " (-o DIFF.png draws it)" : "") << ".\n";
+                out << "  "
+                    << (diffPath.empty() ? core::tr("it differs from lightlab's picture, but not as any known mistake would: "
+                                                    "look at where it differs (-o DIFF.png draws it).")
+                                         : core::tr("it differs from lightlab's picture, but not as any known mistake would: "
+                                                    "look at where it differs."))
+                    << "\n";
             if (r.found.outline < OUTLINE_OF_THE_SCENE)
-                out << "  its outline agrees with the scene's in only " << percent(r.found.outline)
-                    << ": are the stage, object and rotation those your program draws?\n";
+                out << "  "
+                    << core::fill(core::tr("its outline agrees with the scene's in only %s: are the stage, object and rotation "
+                                           "those your program draws?"),
+                                  {percent(r.found.outline)})
+                    << "\n";
             break;
     }
     for (const std::string& h : hiddenSentences(r)) out << "  " << h << ".\n";
-    out << "  found: " << foundText(r) << "\n";
-    if (!diffPath.empty()) out << "  differences: " << core::escaped(diffPath) << " (yours | lightlab's"
-                               << (r.diff.width == 4 * r.found.width ? " | the mistake's" : "") << " | differences in red)\n";
+    out << "  " << core::fill(core::tr("found: %s"), {foundText(r)}) << "\n";
+    if (!diffPath.empty())
+        out << "  "
+            << core::fill(r.diff.width == 4 * r.found.width
+                              ? core::tr("differences: %s (yours | lightlab's | the mistake's | differences in red)")
+                              : core::tr("differences: %s (yours | lightlab's | differences in red)"),
+                          {core::escaped(diffPath)})
+            << "\n";
     return out.str();
 }
 
@@ -262,8 +311,8 @@ std::string checkJson(const std::string& file, const core::CheckResult& r, const
         const core::Mistake m = candidates(r)[i];
         const core::MistakeText& t = core::mistakeText(m);
         out << (i ? "," : "") << "{\"mistake\":" << core::jsonString(core::mistakeName(m), false)
-            << ",\"what\":" << core::jsonString(t.what, false) << ",\"where\":" << core::jsonString(t.sheet, false)
-            << ",\"change\":" << core::jsonString(t.fix, false) << ",\"look\":" << core::jsonString(t.look, false) << "}";
+            << ",\"what\":" << core::jsonString(core::tr(t.what), false) << ",\"where\":" << core::jsonString(core::tr(t.sheet), false)
+            << ",\"change\":" << core::jsonString(core::tr(t.fix), false) << ",\"look\":" << core::jsonString(core::tr(t.look), false) << "}";
     }
     out << "],\"hidden\":[";
     for (std::size_t i = 0; scene && i < r.hidden.size(); ++i)

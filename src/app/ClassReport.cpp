@@ -2,6 +2,7 @@
 
 #include "app/CheckReport.h"
 #include "core/CheckHidden.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/Png.h"
 
@@ -65,7 +66,9 @@ std::string joined(const std::vector<core::Mistake>& ms) {
     return out;
 }
 
-std::string messageOf(const ClassRow& r) { return r.result ? checkMessage(*r.result) : std::string("cannot be checked: ").append(r.error); }
+std::string messageOf(const ClassRow& r) {
+    return r.result ? checkMessage(*r.result) : core::fill(core::tr("cannot be checked: %s"), {r.error});
+}
 
 std::string number(double v, int digits) {
     char text[32];
@@ -88,9 +91,19 @@ std::string summaryLabel(const ClassRow& r) {
     return "";
 }
 
+// A summary label as the page shows it: the verdicts' words in the reader's language, a
+// mistake's name as it is (summaryLabel's English stays the page's data-label, for a script).
+std::string shownLabel(const std::string& label) {
+    if (label == "right") return core::trc("verdict", "right");
+    if (label == "unexplained") return core::trc("verdict", "unexplained");
+    if (label == "not of the scene") return core::trc("verdict", "not of the scene");
+    if (label == "unreadable") return core::trc("verdict", "unreadable");
+    return label;
+}
+
 void write(const std::string& path, const std::string& text) {
     io::writeFileAtomically(path, [&](std::FILE* f) {
-        if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) throw std::runtime_error("a short write");
+        if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) throw std::runtime_error(core::tr("a short write"));
     });
 }
 
@@ -134,28 +147,34 @@ void writeClassReport(const std::string& path, const std::vector<ClassRow>& rows
     });
     const int most = std::max(1, std::max_element(order.begin(), order.end(), [](auto a, auto b) { return a.second < b.second; })->second);
     std::ostringstream out;
-    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>lightlab check: " << rows.size()
-        << " screenshots</title>\n<style>" << STYLE << "</style>\n<script>" << SORT << "</script></head><body>\n"
-        << "<h1>lightlab check: " << rows.size() << " screenshots</h1>\n<div id=\"summary\">\n";
+    // The same words in English for one screenshot as for several ("1 screenshots"); other languages' forms.
+    const std::string title = html(core::trn("lightlab check: %d screenshots", "lightlab check: %d screenshots", (long long)rows.size()));
+    out << "<!DOCTYPE html>\n<html lang=\"" << core::language() << "\"><head><meta charset=\"utf-8\"><title>" << title
+        << "</title>\n<style>" << STYLE << "</style>\n<script>" << SORT << "</script></head><body>\n"
+        << "<h1>" << title << "</h1>\n<div id=\"summary\">\n";
     for (const auto& [label, count] : order)
         out << "<div class=\"bar\" data-label=\"" << html(label) << "\" data-count=\"" << count << "\"><span class=\"name\">"
-            << html(label) << "</span><span class=\"fill\" style=\"width:" << number(30.0 * count / most, 2)
+            << html(shownLabel(label)) << "</span><span class=\"fill\" style=\"width:" << number(30.0 * count / most, 2)
             << "em\"></span><span class=\"count\">" << count << "</span></div>\n";
-    out << "</div>\n<p>Click <b>student</b> or <b>verdict</b> to sort the rows.</p>\n<table id=\"rows\"><thead><tr>"
-        << "<th class=\"sort\" onclick=\"sortBy('student')\">student</th><th>screenshot</th>"
-        << "<th class=\"sort\" onclick=\"sortBy('verdict')\">verdict</th><th>what it says</th><th>found</th>"
-        << "<th>this state cannot show</th><th>differences</th></tr></thead><tbody>\n";
+    out << "</div>\n<p>" << core::tr("Click <b>student</b> or <b>verdict</b> to sort the rows.")
+        << "</p>\n<table id=\"rows\"><thead><tr>"
+        << "<th class=\"sort\" onclick=\"sortBy('student')\">" << html(core::trc("report column", "student"))
+        << "</th><th>" << html(core::trc("report column", "screenshot")) << "</th>"
+        << "<th class=\"sort\" onclick=\"sortBy('verdict')\">" << html(core::trc("report column", "verdict")) << "</th><th>"
+        << html(core::trc("report column", "what it says")) << "</th><th>" << html(core::trc("report column", "found"))
+        << "</th><th>" << html(core::trc("report column", "this state cannot show")) << "</th><th>"
+        << html(core::trc("report column", "differences")) << "</th></tr></thead><tbody>\n";
     for (const ClassRow& r : rows) {
         const std::string verdict = verdictName(r);
         out << "<tr class=\"row\" data-student=\"" << html(r.submission.student) << "\" data-file=\""
             << html(r.submission.file) << "\" data-verdict=\"" << verdict << "\" data-mistake=\"" << html(mistakeOf(r))
             << "\"><td>" << html(r.submission.student) << "</td><td>";
-        if (!r.thumbnail.empty()) out << "<img alt=\"the screenshot\" src=\"data:image/png;base64," << base64(r.thumbnail) << "\"><br>";
-        out << "<small>" << html(std::filesystem::path(r.submission.file).filename().string()) << "</small></td><td class=\"" << verdict << "\">" << html(summaryLabel(r))
+        if (!r.thumbnail.empty()) out << "<img alt=\"" << html(core::tr("the screenshot")) << "\" src=\"data:image/png;base64," << base64(r.thumbnail) << "\"><br>";
+        out << "<small>" << html(std::filesystem::path(r.submission.file).filename().string()) << "</small></td><td class=\"" << verdict << "\">" << html(shownLabel(summaryLabel(r)))
             << "</td><td>" << html(messageOf(r)) << "</td><td>" << (scene(r) ? html(foundText(*r.result)) : "")
             << "</td><td>" << (scene(r) ? html(joined(r.result->hidden)) : "") << "</td><td class=\"differences\">";
         if (!r.differences.empty())
-            out << "<img alt=\"yours, lightlab's, the differences\" src=\"data:image/png;base64," << base64(r.differences) << "\">";
+            out << "<img alt=\"" << html(core::tr("yours, lightlab's, the differences")) << "\" src=\"data:image/png;base64," << base64(r.differences) << "\">";
         out << "</td></tr>\n";
     }
     out << "</tbody></table>\n</body></html>\n";

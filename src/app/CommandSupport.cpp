@@ -2,6 +2,7 @@
 
 #include "core/Revolution.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 
 #include <cstdio>
@@ -22,12 +23,13 @@ std::size_t meshBytes(const core::SceneState& s) {
 }
 
 std::string meshAdvice(const core::SceneState& s) {
-    return "try smaller --stacks and --slices (now " + std::to_string(s.effectiveStacks()) + " and " +
-           std::to_string(s.effectiveSlices()) + ")";
+    return core::fill(core::tr("try smaller --stacks and --slices (now %s and %s)"),
+                      {std::to_string(s.effectiveStacks()), std::to_string(s.effectiveSlices())});
 }
 
 std::string pictureAdvice(const core::SceneState& s) {
-    return "try a smaller --width and --height (now " + std::to_string(s.width) + " x " + std::to_string(s.height) + ")";
+    return core::fill(core::tr("try a smaller --width and --height (now %s x %s)"),
+                      {std::to_string(s.width), std::to_string(s.height)});
 }
 
 std::string nextNumberedPath(const std::string& dir, const std::string& given, const std::string& kind,
@@ -46,7 +48,7 @@ std::string nextNumberedPath(const std::string& dir, const std::string& given, c
 
 void writeTextFile(const std::string& path, const std::string& text) {
     io::writeFileAtomically(path, [&](std::FILE* file) {
-        if (std::fputs(text.c_str(), file) < 0) throw std::runtime_error("cannot write " + absolute(path));
+        if (std::fputs(text.c_str(), file) < 0) throw std::runtime_error(core::fill(core::tr("cannot write %s"), {absolute(path)}));
     });
 }
 

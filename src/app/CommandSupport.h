@@ -1,6 +1,7 @@
 #pragma once
 // What the subcommands share: paths for messages, the out-of-memory guard and its advice, a
 // progress line for long work, a text file written whole, and numbered file names.
+#include "core/Translate.h"
 #include "core/SceneState.h"
 
 #include <algorithm>
@@ -30,8 +31,8 @@ auto withMemory(const std::string& what, std::size_t bytes, const std::string& a
     try {
         return work();
     } catch (const std::bad_alloc&) {
-        throw std::runtime_error("out of memory " + what + (bytes ? " (about " + megabytes(bytes) + ")" : "") + "; " +
-                                 advice);
+        throw std::runtime_error(bytes ? core::fill(core::tr("out of memory %s (about %s); %s"), {what, megabytes(bytes), advice})
+                                       : core::fill(core::tr("out of memory %s; %s"), {what, advice}));
     }
 }
 

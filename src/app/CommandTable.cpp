@@ -84,7 +84,7 @@ std::string helpOf(const core::Parameter& p) {
     allowed = core::values::afterMustBe(allowed);
     std::string help(core::tr(p.help));
     if (p.type != core::ParameterType::Flag && p.type != core::ParameterType::Path) help.append(": ").append(allowed);
-    if (!p.defaultText.empty()) help.append(core::fill(core::tr(" (default %s)"), {p.defaultText}));
+    if (!p.defaultText.empty()) help.append(core::fill(core::tr(" (default %s)"), {core::tr(p.defaultText)}));
     return help;
 }
 
@@ -123,7 +123,7 @@ std::string commandsOf(unsigned mask) {
         if (mask & (1u << i)) names.emplace_back(COMMAND_NAMES[i]);
     std::string list;
     for (std::size_t i = 0; i < names.size(); ++i)
-        list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+        list = i == 0 ? names[i] : i + 1 == names.size() ? core::fill(core::tr("%s and %s"), {list, names[i]}) : list + ", " + names[i];
     return list;
 }
 

@@ -1,5 +1,6 @@
 #include "app/EggFigure.h"
 
+#include "core/Translate.h"
 #include "core/EggPresets.h"
 #include "core/Species.h"
 #include "ui/Label.h"
@@ -71,11 +72,11 @@ core::Image eggMorphospace(const EggPicture& picture) {
     }
     fill(image, LEFT, BOTTOM, RIGHT, BOTTOM + 2, {200, 200, 200});
     fill(image, LEFT - 2, TOP, LEFT, BOTTOM + 2, {200, 200, 200});
-    const std::string xTitle = "asymmetry (pointed towards the right)";
+    const std::string xTitle = core::tr("asymmetry (pointed towards the right)");
     text(image, (LEFT + RIGHT) / 2 - ui::labelWidth(xTitle, 2) / 2, BOTTOM + 50, xTitle, 2);
-    text(image, LEFT - 100, TOP - 36, "ellipticity (elongated towards the top)", 2);
-    text(image, LEFT - 100, 20, "The average eggs of 1,400 bird species (Stoddard et al. 2017)", 3);
-    text(image, LEFT - 100, 66, "drawn by lightlab with Baker's profile: lightlab eggs --plot FILE.png; one egg: --egg-species NAME", 2);
+    text(image, LEFT - 100, TOP - 36, core::tr("ellipticity (elongated towards the top)"), 2);
+    text(image, LEFT - 100, 20, core::tr("The average eggs of 1,400 bird species (Stoddard et al. 2017)"), 3);
+    text(image, LEFT - 100, 66, core::tr("drawn by lightlab with Baker's profile: lightlab eggs --plot FILE.png; one egg: --egg-species NAME"), 2);
     // Every species, a dot.
     for (const core::Species& s : core::speciesTable()) dot(image, px(s.asymmetry), py(s.ellipticity), 2.6, {110, 165, 235}, 0.55f);
     // Some eggs at their points: the measured presets, and the extremes of the table.

@@ -5,17 +5,21 @@
 #include "core/Ornament.h"
 #include "core/Shapes.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/MeshFile.h"
 #include "io/MeshFormat.h"
 
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace lightlab::app {
 
 int runExport(const CommandLine& c) {
     const core::MeshParams params = core::meshParams(c.state);
-    core::Mesh mesh = withMemory("building the " + std::string(core::objectName(params.object)) + " mesh",
+    core::Mesh mesh = withMemory(core::fill(core::tr("building the %s mesh"), {core::objectName(params.object)}),
                                  meshBytes(c.state), meshAdvice(c.state), [&] { return core::makeObjectMesh(params); });
     const io::MeshFormat format = *io::meshFormatFromPath(c.output);  // checked with the options
     io::MeshFileOptions options{c.scale, nullptr};
@@ -50,8 +54,8 @@ int runExport(const CommandLine& c) {
         if (format == io::MeshFormat::Glb) {
             // A glTF takes the ornament as a texture (and then no vertex colours), crisp at any
             // tessellation: 2048 texels around, 1024 along, finer than the window shows an egg.
-            texture = withMemory("baking the ornament's texture", std::size_t(2048) * 1024 * 4,
-                                 meshAdvice(c.state) + ", or raise ulimit -v", [&] {
+            texture = withMemory(core::tr("baking the ornament's texture"), std::size_t(2048) * 1024 * 4,
+                                 core::fill(core::tr("%s, or raise ulimit -v"), {meshAdvice(c.state)}), [&] {
                 return core::bakeOrnamentTexture(*ornament, core::objectProfile(params), params.color, length, 2048, 1024);
             });
             options.texture = &texture;
@@ -63,19 +67,38 @@ int runExport(const CommandLine& c) {
         }
     }
     if (mesh.triangleCount() > 1'000'000)  // seconds of work: say so before it starts
-        std::cerr << "lightlab: writing " << mesh.triangleCount() << " triangles to " << absolute(c.output) << " ..." << std::endl;
-    withMemory("writing " + core::quoted(c.output), 0, meshAdvice(c.state),
+        std::cerr << "lightlab: "
+                  << core::fill(core::trn("writing %d triangle to %s ...", "writing %d triangles to %s ...",
+                                          static_cast<long long>(mesh.triangleCount())),
+                                {absolute(c.output)})
+                  << std::endl;
+    withMemory(core::fill(core::tr("writing %s"), {core::quoted(c.output)}), 0, meshAdvice(c.state),
                [&] { io::writeMesh(c.output, mesh, format, options); });
-    std::cout << "lightlab: wrote " << absolute(c.output) << " (" << core::objectName(params.object) << ", "
-              << mesh.vertices.size() << " vertices, " << mesh.triangleCount() << " triangles";
-    if (c.scale != 1.0) std::cout << ", scaled by " << c.scale;
-    if (options.texture == &texture) std::cout << ", the ornament as a " << texture.width << " x " << texture.height << " texture";
-    else if (options.texture) std::cout << ", the diffuse map as its texture";
-    if (options.material && format == io::MeshFormat::Obj)
-        std::cout << ", its material " << material.name << " in " << absolute(io::materialLibraryPath(c.output));
+    // The parentheses after "wrote": what the file holds, each part in its own words.
+    std::vector<std::string> parts{std::string(core::objectName(params.object)),
+                                   core::trn("%d vertex", "%d vertices", static_cast<long long>(mesh.vertices.size())),
+                                   core::trn("%d triangle", "%d triangles", static_cast<long long>(mesh.triangleCount()))};
+    if (c.scale != 1.0) {
+        std::ostringstream scale;  // as a stream writes it
+        scale << c.scale;
+        parts.push_back(core::fill(core::tr("scaled by %s"), {scale.str()}));
+    }
+    if (options.texture == &texture)
+        parts.push_back(core::fill(core::tr("the ornament as a %s x %s texture"),
+                                   {std::to_string(texture.width), std::to_string(texture.height)}));
+    else if (options.texture)
+        parts.push_back(core::tr("the diffuse map as its texture"));
+    if (options.material && format == io::MeshFormat::Obj) {
+        // The .mtl's path as a stream writes a std::filesystem::path: absolute, in double quotes.
+        std::ostringstream library;
+        library << std::filesystem::absolute(io::materialLibraryPath(c.output));
+        parts.push_back(core::fill(core::tr("its material %s in %s"), {material.name, library.str()}));
+    }
     else if (options.material)
-        std::cout << ", its material " << material.name;
-    std::cout << ")" << std::endl;
+        parts.push_back(core::fill(core::tr("its material %s"), {material.name}));
+    std::string list;
+    for (const std::string& part : parts) list.append(list.empty() ? "" : ", ").append(part);
+    std::cout << "lightlab: " << core::fill(core::tr("wrote %s (%s)"), {absolute(c.output), list}) << std::endl;
     return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "app/CommandTable.h"
 #include "core/Parameters.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 
@@ -18,12 +19,12 @@ const typename Map::mapped_type* at(const Map& map, const std::string& name) {
 void notesOf(const GivenOptions& o, std::vector<std::string>& notes) {
     for (const auto& [name, v] : o.values)
         if (v.count > 1)
-            notes.push_back(name + " is given " + std::to_string(v.count) + " times: the last, " + core::quoted(v.last) +
-                            ", counts");
+            notes.push_back(core::fill(core::tr("%s is given %s times: the last, %s, counts"),
+                                       {name, std::to_string(v.count), core::quoted(v.last)}));
     for (const auto& [name, f] : o.flags)
         if (f.count > 1)
-            notes.push_back(name + " is given " + std::to_string(f.count) + " times: the last, " +
-                            (f.last ? "true" : "false") + ", counts");
+            notes.push_back(core::fill(core::tr("%s is given %s times: the last, %s, counts"),
+                                       {name, std::to_string(f.count), f.last ? "true" : "false"}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "app/VectorLabels.h"
 #include "core/Gizmos.h"
 #include "core/RayCast.h"
+#include "core/Translate.h"
 #include "render/GpuMesh.h"
 #include "ui/Label.h"
 
@@ -17,8 +18,9 @@ namespace lightlab::app {
 
 
 std::string fewerSamples(int asked, int offered) {
-    return "lightlab: the driver offers at most " + std::to_string(offered) + " samples a pixel: " +
-           std::to_string(asked) + " asked (--samples), " + std::to_string(offered) + " drawn";
+    return std::string("lightlab: ")
+        .append(core::fill(core::tr("the driver offers at most %s samples a pixel: %s asked (--samples), %s drawn"),
+                           {std::to_string(offered), std::to_string(asked), std::to_string(offered)}));
 }
 
 Headless::Headless(const core::SceneState& state, bool comparison)
@@ -41,7 +43,7 @@ core::Image Headless::draw(const core::SceneState& state, const std::optional<co
     std::vector<glm::vec3> linePoints;  // where the lines lie: the multisampled region must hold them
     for (const core::Vertex& v : lines.vertices) linePoints.push_back(v.position);
     mFramebuffer.bind();
-    withMemory("building and drawing the " + std::string(core::objectName(state.effectiveObject())), meshBytes(state),
+    withMemory(core::fill(core::tr("building and drawing the %s"), {core::objectName(state.effectiveObject())}), meshBytes(state),
                meshAdvice(state), [&] {
                    drawPicture(mRenderer, state, comparison, state.width, state.height, mHalves, linePoints);
                });
@@ -49,7 +51,7 @@ core::Image Headless::draw(const core::SceneState& state, const std::optional<co
     if (!lines.vertices.empty())
         mRenderer.drawOverlay(render::GpuMesh(lines), state, state.width, state.height, state.figureLineWidth());
     mFramebuffer.resolve(mRenderer.drawnRegion());
-    core::Image image = withMemory("reading the picture back", std::size_t(state.width) * std::size_t(state.height) * 4,
+    core::Image image = withMemory(core::tr("reading the picture back"), std::size_t(state.width) * std::size_t(state.height) * 4,
                                    pictureAdvice(state), [&] { return render::readPixels(state.width, state.height); });
     const int scale = std::max(1, state.height / 300);
     drawVectorLabels(image, placeVectorLabels(state, state.width, state.height, vectors, scale), scale);

@@ -10,6 +10,7 @@
 #include "core/Shapes.h"
 #include "core/Species.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/MeshFormat.h"
 #include "io/PatternFile.h"
@@ -40,8 +41,9 @@ std::string number(double v) {
 double numberIn(const std::string& option, const std::string& text, double lo, double hi, bool whole = false) {
     const auto v = toNumber(text);
     if (!v || *v < lo || *v > hi || (whole && (*v != std::floor(*v) || text.find_first_of(".eE") != std::string::npos)))
-        throw UsageError(option + " must be " + (whole ? "a whole number" : "a number") + " in [" + number(lo) + ", " +
-                         number(hi) + "]" + got(text));
+        throw UsageError(core::fill(whole ? core::tr("%s must be a whole number in [%s, %s]%s")
+                                          : core::tr("%s must be a number in [%s, %s]%s"),
+                                    {option, number(lo), number(hi), got(text)}));
     return *v;
 }
 
@@ -59,11 +61,13 @@ std::optional<std::pair<int, int>> toPair(const std::string& text) {
 std::string sceneFileToWrite(const std::string& option, const std::string& value) {
     const std::filesystem::path path(value);
     const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
-    if (!named || !core::endsWithIgnoringCase(value, ".toml")) throw UsageError(option + " must name a .toml file" + got(value));
+    if (!named || !core::endsWithIgnoringCase(value, ".toml"))
+        throw UsageError(core::fill(core::tr("%s must name a .toml file%s"), {option, got(value)}));
     std::error_code error;
     if (!std::filesystem::is_directory(io::folderOf(value), error))
-        throw UsageError(option + ": the folder " + core::quoted(io::folderOf(value).string()) + " does not exist");
-    if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(value));
+        throw UsageError(core::fill(core::tr("%s: the folder %s does not exist"), {option, core::quoted(io::folderOf(value).string())}));
+    if (std::filesystem::is_directory(path, error))
+        throw UsageError(core::fill(core::tr("%s names a folder, not a file%s"), {option, got(value)}));
     return value;
 }
 
@@ -72,20 +76,23 @@ void checkOutput(Command command, const std::string& text, const std::string& op
     const std::filesystem::path path(text);
     const bool named = !path.filename().empty() && path.stem() != "" && path.stem().string()[0] != '.';
     if (command == Command::Export) {
-        if (!named || !io::meshFormatFromPath(path)) throw UsageError(option + " must name a .obj, .ply, .stl or .glb file" + got(text));
+        if (!named || !io::meshFormatFromPath(path))
+            throw UsageError(core::fill(core::tr("%s must name a .obj, .ply, .stl or .glb file%s"), {option, got(text)}));
     } else if (animation) {
         if (!named || !(core::endsWithIgnoringCase(text, ".gif") || core::endsWithIgnoringCase(text, ".webp")))
-            throw UsageError(option + " must name a .gif or .webp file for --turntable" + got(text));
+            throw UsageError(core::fill(core::tr("%s must name a .gif or .webp file for --turntable%s"), {option, got(text)}));
     } else if (const std::string extension = option == "--report" ? ".html" : option == "--csv" ? ".csv" : ".png";
                !named || !core::endsWithIgnoringCase(text, extension)) {
-        throw UsageError(option + " must name a " + extension + " file" + got(text));
+        throw UsageError(core::fill(core::tr("%s must name a %s file%s"), {option, extension, got(text)}));
     }
     const std::filesystem::path dir = io::folderOf(path);
     std::error_code error;
     if (!std::filesystem::is_directory(dir, error))
-        throw UsageError(option + ": the folder " + core::quoted(dir.string()) + " does not exist: create it first (mkdir -p " +
-                         core::quoted(dir.string()) + ") or name a file in another folder");
-    if (std::filesystem::is_directory(path, error)) throw UsageError(option + " names a folder, not a file" + got(text));
+        throw UsageError(core::fill(core::tr("%s: the folder %s does not exist: create it first (mkdir -p %s) or name a file in "
+                                             "another folder"),
+                                    {option, core::quoted(dir.string()), core::quoted(dir.string())}));
+    if (std::filesystem::is_directory(path, error))
+        throw UsageError(core::fill(core::tr("%s names a folder, not a file%s"), {option, got(text)}));
 }
 
 // The scene: the scene file's settings (--scene), then those given on the command line, applied
@@ -114,8 +121,8 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
     if (o["--egg-preset"]) drop(PRESET_SIZES);
     if (!o.lights().empty()) {
         if (o.lights().size() > std::size_t(core::MAX_LIGHTS))
-            throw UsageError("--light is given " + std::to_string(o.lights().size()) + " times: a scene has at most " +
-                             std::to_string(core::MAX_LIGHTS) + " lights");
+            throw UsageError(core::fill(core::tr("--light is given %s times: a scene has at most %s lights"),
+                                        {std::to_string(o.lights().size()), std::to_string(core::MAX_LIGHTS)}));
         try {
             input.lights = core::parseLightSpecs(o.lights());
         } catch (const core::ParameterError& e) {
@@ -158,7 +165,7 @@ core::SceneState interpretScene(const Given& o, std::vector<std::string>& notes,
 // --print-size WxH in mm, cm or in: the pixels it takes at `dpi`, each side within the sizes a
 // picture may have.
 std::pair<int, int> printSize(const std::string& text, double dpi) {
-    const std::string allowed = "--print-size must be WxH and a unit, mm, cm or in (160x120mm, 6x4.5in)";
+
     double perInch = 0.0;
     std::string numbers;
     for (const auto& [unit, inch] : {std::pair{"mm", 25.4}, std::pair{"cm", 2.54}, std::pair{"in", 1.0}})
@@ -174,30 +181,33 @@ std::pair<int, int> printSize(const std::string& text, double dpi) {
     };
     const auto w = x == std::string::npos ? std::nullopt : number(numbers.substr(0, x));
     const auto h = x == std::string::npos ? std::nullopt : number(numbers.substr(x + 1));
-    if (!perInch || !w || !h) throw UsageError(allowed + got(text));
+    if (!perInch || !w || !h)
+        throw UsageError(core::fill(core::tr("--print-size must be WxH and a unit, mm, cm or in (160x120mm, 6x4.5in)%s"), {got(text)}));
     const double pw = std::round(*w / perInch * dpi), ph = std::round(*h / perInch * dpi);
     if (pw < core::MIN_SIZE || ph < core::MIN_SIZE || pw > core::MAX_SIZE || ph > core::MAX_SIZE)
-        throw UsageError("--print-size " + core::escaped(text) + " at " + core::shortestNumber(dpi) + " dpi is " +
-                         core::shortestNumber(pw) + " x " + core::shortestNumber(ph) + " pixels; a picture is " +
-                         std::to_string(core::MIN_SIZE) + " to " + std::to_string(core::MAX_SIZE) +
-                         (pw > core::MAX_SIZE || ph > core::MAX_SIZE ? " pixels a side: a smaller size or a lower --dpi"
-                                                                      : " pixels a side: a larger size or a higher --dpi"));
+        throw UsageError(core::fill(pw > core::MAX_SIZE || ph > core::MAX_SIZE
+                                        ? core::tr("--print-size %s at %s dpi is %s x %s pixels; a picture is %s to %s pixels a side: "
+                                                   "a smaller size or a lower --dpi")
+                                        : core::tr("--print-size %s at %s dpi is %s x %s pixels; a picture is %s to %s pixels a side: "
+                                                   "a larger size or a higher --dpi"),
+                                    {core::escaped(text), core::shortestNumber(dpi), core::shortestNumber(pw), core::shortestNumber(ph),
+                                     std::to_string(core::MIN_SIZE), std::to_string(core::MAX_SIZE)}));
     return {int(pw), int(ph)};
 }
 
 }  // namespace
 
-std::string got(const std::string& text) { return ", got " + core::quoted(text); }
+std::string got(const std::string& text) { return core::fill(core::tr(", got %s"), {core::quoted(text)}); }
 
 CommandLine interpret(Command command, const Given& o) {
     for (const OptionSpec& spec : commandOptions())  // an empty value (--scene '') is none
         if (!spec.value.empty() && o[spec.name] && o[spec.name]->empty())
-            throw UsageError(spellings(spec.name).back() + " needs a value: " + spec.value + got(""));
+            throw UsageError(core::fill(core::tr("%s needs a value: %s"), {spellings(spec.name).back(), spec.value + got("")}));
     CommandLine c;
     c.command = command;
     if (const std::size_t scenes = o.count("--scene"); scenes > 1)
-        throw UsageError("--scene is given " + std::to_string(scenes) +
-                         " times: a command reads one scene file (options after it override it)");
+        throw UsageError(core::fill(core::tr("--scene is given %s times: a command reads one scene file (options after it override it)"),
+                                    {std::to_string(scenes)}));
     c.notes = o.repeated();
     core::SceneInput input;
     c.state = interpretScene(o, c.notes, input);
@@ -206,20 +216,23 @@ CommandLine interpret(Command command, const Given& o) {
     if (auto v = o["--dpi"]) c.dpi = numberIn("--dpi", *v, 10, 10000);
     if (auto v = o["--print-size"]) {
         if (o.has("--width") || o.has("--height"))
-            throw UsageError("--print-size and --width or --height both set the picture's size: give one of them");
+            throw UsageError(core::tr("--print-size and --width or --height both set the picture's size: give one of them"));
         if (c.dpi == 0.0) c.dpi = 300.0;
         std::tie(c.state.width, c.state.height) = printSize(*v, c.dpi);
     }
     const core::SceneState& s = c.state;
     if (auto v = o["--scale"]) c.scale = numberIn("--scale", *v, 1e-6, 1e6);
     if (o.commandFlag("--real-size")) {
-        if (o["--scale"]) throw UsageError("--real-size and --scale both set the size: give one of them");
+        if (o["--scale"]) throw UsageError(core::tr("--real-size and --scale both set the size: give one of them"));
         const core::Species* species = s.isEgg() && !s.egg.species.empty() ? core::findSpecies(s.egg.species) : nullptr;
         if (!species)
-            throw UsageError("--real-size needs a measured egg: --egg-species NAME (lightlab eggs lists them) or a measured "
-                             "--egg-preset, on an egg (hugelschaffer, universal-egg, pisanka), not the " +
-                             std::string(core::objectName(s.effectiveObject())) +
-                             (s.isEgg() ? std::string(" without a species") : std::string()));
+            throw UsageError(core::fill(s.isEgg() ? core::tr("--real-size needs a measured egg: --egg-species NAME (lightlab eggs lists "
+                                                             "them) or a measured --egg-preset, on an egg (hugelschaffer, "
+                                                             "universal-egg, pisanka), not the %s without a species")
+                                                  : core::tr("--real-size needs a measured egg: --egg-species NAME (lightlab eggs lists "
+                                                             "them) or a measured --egg-preset, on an egg (hugelschaffer, "
+                                                             "universal-egg, pisanka), not the %s"),
+                                        {core::objectName(s.effectiveObject())}));
         c.scale = species->lengthMm() / s.egg.length;  // the file's units are millimetres
     }
     if (auto v = o["--save-scene"]) c.saveScene = sceneFileToWrite("--save-scene", *v);
@@ -228,8 +241,9 @@ CommandLine interpret(Command command, const Given& o) {
     const std::optional<std::string> compare = o["--compare"] ? o["--compare"] : input.compare;
     const std::string compareOrigin = o["--compare"] ? "--compare" : input.compareOrigin;
     if (compare && command != Command::View && command != Command::Render) {
-        c.notes.push_back(compareOrigin + " changes nothing here: " + COMMAND_NAMES[int(command)] +
-                          " makes one scene, the one both halves share");
+        c.notes.push_back(core::fill(core::tr("%s changes nothing here: %s"),
+                                     {compareOrigin, core::fill(core::tr("%s makes one scene, the one both halves share"),
+                                                                {COMMAND_NAMES[int(command)]})}));
     } else if (compare) {
         try {
             core::Comparison comparison = core::parseComparison(*compare);
@@ -241,18 +255,19 @@ CommandLine interpret(Command command, const Given& o) {
             const auto only = [&](const std::string& n) { return n == parameter; };
             for (core::SceneState& side : sides) side.width = s.width, side.height = s.height;
             const std::vector<std::string> unused = unusedOptions(command, only, s);  // "--x changes nothing here: why"
-            const std::string why = sides[0] == sides[1] ? "both halves draw the same picture"
+            const std::string why = sides[0] == sides[1] ? core::tr("both halves draw the same picture")
                                     : unused.empty()     ? ""
                                                          : unused.front().substr(unused.front().find(": ") + 2);
             if (!why.empty())
-                c.notes.push_back(compareOrigin + " " + std::string(comparison.parameter->name) + " changes nothing here: " + why);
+                c.notes.push_back(core::fill(core::tr("%s changes nothing here: %s"),
+                                             {compareOrigin + " " + std::string(comparison.parameter->name), why}));
             c.compare = std::move(comparison);
         } catch (const core::ParameterError& e) {
             throw UsageError(compareOrigin + " " + std::string(e.what()) + got(*compare));
         }
     }
     if (auto v = o["--panel"]) {
-        if (*v != "show" && *v != "hide") throw UsageError("--panel must be one of show, hide" + got(*v));
+        if (*v != "show" && *v != "hide") throw UsageError(core::fill(core::tr("--panel must be one of show, hide%s"), {got(*v)}));
         c.panel = *v == "show";
     }
     if (auto v = o["--ui-scale"]) c.uiScale = float(numberIn("--ui-scale", *v, 0.5, 4.0));
@@ -260,12 +275,12 @@ CommandLine interpret(Command command, const Given& o) {
     if (auto v = o["--turntable"]) c.turntable = int(numberIn("--turntable", *v, 2, 720, true));
     if (auto v = o["--fps"]) {
         c.fps = numberIn("--fps", *v, 1, 100);
-        if (!c.turntable) c.notes.push_back("--fps changes nothing here: it is the --turntable's frame rate");
+        if (!c.turntable) c.notes.push_back(core::tr("--fps changes nothing here: it is the --turntable's frame rate"));
     }
     if (auto v = o["--crop"]) c.crop = int(numberIn("--crop", *v, 0, 1000, true));
     if (c.dpi > 0.0 && c.turntable)
-        c.notes.push_back(std::string(o["--dpi"] ? "--dpi" : "--print-size") +
-                          "'s resolution is not written: a GIF or WebP keeps none (the pixels are as asked)");
+        c.notes.push_back(core::fill(core::tr("%s's resolution is not written: a GIF or WebP keeps none (the pixels are as asked)"),
+                                     {o["--dpi"] ? "--dpi" : "--print-size"}));
     if (auto v = o["-o,--output"]) {
         if (command != Command::Check) checkOutput(command, *v, "-o", c.turntable > 0);
         c.output = *v;
@@ -289,21 +304,23 @@ CommandLine interpret(Command command, const Given& o) {
     const auto pixel = [&](const std::string& option, const std::string& text) {
         const auto xy = toPair(text);
         if (!xy || xy->first < 0 || xy->first >= s.width || xy->second < 0 || xy->second >= s.height)
-            throw UsageError(option + " must be X,Y, whole numbers inside the " + std::to_string(s.width) + " x " +
-                             std::to_string(s.height) + " picture" + got(text));
+            throw UsageError(core::fill(core::tr("%s must be X,Y, whole numbers inside the %s x %s picture%s"),
+                                        {option, std::to_string(s.width), std::to_string(s.height), got(text)}));
         return *xy;
     };
     if (auto v = o["--at"]) std::tie(c.probeX, c.probeY) = pixel("--at", *v);
     if (auto v = o["--show-vectors"]) {
         const std::pair<int, int> xy = pixel("--show-vectors", *v);
-        if (c.turntable) throw UsageError("--show-vectors and --turntable: the vectors are at one pixel of one picture, give one of them");
-        if (c.compare) throw UsageError("--show-vectors and --compare: the vectors are at one pixel of one scene, give one of them");
+        if (c.turntable)
+            throw UsageError(core::tr("--show-vectors and --turntable: the vectors are at one pixel of one picture, give one of them"));
+        if (c.compare)
+            throw UsageError(core::tr("--show-vectors and --compare: the vectors are at one pixel of one scene, give one of them"));
         c.vectorsAt = xy;
     }
     c.screenshotDir = o["--screenshot-dir"].value_or(".");
     std::error_code error;
     if (c.screenshotDir.empty() || !std::filesystem::is_directory(c.screenshotDir, error))
-        throw UsageError("--screenshot-dir must name an existing folder" + got(c.screenshotDir));
+        throw UsageError(core::fill(core::tr("--screenshot-dir must name an existing folder%s"), {got(c.screenshotDir)}));
     for (std::string& note : unusedOptions(command, [&](const std::string& n) { return o.has(n); }, s))
         c.notes.push_back(std::move(note));
     return c;
@@ -311,7 +328,7 @@ CommandLine interpret(Command command, const Given& o) {
 
 void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
     if (files.empty())
-        throw UsageError("check needs a screenshot: lightlab check SCREENSHOT.png [scene options] (see lightlab check --help)");
+        throw UsageError(core::tr("check needs a screenshot: lightlab check SCREENSHOT.png [scene options] (see lightlab check --help)"));
     c.checkSubmissions = submissions(files);
     c.checkFiles.clear();
     for (const Submission& s : c.checkSubmissions) c.checkFiles.push_back(s.file);
@@ -319,8 +336,9 @@ void checkFiles(CommandLine& c, const std::vector<std::string>& files) {
     std::error_code error;
     if (c.checkFiles.size() > 1 || std::filesystem::is_directory(c.output, error)) {
         if (!std::filesystem::is_directory(c.output, error))
-            throw UsageError("-o must name a folder that exists when check has several screenshots (each NAME-check.png "
-                             "is written in it)" + got(c.output));
+            throw UsageError(core::fill(core::tr("-o must name a folder that exists when check has several screenshots (each "
+                                                 "NAME-check.png is written in it)%s"),
+                                        {got(c.output)}));
         return;
     }
     checkOutput(Command::Render, c.output, "-o");
@@ -339,7 +357,7 @@ CommandLine interpretEggs(const std::string& search, const std::string& sort, co
             known = known || columns.substr(at, end - at) == sort;
             at = end + 2;
         }
-        if (!known) throw UsageError("--sort must be one of " + std::string(EGG_COLUMNS) + got(sort));
+        if (!known) throw UsageError(core::fill(core::tr("--sort must be one of %s%s"), {EGG_COLUMNS, got(sort)}));
         c.eggsSort = sort;
     }
     if (!plot.empty()) {
@@ -347,7 +365,8 @@ CommandLine interpretEggs(const std::string& search, const std::string& sort, co
         c.eggsPlot = plot;
     }
     if (!format.empty()) {
-        if (format != "table" && format != "csv") throw UsageError("--format must be one of table, csv" + got(format));
+        if (format != "table" && format != "csv")
+            throw UsageError(core::fill(core::tr("--format must be one of table, csv%s"), {got(format)}));
         c.eggsFormat = format;
     }
     return c;

@@ -125,7 +125,7 @@ std::string didYouMean(const std::string& written, const std::vector<std::string
 }  // namespace
 
 // --lang LANG, anywhere on the line, taken out before the options are read: the language of every
-// message (else the environment's, as gettext reads it).
+// message from here on ("auto": the environment's, as gettext reads it).
 static std::vector<const char*> takeLanguage(int argc, const char* const* argv) {
     std::vector<const char*> rest;
     std::optional<std::string> chosen;
@@ -138,13 +138,9 @@ static std::vector<const char*> takeLanguage(int argc, const char* const* argv) 
         if (arg == "--lang" && i + 1 == argc) chosen = "";
         else chosen = arg == "--lang" ? std::string(argv[++i]) : std::string(arg.substr(7));
     }
-    if (!chosen) {
-        core::setLanguage(core::languageFromEnvironment());
-        return rest;
-    }
+    if (!chosen) return rest;  // the language as it is (main sets the environment's)
     std::vector<std::string_view> codes(core::languages().begin(), core::languages().end());
     if (*chosen != "auto" && (chosen->find_first_of("_.@-") != std::string::npos || !core::setLanguage(*chosen))) {
-        core::setLanguage(core::languageFromEnvironment());
         throw UsageError(core::fill(core::tr("--lang must be one of %s or auto%s"), {core::values::list(codes), got(*chosen)}));
     }
     if (*chosen == "auto") core::setLanguage(core::languageFromEnvironment());
@@ -164,7 +160,17 @@ std::optional<CommandLine> parseCommandLine(int argcGiven, const char* const* ar
                  "--lang LANG, before or after the command: the language of the messages, en or pl (else the "
                  "environment's: LANGUAGE, LC_ALL, LC_MESSAGES, LANG)."),
                  "lightlab"};
-    app.set_version_flag("--version", "lightlab 0.1.0");
+    // CLI11's own words in --help (one formatter for every command).
+    const auto formatter = app.get_formatter();
+    formatter->label("Usage", core::trc("help", "Usage"));
+    formatter->label("OPTIONS", core::trc("help", "OPTIONS"));
+    formatter->label("SUBCOMMAND", core::trc("help", "SUBCOMMAND"));
+    formatter->label("Positionals", core::trc("help", "Positionals"));
+    formatter->label("REQUIRED", core::trc("help", "REQUIRED"));
+    app.option_defaults()->group(core::trc("help", "Options"));  // the groups' headings, which the commands inherit
+    app.group(core::trc("help", "Subcommands"));
+    app.set_help_flag("-h,--help", core::tr("Print this help message and exit"));
+    app.set_version_flag("--version", "lightlab 0.1.0", core::tr("Display program version information and exit"));
     app.allow_extras();
     RawOptions top(app, VIEW);
     CLI::App* subcommands[COMMANDS] = {
@@ -179,12 +185,14 @@ std::optional<CommandLine> parseCommandLine(int argcGiven, const char* const* ar
     std::vector<std::unique_ptr<RawOptions>> raw;
     for (unsigned i = 0; i < COMMANDS; ++i) {
         subcommands[i]->allow_extras();
+        subcommands[i]->get_help_ptr()->group(core::trc("help", "Options"));  // made before the defaults were copied
         raw.push_back(std::make_unique<RawOptions>(*subcommands[i], 1u << i));
     }
     // The species' table: no scene, options of its own.
     CLI::App* eggs = app.add_subcommand("eggs", core::tr("list the measured eggs of 1,400 bird species (Stoddard et al. 2017) that "
                                                 "--egg-species makes"));
     eggs->allow_extras();
+    eggs->get_help_ptr()->group(core::trc("help", "Options"));
     std::string eggsValues[4];  // --search, --sort, --format, --plot, in the table's order
     std::string &eggsSearch = eggsValues[0], &eggsSort = eggsValues[1], &eggsFormat = eggsValues[2], &eggsPlot = eggsValues[3];
     std::vector<CLI::Option*> eggsOptions;

@@ -1,5 +1,7 @@
 #include "app/Outputs.h"
 
+#include "core/Translate.h"
+
 #include <filesystem>
 #include <set>
 #include <sys/stat.h>
@@ -14,7 +16,7 @@ bool sameFile(const std::string& a, const std::string& b) {
 }
 
 struct Named {
-    std::string what;  // "-o", "the screenshot"
+    std::string what;  // "-o", "the screenshot" (in the reader's language)
     std::string path;
 };
 
@@ -43,15 +45,15 @@ std::vector<std::string> differencePaths(const std::vector<std::string>& screens
 
 void refuseOutputsOverInputs(const CommandLine& c) {
     std::vector<Named> inputs, outputs;
-    for (const std::string& file : c.checkFiles) inputs.push_back({"the screenshot", file});
-    if (!c.sceneFile.empty()) inputs.push_back({"the scene file (--scene)", c.sceneFile});
-    if (!c.state.patternFile.empty()) inputs.push_back({"the pattern file", c.state.patternFile});
+    for (const std::string& file : c.checkFiles) inputs.push_back({core::tr("the screenshot"), file});
+    if (!c.sceneFile.empty()) inputs.push_back({core::tr("the scene file (--scene)"), c.sceneFile});
+    if (!c.state.patternFile.empty()) inputs.push_back({core::tr("the pattern file"), c.state.patternFile});
     if (c.command == Command::Check) {
         const std::vector<std::string> diffs = differencePaths(c.checkFiles, c.output);
         for (std::size_t i = 0; i < diffs.size(); ++i)
             if (!diffs[i].empty())
                 outputs.push_back({diffs[i] == c.output ? std::string("-o")
-                                                        : std::string("-o (the differences of ").append(core::quoted(c.checkFiles[i])).append(")"),
+                                                        : core::fill(core::tr("-o (the differences of %s)"), {core::quoted(c.checkFiles[i])}),
                                    diffs[i]});
     } else if (!c.output.empty()) {
         outputs.push_back({"-o", c.output});
@@ -61,10 +63,12 @@ void refuseOutputsOverInputs(const CommandLine& c) {
     for (const Named& out : outputs)
         for (const Named& in : inputs)
             if (sameFile(out.path, in.path))
-                throw UsageError(out.what + " would write " + core::quoted(out.path) + " over " + in.what + " " +
-                                 core::quoted(in.path) + ", which lightlab reads: name another " +
-                                 (c.command == Command::Check && c.checkFiles.size() > 1 ? "folder" : "file") +
-                                 " (nothing was written)");
+                throw UsageError(core::fill(c.command == Command::Check && c.checkFiles.size() > 1
+                                                ? core::tr("%s would write %s over %s %s, which lightlab reads: name another folder "
+                                                           "(nothing was written)")
+                                                : core::tr("%s would write %s over %s %s, which lightlab reads: name another file "
+                                                           "(nothing was written)"),
+                                            {out.what, core::quoted(out.path), in.what, core::quoted(in.path)}));
 }
 
 }  // namespace lightlab::app

@@ -6,6 +6,7 @@
 #include "core/Lighting.h"
 #include "core/Revolution.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/Animation.h"
 #include "io/AtomicFile.h"
 #include "io/Png.h"
@@ -16,10 +17,28 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace lightlab::app {
 namespace {
+
+// A number as a stream writes it (std::cout << v), for a message.
+template <class T>
+std::string streamed(T v) {
+    std::ostringstream text;
+    text << v;
+    return text.str();
+}
+
+// The parts of a "wrote" line's parentheses, joined by ", ".
+std::string joined(const std::vector<std::string>& parts) {
+    std::string out;
+    for (const std::string& part : parts)
+        if (!part.empty()) out.append(out.empty() ? "" : ", ").append(part);
+    return out;
+}
 
 // A turntable that cannot fit in memory is refused before its first frame: a GIF keeps every frame
 // until its colours are counted, WebP's encoder a few frames and what it has encoded.
@@ -30,11 +49,19 @@ void checkTurntableMemory(const CommandLine& c) {
     const std::uint64_t free = platform::memoryAvailable();
     const std::uint64_t forGl = std::uint64_t(256) << 20;  // the driver's own and the framebuffers'
     if (needed + forGl <= free) return;
-    throw std::runtime_error("out of memory: " + std::to_string(c.turntable) + " frames of " + std::to_string(c.state.width) +
-                             " x " + std::to_string(c.state.height) + " into " + (gif ? "a GIF" : "WebP") + " need about " +
-                             megabytes(needed) + ", and about " + megabytes(free > forGl ? free - forGl : 0) +
-                             " are free; give fewer --turntable frames or a smaller --width and --height" +
-                             (gif ? ", or write .webp (encoded frame by frame)" : ""));
+    const std::string format =
+        gif ? core::trn("out of memory: %d frame of %s x %s into a GIF need about %s, and about %s are free; give fewer "
+                        "--turntable frames or a smaller --width and --height, or write .webp (encoded frame by frame)",
+                        "out of memory: %d frames of %s x %s into a GIF need about %s, and about %s are free; give fewer "
+                        "--turntable frames or a smaller --width and --height, or write .webp (encoded frame by frame)",
+                        c.turntable)
+            : core::trn("out of memory: %d frame of %s x %s into WebP need about %s, and about %s are free; give fewer "
+                        "--turntable frames or a smaller --width and --height",
+                        "out of memory: %d frames of %s x %s into WebP need about %s, and about %s are free; give fewer "
+                        "--turntable frames or a smaller --width and --height",
+                        c.turntable);
+    throw std::runtime_error(core::fill(format, {std::to_string(c.state.width), std::to_string(c.state.height), megabytes(needed),
+                                                 megabytes(free > forGl ? free - forGl : 0)}));
 }
 
 // --turntable: N frames, rot_y turning 360/N degrees a frame from the state's, each the picture
@@ -69,8 +96,8 @@ core::PixelRect writeTurntable(Headless& headless, const CommandLine& c) {
         std::optional<core::PixelRect> drawn;
         for (int i = 0; i < c.turntable; ++i) {
             if (auto r = core::drawnBounds(draw(i), backgroundPixel(frame))) drawn = drawn ? core::united(*drawn, *r) : *r;
-            progress.report(std::size_t(i + 1), "turntable frame " + std::to_string(i + 1) + " of " +
-                                                    std::to_string(c.turntable) + " (finding the crop)");
+            progress.report(std::size_t(i + 1), core::fill(core::tr("turntable frame %s of %s (finding the crop)"),
+                                                           {std::to_string(i + 1), std::to_string(c.turntable)}));
         }
         rect = cropRect(drawn, frame, *c.crop);
     }
@@ -80,25 +107,28 @@ core::PixelRect writeTurntable(Headless& headless, const CommandLine& c) {
         core::Image image = draw(i);
         writer.add(c.crop ? core::cropped(image, rect, backgroundPixel(frame)) : image);
         progress.report(std::size_t(c.turntable) * (passes - 1) + std::size_t(i + 1),
-                        "turntable frame " + std::to_string(i + 1) + " of " + std::to_string(c.turntable));
+                        core::fill(core::tr("turntable frame %s of %s"), {std::to_string(i + 1), std::to_string(c.turntable)}));
     }
     writer.finish();
     return rect;
 }
 
-// ", cropped from 800 x 600 at 194,106" where --crop cut the picture.
+// "cropped from 800 x 600 at 194,106 with a margin of 8" where --crop cut the picture, else nothing.
 std::string croppedText(const CommandLine& c, const core::PixelRect& r) {
     if (!c.crop) return {};
-    return ", cropped from " + std::to_string(c.state.width) + " x " + std::to_string(c.state.height) + " at " +
-           std::to_string(r.x) + "," + std::to_string(r.y) + " with a margin of " + std::to_string(*c.crop);
+    return core::fill(core::tr("cropped from %s x %s at %s,%s with a margin of %s"),
+                      {std::to_string(c.state.width), std::to_string(c.state.height), std::to_string(r.x), std::to_string(r.y),
+                       std::to_string(*c.crop)});
 }
 
-// ", 300 dpi: 67.7 x 50.8 mm printed" where a resolution is written, else nothing.
+// "300 dpi: 67.7 x 50.8 mm printed" where a resolution is written, else nothing.
 std::string printedSize(int width, int height, double dpi) {
     if (dpi <= 0.0) return {};
-    char text[96];
-    std::snprintf(text, sizeof text, ", %g dpi: %.1f x %.1f mm printed", dpi, width / dpi * 25.4, height / dpi * 25.4);
-    return text;
+    char number[3][32];
+    std::snprintf(number[0], sizeof number[0], "%g", dpi);
+    std::snprintf(number[1], sizeof number[1], "%.1f", width / dpi * 25.4);
+    std::snprintf(number[2], sizeof number[2], "%.1f", height / dpi * 25.4);
+    return core::fill(core::tr("%s dpi: %s x %s mm printed"), {number[0], number[1], number[2]});
 }
 }  // namespace
 
@@ -107,19 +137,27 @@ int runRender(const CommandLine& c) {
     if (state.effectiveObject() != core::ObjectKind::Cube) {
         const std::size_t triangles = core::revolutionTriangleCount(state.effectiveStacks(), state.effectiveSlices());
         if (triangles > 2'000'000)  // seconds of work: say so before it starts
-            std::cerr << "lightlab: building and drawing " << triangles << " triangles ..." << std::endl;
+            std::cerr << "lightlab: "
+                      << core::trn("building and drawing %d triangle ...", "building and drawing %d triangles ...",
+                                   static_cast<long long>(triangles))
+                      << std::endl;
     }
     if (c.turntable > 0) checkTurntableMemory(c);
     Headless headless(state, c.compare.has_value());
     const std::string driver = render::Renderer::contextDescription();
     if (c.turntable > 0) {
         const core::PixelRect rect = writeTurntable(headless, c);
-        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << c.turntable << " frames of " << rect.width << " x "
-                  << rect.height << " at "
-                  << io::frameRateText(io::animationFormatFromPath(c.output).value_or(io::AnimationFormat::Gif), c.fps,
-                                       std::size_t(c.turntable))
-                  << croppedText(c, rect) << ", rot_y from " << state.rotateY << " degrees in steps of "
-                  << 360.0 / c.turntable << ", stage " << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+        const std::string rate = io::frameRateText(io::animationFormatFromPath(c.output).value_or(io::AnimationFormat::Gif), c.fps,
+                                                   std::size_t(c.turntable));
+        const std::string frames = core::fill(core::trn("%d frame of %s x %s at %s", "%d frames of %s x %s at %s", c.turntable),
+                                              {std::to_string(rect.width), std::to_string(rect.height), rate});
+        const std::string turn = core::fill(core::tr("rot_y from %s degrees in steps of %s"),
+                                            {streamed(state.rotateY), streamed(360.0 / c.turntable)});
+        const std::string stage = core::fill(core::tr("stage %s"), {core::stageName(state.stage)});
+        std::cout << "lightlab: "
+                  << core::fill(core::tr("wrote %s (%s)"),
+                                {absolute(c.output), joined({frames, croppedText(c, rect), turn, stage, driver})})
+                  << std::endl;
     } else {
         core::Image picture = headless.draw(state, c.compare, {c.vectorsAt, c.gizmos});
         if (state.transparentBackground) core::unpremultiply(picture);
@@ -129,9 +167,13 @@ int runRender(const CommandLine& c) {
             picture = core::cropped(picture, rect, backgroundPixel(state));
         }
         io::writePng(c.output, picture, state.transparentBackground, c.dpi);
-        std::cout << "lightlab: wrote " << absolute(c.output) << " (" << rect.width << " x " << rect.height
-                  << croppedText(c, rect) << printedSize(rect.width, rect.height, c.dpi) << ", stage "
-                  << core::stageName(state.stage) << ", " << driver << ")" << std::endl;
+        const std::string size = std::to_string(rect.width).append(" x ").append(std::to_string(rect.height));
+        const std::string stage = core::fill(core::tr("stage %s"), {core::stageName(state.stage)});
+        std::cout << "lightlab: "
+                  << core::fill(core::tr("wrote %s (%s)"),
+                                {absolute(c.output),
+                                 joined({size, croppedText(c, rect), printedSize(rect.width, rect.height, c.dpi), stage, driver})})
+                  << std::endl;
         if (c.vectorsAt) {
             // The terms at the pixel, as `lightlab probe --at X,Y` prints them (on the picture
             // without the lines).
@@ -143,8 +185,10 @@ int runRender(const CommandLine& c) {
     }
     if (!c.saveScene.empty()) {
         writeTextFile(c.saveScene, io::writeScene(state, io::folderOf(c.saveScene), c.compare ? &*c.compare : nullptr));
-        std::cout << "lightlab: wrote " << absolute(c.saveScene) << " (the scene: lightlab render --scene "
-                  << core::escaped(c.saveScene) << " draws this picture again)" << std::endl;
+        std::cout << "lightlab: "
+                  << core::fill(core::tr("wrote %s (the scene: lightlab render --scene %s draws this picture again)"),
+                                {absolute(c.saveScene), core::escaped(c.saveScene)})
+                  << std::endl;
     }
     return 0;
 }

@@ -2,6 +2,7 @@
 
 #include "app/Explain.h"
 #include "core/Gizmos.h"
+#include "core/Translate.h"
 
 #include <iostream>
 #include <sstream>
@@ -80,11 +81,14 @@ std::string SceneView::probeText(const core::SceneState& state, int width, int h
     const PicturePart where = part(width, mProbePart);
     const core::SceneState side = partState(state, mProbePart);
     std::ostringstream text;
+    const std::string windowX = std::to_string(mAside + where.x0 + x), windowY = std::to_string(y);
     if (parts() > 1)
-        text << (mProbePart == 0 ? "the left half, " : "the right half, ") << partName(mProbePart);
+        text << core::fill(mProbePart == 0 ? core::tr("the left half, %s (the window's pixel %s, %s):")
+                                           : core::tr("the right half, %s (the window's pixel %s, %s):"),
+                           {partName(mProbePart), windowX, windowY})
+             << "\n";
     else if (mAside > 0)
-        text << "the picture beside the panel";
-    if (parts() > 1 || mAside > 0) text << " (the window's pixel " << mAside + where.x0 + x << ", " << y << "):\n";
+        text << core::fill(core::tr("the picture beside the panel (the window's pixel %s, %s):"), {windowX, windowY}) << "\n";
     const auto px = mOffscreen->pixel(where.x0 + x, y);
     writeProbe(text, shownAt(side, where.width, height), meshOf(side), x, y, glm::vec3(px[0], px[1], px[2]));
     return text.str();

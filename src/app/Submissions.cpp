@@ -2,6 +2,7 @@
 
 #include "app/Options.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -54,10 +55,13 @@ std::vector<Submission> submissions(const std::vector<std::string>& paths) {
                     else if (isPictureName(inner)) pictures.push_back(inner);
                 }
                 if (scenes.size() > 1)
-                    throw UsageError("check: the student's folder " + core::quoted(entry.string()) + " holds " +
-                                     std::to_string(scenes.size()) + " scene files (" + core::quoted(scenes[0].string()) +
-                                     ", " + core::quoted(scenes[1].string()) +
-                                     "): leave one, the scene that student's screenshots show");
+                    throw UsageError(core::fill(core::trn("check: the student's folder %s holds %d scene file (%s, %s): leave "
+                                                          "one, the scene that student's screenshots show",
+                                                          "check: the student's folder %s holds %d scene files (%s, %s): leave "
+                                                          "one, the scene that student's screenshots show",
+                                                          static_cast<long long>(scenes.size())),
+                                                {core::quoted(entry.string()), core::quoted(scenes[0].string()),
+                                                 core::quoted(scenes[1].string())}));
                 for (const fs::path& picture : pictures)
                     out.push_back({picture.string(), entry.filename().string(), scenes.empty() ? "" : scenes[0].string()});
             } else if (isPictureName(entry)) {
@@ -67,8 +71,9 @@ std::vector<Submission> submissions(const std::vector<std::string>& paths) {
         // A folder with no screenshot: refused where it is all there is, else a row of its own
         // (reading it says it is a folder) while the others are checked.
         if (out.size() == before && paths.size() == 1)
-            throw UsageError("check: the folder " + core::quoted(path) +
-                             " holds no screenshot: .png, .jpg or .jpeg files, or students' folders of them");
+            throw UsageError(core::fill(core::tr("check: the folder %s holds no screenshot: .png, .jpg or .jpeg files, or students' "
+                                                 "folders of them"),
+                                        {core::quoted(path)}));
         if (out.size() == before) out.push_back({path, fs::path(path).filename().string(), ""});
     }
     return out;

@@ -7,6 +7,7 @@
 #include "core/Input.h"
 #include "core/SceneBuild.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/PatternFile.h"
 #include "io/Png.h"
@@ -16,6 +17,8 @@
 #include "render/Renderer.h"
 #include "ui/ImGuiLayer.h"
 #include "ui/Panel.h"
+
+#include <sstream>
 
 #include <algorithm>
 #include <cmath>
@@ -46,12 +49,15 @@ int runView(const CommandLine& c) {
         if (!on && presentedLength > 0.0f && state.vectorLength == presentedLength)
             state.vectorLength = core::DEFAULT_VECTOR_LENGTH;
         if (!on) presentedLineWidth = presentedLength = 0.0f;
-        std::cout << "lightlab: presentation mode " << (on ? "on" : "off") << " (interface scale "
-                  << frame.interfaceScale(height) << ")" << std::endl;
+        std::ostringstream scale;
+        scale << frame.interfaceScale(height);
+        std::cout << "lightlab: " << core::fill(on ? core::tr("presentation mode on (interface scale %s)") : core::tr("presentation mode off (interface scale %s)"), {scale.str()})
+                  << std::endl;
     };
     if (c.present) present(true);
-    std::cout << "lightlab: " << render::Renderer::contextDescription() << "\nkeys and mouse:";
-    for (const core::KeyHelp& k : core::keyHelp()) std::cout << (&k == core::keyHelp().data() ? " " : ", ") << k.keys << " " << k.does;
+    std::cout << "lightlab: " << render::Renderer::contextDescription() << "\n" << core::tr("keys and mouse:");
+    for (const core::KeyHelp& k : core::keyHelp())
+        std::cout << (&k == core::keyHelp().data() ? " " : ", ") << core::tr(k.keys) << " " << core::tr(k.does);
     std::cout << std::endl;
     // Each frame: the picture exactly as `lightlab render` draws it, copied into the back buffer
     // (the window's own pixel format must not round differently from the PNG's), then the lines
@@ -76,7 +82,7 @@ int runView(const CommandLine& c) {
         const std::string path = nextNumberedPath(c.screenshotDir, c.output, "screenshot", ".png");
         try {
             io::writePng(path, image);
-            std::cout << "lightlab: saved screenshot " << absolute(path) << std::endl;
+            std::cout << "lightlab: " << core::fill(core::tr("saved screenshot %s"), {absolute(path)}) << std::endl;
         } catch (const std::exception& e) {
             std::cerr << "lightlab: " << e.what() << std::endl;  // the window goes on
         }
@@ -175,7 +181,9 @@ int runView(const CommandLine& c) {
             } else if (*action == core::Action::InterfaceSmaller || *action == core::Action::InterfaceLarger) {
                 frame.scaleInterface(*action == core::Action::InterfaceLarger);
                 window.framebufferSize(width, height);
-                std::cout << "lightlab: interface scale " << frame.interfaceScale(height) << std::endl;
+                std::ostringstream scale;
+                scale << frame.interfaceScale(height);
+                std::cout << "lightlab: " << core::fill(core::tr("interface scale %s"), {scale.str()}) << std::endl;
                 dirty = true;
                 panelFrames = 2;
             } else if (*action == core::Action::ToggleFullScreen) {
@@ -189,8 +197,10 @@ int runView(const CommandLine& c) {
                 const std::string path = nextNumberedPath(dir, c.sceneOut, "scene", ".toml");
                 try {
                     writeTextFile(path, io::writeScene(saved, io::folderOf(path), c.compare ? &*c.compare : nullptr));
-                    std::cout << "lightlab: saved scene " << absolute(path) << " (lightlab render --scene "
-                              << core::escaped(path) << " draws this picture)" << std::endl;
+                    std::cout << "lightlab: "
+                              << core::fill(core::tr("saved scene %s (lightlab render --scene %s draws this picture)"),
+                                            {absolute(path), core::escaped(path)})
+                              << std::endl;
                 } catch (const std::exception& e) {
                     std::cerr << "lightlab: " << e.what() << std::endl;  // the window goes on
                 }

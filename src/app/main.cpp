@@ -27,6 +27,8 @@ int run(int argc, char** argv) {
     lightlab::core::setTextureLoader([](const std::string& file) {
         return std::make_shared<const lightlab::core::Image>(lightlab::io::readPicture(file));
     });
+    // The language of the messages: the environment's, as gettext reads it, unless --lang says another.
+    lightlab::core::setLanguage(lightlab::core::languageFromEnvironment());
     std::optional<CommandLine> commandLine;
     try {
         commandLine = parseCommandLine(argc, argv);

@@ -3,6 +3,7 @@
 #include "core/CheckHidden.h"
 #include "core/CheckMasks.h"
 #include "core/CheckSearch.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -73,7 +74,7 @@ std::vector<Hypothesis> hypotheses(const SceneState& base, bool rotationMistakes
     }
     SceneState twice = base;
     std::tie(twice.rotateX, twice.rotateY) = radiansTwice(base);
-    if (differs(modelMatrix(twice))) out.push_back({Mistake::Radians, "converted twice", twice, group++});
+    if (differs(modelMatrix(twice))) out.push_back({Mistake::Radians, N_("converted twice"), twice, group++});
     return out;
 }
 
@@ -197,7 +198,7 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     // Nothing drawn on the background (a blank picture, of any size): turned away before any
     // picture is drawn to compare it with.
     if (std::find(drawnUpright.begin(), drawnUpright.end(), std::uint8_t(1)) == drawnUpright.end()) {
-        result.reason = "nothing is drawn on its background: the whole picture is one colour";
+        result.reason = tr("nothing is drawn on its background: the whole picture is one colour");
         return result;
     }
     const std::vector<std::uint8_t> turned = aligned(picture, area, true, 0, 0);
@@ -232,10 +233,12 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
         least = std::min(least, share(drawnMask(render(s), background, drawnTolerance)));
     }
     if (const double drawn = share(drawnUpright); shrink <= 0.25 && drawn < least * 0.2) {
-        char shares[128];
-        std::snprintf(shares, sizeof shares, "%.2f%% of the picture; the scene's object covers at least %.1f%%", drawn * 100,
-                      least * 100);
-        result.reason = std::string("it draws almost nothing on its background (") + shares + ")";
+        char drawnShare[32], leastShare[32];
+        std::snprintf(drawnShare, sizeof drawnShare, "%.2f%%", drawn * 100);
+        std::snprintf(leastShare, sizeof leastShare, "%.1f%%", least * 100);
+        result.reason = fill(tr("it draws almost nothing on its background (%s of the picture; the scene's object covers at "
+                                "least %s)"),
+                             {drawnShare, leastShare});
         return result;
     }
     // The rotations, where the student did not give them: those whose picture fits best (searched
@@ -368,11 +371,11 @@ CheckResult checkArea(const Image& picture, const Area& area, const SceneState& 
     if (found.outline < SCENE_OUTLINE) {
         char overlap[32];
         std::snprintf(overlap, sizeof overlap, "%.1f%%", std::floor(found.outline * 1000.0) / 10.0);
-        result.reason = std::string("what it draws does not have the scene's outline (it overlaps lightlab's drawing in ") +
-                        overlap + "; a screenshot of this scene overlaps in at least " +
-                        std::to_string(int(std::lround(SCENE_OUTLINE * 100))) +
-                        "%): check that the stage, the object and the rotations you gave (--rotate-x, --rotate-y) are "
-                        "those your program drew, and whether it draws the axes (--no-axes if not)";
+        result.reason = fill(tr("what it draws does not have the scene's outline (it overlaps lightlab's drawing in %s; a "
+                                "screenshot of this scene overlaps in at least %s): check that the stage, the object and "
+                                "the rotations you gave (--rotate-x, --rotate-y) are those your program drew, and whether "
+                                "it draws the axes (--no-axes if not)"),
+                             {overlap, std::to_string(int(std::lround(SCENE_OUTLINE * 100))) + "%"});
         return result;
     }
 

@@ -1,6 +1,7 @@
 #include "core/CheckHidden.h"
 
 #include "core/CheckMasks.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,11 +90,12 @@ Hidden hiddenMistakes(const SceneState& state, const CheckRender& render, const 
 std::string keyPresses(const Reveal& r) {
     const auto presses = [](float degrees, const char* up, const char* down) {
         const int n = int(std::lround(std::abs(degrees) / ROTATION_STEP_DEGREES));
-        return n == 0 ? std::string() : std::to_string(n) + (n == 1 ? " press of " : " presses of ") + (degrees > 0 ? up : down);
+        // The keys' names as the window's key list writes them, in every language.
+        return n == 0 ? std::string() : fill(trn("%d press of %s", "%d presses of %s", n), {degrees > 0 ? up : down});
     };
     const std::string x = presses(r.rotateX, "Up", "Down"), y = presses(r.rotateY, "Right", "Left");
-    if (x.empty() && y.empty()) return "no key presses";
-    return x.empty() ? y : y.empty() ? x : x + " and " + y;
+    if (x.empty() && y.empty()) return tr("no key presses");
+    return x.empty() ? y : y.empty() ? x : fill(tr("%s and %s"), {x, y});
 }
 
 }  // namespace lightlab::core

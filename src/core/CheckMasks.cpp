@@ -1,6 +1,7 @@
 #include "core/CheckMasks.h"
 
 #include "core/SceneState.h"
+#include "core/Translate.h"
 
 #include <cmath>
 #include <iterator>
@@ -9,8 +10,8 @@ namespace lightlab::core::checking {
 
 std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     if (p.width < MIN_SIZE || p.height < MIN_SIZE) {
-        why = "the picture is " + std::to_string(p.width) + " x " + std::to_string(p.height) + " pixels: a screenshot of at least " +
-              std::to_string(MIN_SIZE) + " x " + std::to_string(MIN_SIZE) + " is checked";
+        why = fill(tr("the picture is %s x %s pixels: a screenshot of at least %s x %s is checked"),
+                   {std::to_string(p.width), std::to_string(p.height), std::to_string(MIN_SIZE), std::to_string(MIN_SIZE)});
         return std::nullopt;
     }
     std::vector<std::uint32_t> histogram(1u << 15);
@@ -27,8 +28,8 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     for (int r = 0; r <= rank; ++r) {
         mode = unsigned(std::max_element(unpicked.begin(), unpicked.end()) - unpicked.begin());
         if (unpicked[mode] == 0) {
-            why = "no plain background shows around a drawing: give a screenshot of your program's window (or of its "
-                  "drawing, read with glReadPixels)";
+            why = tr("no plain background shows around a drawing: give a screenshot of your program's window (or of its "
+                     "drawing, read with glReadPixels)");
             return std::nullopt;
         }
         const int mr = int(mode >> 10), mg = int(mode >> 5 & 31), mb = int(mode & 31);
@@ -138,9 +139,10 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     const auto share = [](double part) { return std::to_string(int(std::lround(part * 100))) + "%"; };
     if (top < 0 || left < 0 || bottom - top + 1 < MIN_SIZE || right - left + 1 < MIN_SIZE ||
         double(bottom - top + 1) * double(right - left + 1) < 0.2 * double(count)) {
-        why = "no plain background shows around a drawing (no one colour fills a window's worth of rows and columns; the "
-              "commonest covers " + share(double(histogram[mode]) / double(count)) +
-              " of the picture): give a screenshot of your program's window (or of its drawing, read with glReadPixels)";
+        why = fill(tr("no plain background shows around a drawing (no one colour fills a window's worth of rows and columns; "
+                      "the commonest covers %s of the picture): give a screenshot of your program's window (or of its "
+                      "drawing, read with glReadPixels)"),
+                   {share(double(histogram[mode]) / double(count))});
         return std::nullopt;
     }
     Area a{left, top, right - left + 1, bottom - top + 1, seed};
@@ -155,9 +157,9 @@ std::optional<Area> findArea(const Image& p, std::string& why, int rank) {
     for (int x = left; x <= right; ++x) visit(x, top), visit(x, bottom);
     for (int y = top + 1; y < bottom; ++y) visit(left, y), visit(right, y);
     if (double(matching) < BORDER_SHARE * double(border)) {
-        why = "no plain background shows at the drawing's edge (the commonest colour covers " +
-              share(double(matching) / double(border)) +
-              " of it): give a screenshot in which some background shows all round the object";
+        why = fill(tr("no plain background shows at the drawing's edge (the commonest colour covers %s of it): give a "
+                      "screenshot in which some background shows all round the object"),
+                   {share(double(matching) / double(border))});
         return std::nullopt;
     }
     for (int c = 0; c < 3; ++c) a.background[std::size_t(c)] = std::uint8_t(std::lround(mean[std::size_t(c)] / double(matching)));

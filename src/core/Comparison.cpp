@@ -1,6 +1,7 @@
 #include "core/Comparison.h"
 
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "core/SceneBuild.h"
 
 #include <vector>
@@ -14,7 +15,7 @@ std::string Comparison::label(bool right) const {
 Comparison parseComparison(const std::string& text) {
     const std::size_t equals = text.find('=');
     if (equals == std::string::npos || equals == 0)
-        throw ParameterError("must be NAME=A,B: a parameter and two of its values (shading=vertex,fragment)");
+        throw ParameterError(tr("must be NAME=A,B: a parameter and two of its values (shading=vertex,fragment)"));
     const std::string name = text.substr(0, equals), values = text.substr(equals + 1);
     Comparison c;
     c.parameter = findParameter(name);
@@ -22,11 +23,11 @@ Comparison parseComparison(const std::string& text) {
         std::vector<std::string_view> names;
         for (const Parameter& p : parameters()) names.push_back(p.name);
         const std::string best = closest(name, names);
-        throw ParameterError("knows no parameter " + quoted(name) + (best.empty() ? "" : " (did you mean " + best + "?)") +
-                             ": NAME is an option without its dashes");
+        throw ParameterError(fill(tr("knows no parameter %s%s: NAME is an option without its dashes"),
+                                  {quoted(name), best.empty() ? "" : fill(tr(" (did you mean %s?)"), {best})}));
     }
     if (c.parameter->type == ParameterType::Path)
-        throw ParameterError("cannot compare " + name + ": compare two pictures of two patterns instead");
+        throw ParameterError(fill(tr("cannot compare %s: compare two pictures of two patterns instead"), {name}));
     // Every split that leaves two valid values; '|' where the writer chose it.
     std::vector<std::size_t> splits;
     if (const std::size_t bar = values.find('|'); bar != std::string::npos) {
@@ -49,10 +50,10 @@ Comparison parseComparison(const std::string& text) {
         }
     }
     if (valid == 0)
-        throw ParameterError("must be " + name + "=A,B with A and B values of --" + name + " (" + allowedText(*c.parameter) +
-                             ")");
+        throw ParameterError(
+            fill(tr("must be %s=A,B with A and B values of --%s (%s)"), {name, name, allowedText(*c.parameter)}));
     if (valid > 1)
-        throw ParameterError("is ambiguous: " + name + "'s values have commas of their own; write " + name + "=A|B");
+        throw ParameterError(fill(tr("is ambiguous: %s's values have commas of their own; write %s=A|B"), {name, name}));
     return c;
 }
 

@@ -1,6 +1,7 @@
 #include "core/Input.h"
 
 #include "core/EggPresets.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -198,41 +199,43 @@ float turned(float degrees, double by) {
 
 }  // namespace
 
+// Marked for translation (N_), shown translated (tr): the keys' names where they are words
+// ("arrows", "wheel"), each action's text.
 std::span<const KeyHelp> keyHelp() {
     static constexpr KeyHelp HELP[] = {
-        {"arrows", "rotate the object (rot_x, rot_y) by 5 degrees"},
-        {"F1 / F2", "ambient - / + 0.1"},
-        {"1 2 3 4", "stages ambient, diffuse, ellipsoid, pisanka"},
-        {"5 6 7 8", "stages specular, point, spot, lights"},
-        {"9 0", "stages material (gold), texture (the grid)"},
-        {"N", "normals flat / smooth"},
-        {"O / E / P", "next object / egg preset / pattern"},
-        {"M", "specular model Phong / Blinn-Phong"},
-        {"V", "shading per fragment / per vertex"},
-        {"G", "gamma 1 / 2.2"},
+        {N_("arrows"), N_("rotate the object (rot_x, rot_y) by 5 degrees")},
+        {"F1 / F2", N_("ambient - / + 0.1")},
+        {"1 2 3 4", N_("stages ambient, diffuse, ellipsoid, pisanka")},
+        {"5 6 7 8", N_("stages specular, point, spot, lights")},
+        {"9 0", N_("stages material (gold), texture (the grid)")},
+        {"N", N_("normals flat / smooth")},
+        {"O / E / P", N_("next object / egg preset / pattern")},
+        {"M", N_("specular model Phong / Blinn-Phong")},
+        {"V", N_("shading per fragment / per vertex")},
+        {"G", N_("gamma 1 / 2.2")},
         {"F3 / F4", "k_s - / + 0.1"},
-        {"F5 / F6", "shininess / 2, * 2"},
-        {"F7", "smooth edges: 4 samples a pixel / 1 (exact pixels)"},
-        {"T", "one-sided / two-sided light"},
-        {"A", "axes"},
-        {"K", "normals drawn as lines"},
-        {"L", "lights drawn over the picture"},
-        {"+ / -", "zoom in / out"},
-        {"Home", "reset the view"},
-        {"Tab", "the parameter panel"},
-        {"H", "this list"},
-        {"F11", "full screen"},
-        {"F9", "presentation mode: large panel text, thick lines, labelled vectors"},
-        {"[ / ]", "interface smaller / larger"},
-        {"F12", "screenshot (what render draws)"},
-        {"Shift+F12", "screenshot of the window, panel included"},
-        {"Ctrl+S", "save the scene"},
-        {"Esc", "quit"},
-        {"left drag", "orbit the eye"},
-        {"wheel", "eye nearer / further"},
-        {"right drag", "turn the object"},
-        {"Shift+drag", "move light 0"},
-        {"Ctrl+click", "probe a point (on the background: none)"},
+        {"F5 / F6", N_("shininess / 2, * 2")},
+        {"F7", N_("smooth edges: 4 samples a pixel / 1 (exact pixels)")},
+        {"T", N_("one-sided / two-sided light")},
+        {"A", N_("axes")},
+        {"K", N_("normals drawn as lines")},
+        {"L", N_("lights drawn over the picture")},
+        {"+ / -", N_("zoom in / out")},
+        {"Home", N_("reset the view")},
+        {"Tab", N_("the parameter panel")},
+        {"H", N_("this list")},
+        {"F11", N_("full screen")},
+        {"F9", N_("presentation mode: large panel text, thick lines, labelled vectors")},
+        {"[ / ]", N_("interface smaller / larger")},
+        {"F12", N_("screenshot (what render draws)")},
+        {"Shift+F12", N_("screenshot of the window, panel included")},
+        {"Ctrl+S", N_("save the scene")},
+        {"Esc", N_("quit")},
+        {N_("left drag"), N_("orbit the eye")},
+        {N_("wheel"), N_("eye nearer / further")},
+        {N_("right drag"), N_("turn the object")},
+        {N_("Shift+drag"), N_("move light 0")},
+        {N_("Ctrl+click"), N_("probe a point (on the background: none)")},
     };
     return HELP;
 }

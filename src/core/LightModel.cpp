@@ -1,5 +1,7 @@
 #include "core/LightModel.h"
 
+#include "core/Translate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -98,33 +100,33 @@ glm::dvec3 applyGamma(glm::dvec3 color, double gamma) {
 }
 
 std::optional<std::string> validateLight(const LightSource& light) {
-    if (!finite(light.color)) return "color must be three finite numbers";
-    if (!std::isfinite(light.ambient)) return "ambient must be a finite number";
+    if (!finite(light.color)) return tr("color must be three finite numbers");
+    if (!std::isfinite(light.ambient)) return tr("ambient must be a finite number");
     if (light.kind != LightKind::Point) {
-        if (!finite(light.direction)) return "direction must be three finite numbers";
-        if (light.direction == glm::vec3(0.0f)) return "direction must not be (0, 0, 0)";
+        if (!finite(light.direction)) return tr("direction must be three finite numbers");
+        if (light.direction == glm::vec3(0.0f)) return tr("direction must not be (0, 0, 0)");
     }
     if (light.kind == LightKind::Directional) return std::nullopt;
 
-    if (!finite(light.position)) return "position must be three finite numbers";
+    if (!finite(light.position)) return tr("position must be three finite numbers");
     const glm::vec3 k = light.attenuation;
-    if (!finite(k)) return "attenuation must be three finite numbers";
-    if (k.x < 0 || k.y < 0 || k.z < 0 || k == glm::vec3(0.0f)) return "attenuation must be three numbers >= 0, not all 0";
+    if (!finite(k)) return tr("attenuation must be three finite numbers");
+    if (k.x < 0 || k.y < 0 || k.z < 0 || k == glm::vec3(0.0f)) return tr("attenuation must be three numbers >= 0, not all 0");
     if (light.kind == LightKind::Point) return std::nullopt;
 
     const float inner = light.innerDegrees, outer = light.outerDegrees;
-    if (!std::isfinite(inner) || !std::isfinite(outer)) return "angles must be two finite numbers (inner, outer)";
-    if (inner < 0) return "angles: inner must be >= 0 degrees, not " + number(inner);
-    if (outer >= 90) return "angles: outer must be < 90 degrees, not " + number(outer);
-    if (inner > outer) return "angles: inner must be <= outer, not " + number(inner) + " > " + number(outer);
+    if (!std::isfinite(inner) || !std::isfinite(outer)) return tr("angles must be two finite numbers (inner, outer)");
+    if (inner < 0) return fill(tr("angles: inner must be >= 0 degrees, not %s"), {number(inner)});
+    if (outer >= 90) return fill(tr("angles: outer must be < 90 degrees, not %s"), {number(outer)});
+    if (inner > outer) return fill(tr("angles: inner must be <= outer, not %s > %s"), {number(inner), number(outer)});
     return std::nullopt;
 }
 
 std::optional<std::string> validateLights(std::span<const LightSource> lights) {
     if (lights.empty() || lights.size() > std::size_t(MAX_LIGHTS))
-        return "a scene has 1 to " + std::to_string(MAX_LIGHTS) + " lights, not " + std::to_string(lights.size());
+        return fill(tr("a scene has 1 to %s lights, not %s"), {std::to_string(MAX_LIGHTS), std::to_string(lights.size())});
     for (std::size_t i = 0; i < lights.size(); ++i)
-        if (auto problem = validateLight(lights[i])) return "light " + std::to_string(i) + ": " + *problem;
+        if (auto problem = validateLight(lights[i])) return fill(tr("light %s: %s"), {std::to_string(i), *problem});
     return std::nullopt;
 }
 

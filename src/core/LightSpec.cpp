@@ -78,12 +78,12 @@ LightSource parseLightSpec(const std::string& spec, int index) {
         const LightField* f = findLightField(key);
         if (!f) {
             const std::string guess = closest(key, known);
-            throw ParameterError("unknown key " + quoted(key) + (guess.empty() ? "" : " (did you mean " + guess + "?)") +
-                                 ", expected KEY:VALUE pairs joined by ';' with the keys " + names);
+            throw ParameterError(fill(tr("unknown key %s%s, expected KEY:VALUE pairs joined by ';' with the keys %s"),
+                                      {quoted(key), guess.empty() ? "" : fill(tr(" (did you mean %s?)"), {guess}), names}));
         }
-        if (colon == std::string::npos) throw ParameterError(quoted(key) + " has no value: write " + key + ":VALUE");
+        if (colon == std::string::npos) throw ParameterError(fill(tr("%s has no value: write %s:VALUE"), {quoted(key), key}));
         for (const auto& g : given)
-            if (g.first == f) throw ParameterError(quoted(key) + " is given twice");
+            if (g.first == f) throw ParameterError(fill(tr("%s is given twice"), {quoted(key)}));
         given.emplace_back(f, part.substr(colon + 1));
     }
     const auto find = [&](const LightField& f) -> const std::string* {
@@ -101,7 +101,8 @@ LightSource parseLightSpec(const std::string& spec, int index) {
         const std::string& text = *find(*e.field);
         const Value value = parseText(e.field->type, text);
         const auto* parts = e.field->name == "color" ? std::get_if<std::vector<double>>(&value) : nullptr;
-        throw ParameterError(std::string(e.what()) + ", got " + quoted(text) + (parts ? colourHint(*parts) : std::string()));
+        throw ParameterError(std::string(e.what()) + fill(tr(", got %s"), {quoted(text)}) +
+                             (parts ? colourHint(*parts) : std::string()));
     }
 }
 
@@ -112,8 +113,9 @@ std::vector<LightSource> parseLightSpecs(const std::vector<std::string>& specs) 
             lights.push_back(parseLightSpec(spec, int(lights.size())));
         } catch (const ParameterError& e) {
             const std::string what = e.what();  // where it names the value, not the whole SPEC again
+            const bool named = what.find(fill(tr(", got %s"), {""})) != std::string::npos;
             throw ParameterError("--light " + std::to_string(lights.size()) + ": " + what +
-                                 (what.find(", got ") == std::string::npos ? ", got " + quoted(spec) : std::string()));
+                                 (named ? std::string() : fill(tr(", got %s"), {quoted(spec)})));
         }
     }
     return lights;
@@ -122,7 +124,9 @@ std::vector<LightSource> parseLightSpecs(const std::vector<std::string>& specs) 
 LightSource buildLight(const LightValues& given, int index) {
     using P = LightError::Problem;
     const LightField& type = LIGHT_FIELDS[0];
-    if (!given(type)) throw LightError(P::Missing, &type, LightKind::Directional, "'type' is missing: it must be one of directional, point, spot");
+    if (!given(type))
+        throw LightError(P::Missing, &type, LightKind::Directional,
+                         tr("'type' is missing: it must be one of directional, point, spot"));
     LightSource light;
     light.ambient = index == 0 ? 0.5f : 0.0f;  // light 0's ambient is the sheet's A_l
     for (const LightField& f : LIGHT_FIELDS) {  // the type first: it decides which fields mean something
@@ -133,12 +137,12 @@ LightSource buildLight(const LightValues& given, int index) {
                                   (f.name == "direction" && light.kind != LightKind::Point);
             if (required)
                 throw LightError(P::Missing, &f, light.kind,
-                                 name + " is missing: a " + kindName + " light needs it (" + std::string(f.help) + ")");
+                                 fill(tr("%s is missing: a %s light needs it (%s)"), {name, kindName, tr(f.help)}));
             continue;
         }
         if (!(f.kinds & (1u << unsigned(light.kind))))
             throw LightError(P::Unused, &f, light.kind,
-                             name + " means nothing to a " + kindName + " light (" + std::string(f.help) + ")");
+                             fill(tr("%s means nothing to a %s light (%s)"), {name, kindName, tr(f.help)}));
         try {
             checkLightField(f, *value);
         } catch (const ParameterError&) {

@@ -6,8 +6,30 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <locale.h>
 
 namespace lightlab::core {
+namespace {
+
+// strtod and snprintf in the "C" locale for as long as it lives, whatever the process's: lightlab
+// never calls setlocale, but a program it is linked into may (after setlocale(LC_ALL,
+// "pl_PL.UTF-8") strtod reads "0.5" as 0 and snprintf writes "0,5").
+class CNumbers {
+public:
+    CNumbers() : mPrevious(uselocale(c())) {}
+    ~CNumbers() { uselocale(mPrevious); }
+    CNumbers(const CNumbers&) = delete;
+    CNumbers& operator=(const CNumbers&) = delete;
+
+private:
+    static locale_t c() {
+        static const locale_t l = newlocale(LC_ALL_MASK, "C", locale_t(0));
+        return l;
+    }
+    locale_t mPrevious;
+};
+
+}  // namespace
 
 std::optional<double> decimalNumber(std::string_view t) {
     std::size_t i = 0, digits = 0;
@@ -26,6 +48,7 @@ std::optional<double> decimalNumber(std::string_view t) {
         while (digit(i)) ++i;
     }
     if (i != t.size()) return std::nullopt;
+    const CNumbers numbers;
     const double v = std::strtod(std::string(t).c_str(), nullptr);
     if (!std::isfinite(v)) return std::nullopt;
     return v;
@@ -37,6 +60,7 @@ std::string shortestNumber(double value, bool isDouble) {
     // several do), then fixed or scientific notation, whichever is shorter (fixed where they tie;
     // a whole number in fixed notation with its exact digits, "94443503616", not "94443500000").
     if (!isDouble) value = double(float(value));
+    const CNumbers numbers;
     if (!std::isfinite(value)) return std::isnan(value) ? "nan" : value < 0 ? "-inf" : "inf";
     if (value == 0.0) return std::signbit(value) ? "-0" : "0";
     const bool negative = value < 0;

@@ -68,7 +68,7 @@ const Parameter PARAMETERS[] = {
      .effective = [](const SceneState& s) -> std::optional<Value> { return std::string(objectName(s.effectiveObject())); }},
     {.name = "ambient", .type = T::Number, .valueName = "A", .lo = -AMBIENT_REACH, .hi = AMBIENT_REACH, .sliderLo = 0,
      .sliderHi = 1, .defaultText = "0.5",
-     .help = N_("A_l, light 0's ambient light (outside [0, 1], where F1/F2 without a clamp take it, the colour is clamped as a GPU does)"), .title = "ambient",
+     .help = N_("A_l, light 0's ambient light (outside [0, 1], where F1/F2 without a clamp take it, the colour is clamped as a GPU does)"), .title = NC_("window title", "ambient"),
      .set = [](SceneState& s, const Value& v) { light0(s).ambient = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.lights[0].ambient); }, .lightZero = true, .lightField = "ambient"},
     {.name = "light-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = LIGHT_COLOR_REACH, .sliderLo = 0,
@@ -105,8 +105,8 @@ const Parameter PARAMETERS[] = {
      .set =
          [](SceneState& s, const Value& v) {
              if (light0(s).kind == LightKind::Directional)
-                 throw ParameterError("needs a position for light 0 (--light-pos X,Y,Z): a spot light is a point "
-                                      "light with an axis");
+                 throw ParameterError(tr("needs a position for light 0 (--light-pos X,Y,Z): a spot light is a point "
+                                         "light with an axis"));
              light0(s).kind = LightKind::Spot;
              light0(s).direction = unit(v);
          },
@@ -123,7 +123,7 @@ const Parameter PARAMETERS[] = {
          return std::vector<double>{s.lights[0].innerDegrees, s.lights[0].outerDegrees};
      },
      .lightZero = true, .lightField = "angles"},
-    {.name = "object-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = "the stage's",
+    {.name = "object-color", .type = T::Triple, .valueName = "R,G,B", .lo = 0, .hi = 1, .defaultText = N_("the stage's"),
      .help = N_("C_m, the material colour (the pisanka's last dye)"),
      .set = [](SceneState& s, const Value& v) { s.objectColor = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> {
@@ -135,7 +135,7 @@ const Parameter PARAMETERS[] = {
     {.name = "material", .type = T::Choice, .valueName = "NAME", .choices = MATERIAL_NAMES, .defaultText = "none: C_m",
      .help = N_("one of the Red Book's 24 materials (docs/materials.md): sets k_a, k_d, k_s and the shininess at once "
              "(the table's 128 * fraction); the colour options given with it replace its"),
-     .title = "material",
+     .title = NC_("window title", "material"),
      .set =
          [](SceneState& s, const Value& v) { s.useMaterial(int(indexOf(MATERIAL_NAMES, v))); },
      .get = [](const SceneState& s) -> std::optional<Value> {
@@ -180,7 +180,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true},
     {.name = "texture", .type = T::Name, .valueName = "FILE", .hi = 4096, .rangeText = MAP_SOURCES, .defaultText = "none",
      .help = N_("the diffuse map (docs/materials.md): the image multiplies k_a and k_d (the surface's colour, lit)"),
-     .title = "texture",
+     .title = NC_("window title", "texture"),
      .set = [](SceneState& s, const Value& v) { setMap(s.textures.diffuse, text(v)); },
      .get = [](const SceneState& s) { return mapSource(s.textures.diffuse); },
      .mesh = true, .file = true},
@@ -297,13 +297,13 @@ const Parameter PARAMETERS[] = {
      .set =
          [](SceneState& s, const Value& v) {
              if (number(v) >= s.egg.length / 2)
-                 throw ParameterError("must be a number in [0, L/2) = [0, " + shortestNumber(s.egg.length / 2, true) +
-                                      ")");
+                 throw ParameterError(fill(tr("must be a number in [0, L/2) = [0, %s)"),
+                                           {shortestNumber(s.egg.length / 2, true)}));
              if (s.egg.species.empty()) s.egg.shift = number(v);
          },
      .get = [](const SceneState& s) -> std::optional<Value> { return s.egg.shift; },
      .mesh = true},
-    {.name = "egg-d4", .type = T::Number, .valueName = "D", .lo = 0.001, .hi = 1000, .defaultText = "Hugelschaffer's",
+    {.name = "egg-d4", .type = T::Number, .valueName = "D", .lo = 0.001, .hi = 1000, .defaultText = N_("Hugelschaffer's"),
      .help = N_("the diameter at L/4 from the pointed end (universal egg and pisanka)"),
      .set =
          [](SceneState& s, const Value& v) {
@@ -318,7 +318,7 @@ const Parameter PARAMETERS[] = {
     {.name = "pattern", .type = T::Path, .valueName = "P", .defaultText = "classic",
      .help = N_("the pisanka's ornament: a preset (classic, bukovina, hutsul, lemko, opole, podlasie, sorbian) or a "
              ".toml file (docs/patterns.md)"),
-     .title = "pattern",
+     .title = NC_("window title", "pattern"),
      .get = [](const SceneState& s) -> std::optional<Value> { return s.patternFile.empty() ? s.patternName : s.patternFile; },
      .mesh = true},
     {.name = "ornament-edges", .type = T::Choice, .valueName = "E", .choices = ORNAMENT_EDGES_CHOICES,
@@ -330,7 +330,7 @@ const Parameter PARAMETERS[] = {
          return std::string(ORNAMENT_EDGES_CHOICES[std::size_t(s.ornamentEdges)]);
      }},
     {.name = "stacks", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
-     .defaultText = "50; eggs 96", .help = N_("segments along X"),
+     .defaultText = N_("50; eggs 96"), .help = N_("segments along X"),
      .set = [](SceneState& s, const Value& v) { s.stacks = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.stacks) return std::nullopt;
@@ -339,7 +339,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.effectiveStacks()); }},
     {.name = "slices", .type = T::Integer, .valueName = "N", .lo = MIN_SEGMENTS, .hi = MAX_SEGMENTS,
-     .defaultText = "10; eggs 96", .help = N_("segments around X"),
+     .defaultText = N_("10; eggs 96"), .help = N_("segments around X"),
      .set = [](SceneState& s, const Value& v) { s.slices = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.slices) return std::nullopt;
@@ -348,7 +348,7 @@ const Parameter PARAMETERS[] = {
      .mesh = true,
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.effectiveSlices()); }},
     {.name = "normals", .type = T::Choice, .valueName = "M", .choices = NORMALS_NAMES,
-     .defaultText = "flat; eggs smooth", .help = N_("flat (per quad, eq. 7-12) or smooth (analytic)"),
+     .defaultText = N_("flat; eggs smooth"), .help = N_("flat (per quad, eq. 7-12) or smooth (analytic)"),
      .set = [](SceneState& s, const Value& v) { s.normals = *parseNormals(text(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (!s.normals) return std::nullopt;
@@ -373,16 +373,16 @@ const Parameter PARAMETERS[] = {
      .help = N_("picture or window height in pixels"),
      .set = [](SceneState& s, const Value& v) { s.height = int(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.height); }},
-    {.name = "zoom", .type = T::Number, .valueName = "Z", .lo = MIN_ZOOM, .hi = MAX_ZOOM, .defaultText = "1: 45 degrees",
+    {.name = "zoom", .type = T::Number, .valueName = "Z", .lo = MIN_ZOOM, .hi = MAX_ZOOM, .defaultText = N_("1: 45 degrees"),
      .help = N_("narrows the field of view for close-ups"),
      .set = [](SceneState& s, const Value& v) { s.zoom = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.zoom); }},
-    {.name = "specular", .type = T::Number, .valueName = "KS", .lo = 0, .hi = 1, .defaultText = "0; the stage's",
-     .help = N_("k_s, the specular strength"), .title = "specular",
+    {.name = "specular", .type = T::Number, .valueName = "KS", .lo = 0, .hi = 1, .defaultText = N_("0; the stage's"),
+     .help = N_("k_s, the specular strength"), .title = NC_("window title", "specular"),
      .set = [](SceneState& s, const Value& v) { s.specular = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.specular); }},
     {.name = "shininess", .type = T::Number, .valueName = "N", .lo = 1, .hi = 1024, .defaultText = "32",
-     .help = N_("alpha, the specular exponent"), .title = "shininess",
+     .help = N_("alpha, the specular exponent"), .title = NC_("window title", "shininess"),
      .set = [](SceneState& s, const Value& v) { s.shininess = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.shininess); }},
     {.name = "specular-model", .type = T::Choice, .valueName = "M", .choices = SPECULAR_MODEL_CHOICES,
@@ -392,20 +392,20 @@ const Parameter PARAMETERS[] = {
          return std::string(SPECULAR_MODEL_CHOICES[std::size_t(s.specularModel)]);
      }},
     {.name = "shading", .type = T::Choice, .valueName = "S", .choices = SHADING_CHOICES, .defaultText = "fragment",
-     .help = N_("where the sum is evaluated: per fragment (Phong shading) or per vertex (Gouraud)"), .title = "shading",
+     .help = N_("where the sum is evaluated: per fragment (Phong shading) or per vertex (Gouraud)"), .title = NC_("window title", "shading"),
      .set = [](SceneState& s, const Value& v) { s.shading = Shading(indexOf(SHADING_CHOICES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return std::string(SHADING_CHOICES[std::size_t(s.shading)]); }},
     {.name = "eye", .type = T::Triple, .valueName = "X,Y,Z", .lo = -50, .hi = 50, .defaultText = "5,5,5",
      .help = N_("the camera's position; it looks at the origin"), .nonZero = true,
      .set = [](SceneState& s, const Value& v) { s.eye = vec(v); },
      .get = [](const SceneState& s) -> std::optional<Value> { return of(s.eye); }},
-    {.name = "gamma", .type = T::Number, .valueName = "G", .lo = 1, .hi = 3, .defaultText = "1: none",
-     .help = N_("C_out = C_f^(1/G); 2.2 approximates a display's sRGB curve"), .title = "gamma",
+    {.name = "gamma", .type = T::Number, .valueName = "G", .lo = 1, .hi = 3, .defaultText = N_("1: none"),
+     .help = N_("C_out = C_f^(1/G); 2.2 approximates a display's sRGB curve"), .title = NC_("window title", "gamma"),
      .set = [](SceneState& s, const Value& v) { s.gamma = float(number(v)); },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.gamma); }},
     {.name = "mistake", .type = T::Choice, .valueName = "NAME", .choices = MISTAKE_NAMES, .defaultText = "none",
      .help = N_("draws a student's mistake on purpose, the ones lightlab check names (docs/check.md)"),
-     .title = "mistake",
+     .title = NC_("window title", "mistake"),
      .set = [](SceneState& s, const Value& v) { s.mistake = Mistake(indexOf(MISTAKE_NAMES, v)); },
      .get = [](const SceneState& s) -> std::optional<Value> {
          if (s.mistake == Mistake::None) return std::nullopt;
@@ -413,7 +413,7 @@ const Parameter PARAMETERS[] = {
      },
      .mesh = true},
     {.name = "terms", .type = T::List, .valueName = "LIST", .choices = TERM_CHOICES,
-     .defaultText = "ambient,diffuse,specular,emission", .help = N_("the terms the sum keeps (emission: k_e, MATERIALS.md)"), .title = "terms",
+     .defaultText = "ambient,diffuse,specular,emission", .help = N_("the terms the sum keeps (emission: k_e, MATERIALS.md)"), .title = NC_("window title", "terms"),
      .set =
          [](SceneState& s, const Value& v) {
              const auto& names = std::get<std::vector<std::string>>(v);
@@ -434,7 +434,7 @@ const Parameter PARAMETERS[] = {
          return of(s.background);
      }},
     {.name = "line-width", .type = T::Number, .valueName = "PX", .lo = 0, .hi = MAX_LINE_WIDTH,
-     .defaultText = "0: by the height (the axes 1 pixel below 1500 rows, height/750 above; a figure's lines max(2, height/300))",
+     .defaultText = N_("0: by the height (the axes 1 pixel below 1500 rows, height/750 above; a figure's lines max(2, height/300))"),
      .help = N_("the width in pixels of the axes, the normals' lines, the gizmos and the vectors, outlined where wider "
              "than 1 (figures for print)"),
      .set = [](SceneState& s, const Value& v) { s.lineWidth = float(number(v)); },
@@ -452,10 +452,10 @@ const Parameter PARAMETERS[] = {
      },
      .effective = [](const SceneState& s) -> std::optional<Value> { return double(s.vectorLength); }},
     {.name = "samples", .type = T::Integer, .valueName = "N", .lo = 1, .hi = 8, .rangeText = N_("{1, 2, 4, 8}"),
-     .defaultText = "1: the exact pixels", .help = N_("samples a pixel for smooth silhouettes and edges (multisampling)"),
+     .defaultText = N_("1: the exact pixels"), .help = N_("samples a pixel for smooth silhouettes and edges (multisampling)"),
      .set = [](SceneState& s, const Value& v) {
          const int n = int(number(v));
-         if (n != 1 && n != 2 && n != 4 && n != 8) throw ParameterError("must be 1, 2, 4 or 8");
+         if (n != 1 && n != 2 && n != 4 && n != 8) throw ParameterError(tr("must be 1, 2, 4 or 8"));
          s.samples = n;
      },
      .get = [](const SceneState& s) -> std::optional<Value> { return double(s.samples); }},
@@ -490,7 +490,7 @@ const Parameter* findParameter(std::string_view name) {
 std::string allowedText(const Parameter& p, bool arrays) {
     const std::string text =
         allowed(p.type, p.valueName, p.rangeText, p.lo, p.hi, p.choices, p.nonZero, p.ordered, p.upperOpen, arrays);
-    return p.word.empty() ? text : text + ", or " + std::string(p.word);
+    return p.word.empty() ? text : fill(tr("%s, or %s"), {text, p.word});
 }
 
 std::string valueHint(const Parameter& p, const ParameterValue& value) {

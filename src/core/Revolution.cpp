@@ -1,6 +1,7 @@
 #include "core/Revolution.h"
 
 #include "core/Normals.h"
+#include "core/Translate.h"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -52,11 +53,11 @@ glm::vec3 ringNormal(const Ring& ring, bool atStart, bool atEnd, double c, doubl
 
 void checkCounts(const RevolutionOptions& o) {
     if (o.stacks < MIN_STACKS)
-        throw std::invalid_argument("stacks must be at least " + std::to_string(MIN_STACKS) + ", got " +
-                                    std::to_string(o.stacks));
+        throw std::invalid_argument(
+            fill(tr("stacks must be at least %s, got %s"), {std::to_string(MIN_STACKS), std::to_string(o.stacks)}));
     if (o.slices < MIN_SLICES)
-        throw std::invalid_argument("slices must be at least " + std::to_string(MIN_SLICES) + ", got " +
-                                    std::to_string(o.slices));
+        throw std::invalid_argument(
+            fill(tr("slices must be at least %s, got %s"), {std::to_string(MIN_SLICES), std::to_string(o.slices)}));
 }
 
 }  // namespace

@@ -4,12 +4,20 @@
 #include "core/LightModel.h"
 #include "core/Shapes.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "core/ValueCheck.h"
 
 namespace lightlab::core {
 namespace {
 using T = ParameterType;
 using values::text;
+
+// Whether a setter's message says what the value must be ("must be ...", in the reader's language):
+// the value written is added to it.
+bool saysMustBe(const std::string& what) { return what.starts_with(fill(tr("must be %s"), {""})); }
+
+// ", got WHAT".
+std::string got(const std::string& what) { return fill(tr(", got %s"), {what}); }
 }  // namespace
 
 void SceneInput::add(Setting setting) {
@@ -41,8 +49,8 @@ SceneState buildScene(const SceneInput& input, const PatternLoader& loadPattern)
             }
         } catch (const ParameterError& e) {
             const std::string what = e.what();
-            const bool range = what.starts_with("must be") && !setting.written.empty();
-            throw ParameterError(setting.origin + " " + what + (range ? ", got " + setting.written + e.hint : ""));
+            const bool range = saysMustBe(what) && !setting.written.empty();
+            throw ParameterError(setting.origin + " " + what + (range ? got(setting.written) + e.hint : ""));
         }
     };
     if (const Setting* stage = input.find("stage")) apply(*stage);
@@ -77,8 +85,8 @@ void editParameter(SceneState& state, const Parameter& p, const std::string& tex
         }
     } catch (const ParameterError& e) {
         const std::string what = e.what();
-        const bool range = what.starts_with("must be") && p.type != T::Path;
-        throw ParameterError(origin + " " + what + (range ? ", got " + quoted(text) + e.hint : std::string()));
+        const bool range = saysMustBe(what) && p.type != T::Path;
+        throw ParameterError(origin + " " + what + (range ? got(quoted(text)) + e.hint : std::string()));
     }
     if (auto problem = sceneProblem(next)) throw ParameterError(origin + ": " + problem->message);
     state = std::move(next);
@@ -86,7 +94,7 @@ void editParameter(SceneState& state, const Parameter& p, const std::string& tex
 
 std::optional<SceneProblem> sceneProblem(const SceneState& s) {
     if (auto egg = s.egg.species.empty() ? eggProblem(s.egg.length, s.egg.breadth, s.egg.shift, s.egg.d4) : std::nullopt)
-        return SceneProblem{"egg-" + egg->parameter, "no valid egg: " + egg->message};
+        return SceneProblem{"egg-" + egg->parameter, fill(tr("no valid egg: %s"), {egg->message})};
     if (auto lights = validateLights(s.lights)) return SceneProblem{"", *lights};
     return std::nullopt;
 }

@@ -4,6 +4,7 @@
 #include "core/Species.h"
 
 #include "core/Shapes.h"
+#include "core/Translate.h"
 
 #include <array>
 #include <cmath>
@@ -306,7 +307,7 @@ MeshParams meshParams(const SceneState& s) {
 Profile objectProfile(const MeshParams& p) {
     if (p.object != ObjectKind::Cube && p.object != ObjectKind::Ellipsoid && !p.egg.species.empty()) {
         const Species* species = findSpecies(p.egg.species);
-        if (!species) throw std::invalid_argument("no species " + std::string(p.egg.species) + " in the table");
+        if (!species) throw std::invalid_argument(fill(tr("no species %s in the table"), {p.egg.species}));
         return bakerProfile(p.egg.length, species->t(), species->lambda());
     }
     switch (p.object) {

@@ -1,5 +1,7 @@
 #include "core/Shapes.h"
 
+#include "core/Translate.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -122,14 +124,15 @@ std::optional<EggProblem> eggProblem(double length, double breadth, double shift
         return std::string(buffer);
     };
     if (!std::isfinite(length) || length <= 0)
-        return EggProblem{"length", "the length L must be a finite number > 0, got " + text(length)};
+        return EggProblem{"length", fill(tr("the length L must be a finite number > 0, got %s"), {text(length)})};
     if (!std::isfinite(breadth) || breadth <= 0)
-        return EggProblem{"breadth", "the breadth B must be a finite number > 0, got " + text(breadth)};
+        return EggProblem{"breadth", fill(tr("the breadth B must be a finite number > 0, got %s"), {text(breadth)})};
     if (!std::isfinite(shift) || shift < 0 || shift >= length / 2)
-        return EggProblem{"shift", "the shift w must be in [0, L/2) = [0, " + text(length / 2) + "), got " + text(shift) +
-                                       " (at w >= L/2 the denominator of Hugelschaffer's r(x) vanishes inside the egg)"};
+        return EggProblem{"shift", fill(tr("the shift w must be in [0, L/2) = [0, %s), got %s (at w >= L/2 the denominator of Hugelschaffer's "
+                                               "r(x) vanishes inside the egg)"),
+                                            {text(length / 2), text(shift)})};
     if (d4 && (!std::isfinite(*d4) || *d4 <= 0))
-        return EggProblem{"d4", "the diameter D at L/4 must be a finite number > 0, got " + text(*d4)};
+        return EggProblem{"d4", fill(tr("the diameter D at L/4 must be a finite number > 0, got %s"), {text(*d4)})};
     const Profile p = d4 ? universalEggProfile(length, breadth, shift, *d4) : hugelschafferProfile(length, breadth, shift);
     // Sample the inside densely: the profile must stay finite and off the axis between the poles.
     constexpr int SAMPLES = 4096;
@@ -137,11 +140,10 @@ std::optional<EggProblem> eggProblem(double length, double breadth, double shift
         const double x = p.xMin + (p.xMax - p.xMin) * i / SAMPLES;
         const Dual r2 = p.radiusSquared(Dual(x, 1.0));
         if (d4 && universalEggFactor(length, breadth, shift, *d4, x) <= 0)
-            return EggProblem{"d4", "with D = " + text(*d4) + " the profile crosses the axis at x = " + text(x) +
-                                        " (a D nearer Hugelschaffer's " + text(hugelschafferD4(length, breadth, shift)) +
-                                        " keeps it off)"};
+            return EggProblem{"d4", fill(tr("with D = %s the profile crosses the axis at x = %s (a D nearer Hugelschaffer's %s keeps it off)"),
+                                             {text(*d4), text(x), text(hugelschafferD4(length, breadth, shift))})};
         if (!std::isfinite(r2.v) || !std::isfinite(r2.d) || r2.v <= 0)
-            return EggProblem{d4 ? "d4" : "shift", "the profile goes imaginary or infinite at x = " + text(x)};
+            return EggProblem{d4 ? "d4" : "shift", fill(tr("the profile goes imaginary or infinite at x = %s"), {text(x)})};
     }
     return std::nullopt;
 }

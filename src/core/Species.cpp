@@ -1,8 +1,11 @@
 #include "core/Species.h"
 
+#include "core/NumberText.h"
+
 #include "core/Csv.h"
 #include "core/EmbeddedData.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <cctype>
@@ -40,9 +43,15 @@ std::vector<Species> parseTable() {
         if (f.size() != 9) throw std::logic_error("the species table's row " + std::to_string(rows.size() + 1) + " has not 9 fields");
         Species s;
         s.order = f[0], s.family = f[1], s.museumName = f[2], s.name = f[3];
-        s.asymmetry = std::strtod(f[4].c_str(), nullptr);
-        s.ellipticity = std::strtod(f[5].c_str(), nullptr);
-        s.lengthCm = std::strtod(f[6].c_str(), nullptr);
+        // Read with a decimal point whatever the locale (core::decimalNumber), as every number is.
+        const auto number = [&](std::size_t i) {
+            const auto v = decimalNumber(f[i]);
+            if (!v) throw std::logic_error("the species table's row " + std::to_string(rows.size() + 1) + " has no number in field " + std::to_string(i + 1));
+            return *v;
+        };
+        s.asymmetry = number(4);
+        s.ellipticity = number(5);
+        s.lengthCm = number(6);
         s.images = std::atoi(f[7].c_str());
         s.eggs = std::atoi(f[8].c_str());
         rows.push_back(std::move(s));
@@ -94,11 +103,12 @@ std::string speciesProblem(std::string_view name) {
     if (rows.size() > 1) {
         std::string list;
         for (const Species* s : rows) list.append(list.empty() ? "" : ", ").append(quoted(s->museumName));
-        return "names " + std::to_string(rows.size()) + " species of the table (the paper's name of each): write the museum's name of one, " + list;
+        return fill(tr("names %s species of the table (the paper's name of each): write the museum's name of one, %s"),
+                    {std::to_string(rows.size()), list});
     }
     std::string list;
     for (const std::string& key : nearestSpecies(name)) list.append(list.empty() ? "" : ", ").append(quoted(key));
-    return "is no species of the table (lightlab eggs --search WORD lists them); the nearest: " + list;
+    return fill(tr("is no species of the table (lightlab eggs --search WORD lists them); the nearest: %s"), {list});
 }
 
 std::vector<std::string> nearestSpecies(std::string_view name, std::size_t count) {

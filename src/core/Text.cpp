@@ -1,5 +1,7 @@
 #include "core/Text.h"
 
+#include "core/Translate.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -158,10 +160,10 @@ std::string didYouMean(std::string_view written, const std::vector<std::string_v
         for (std::string_view k : known)
             if (k.size() > written.size() && k.find(written) != std::string_view::npos) names.push_back(k);
     if (names.empty() || names.size() > 3) return "";
-    std::string out(" (did you mean ");
+    std::string these;  // 'a', 'b' or 'c'
     for (std::size_t i = 0; i < names.size(); ++i)
-        out.append(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ").append(quoted(names[i]));
-    return out.append("?)");
+        these = i == 0 ? quoted(names[i]) : i + 1 == names.size() ? fill(tr("%s or %s"), {these, quoted(names[i])}) : these + ", " + quoted(names[i]);
+    return fill(tr(" (did you mean %s?)"), {these});
 }
 
 std::string closest(std::string_view written, std::initializer_list<std::string_view> known) {

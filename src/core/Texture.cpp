@@ -1,5 +1,7 @@
 #include "core/Texture.h"
 
+#include "core/Translate.h"
+
 #include <cmath>
 #include <glm/common.hpp>
 #include <string>
@@ -106,7 +108,7 @@ std::shared_ptr<const Image> builtinTexture(std::string_view name) {
 
 std::shared_ptr<const Image> loadTexture(const std::string& source) {
     if (auto builtin = builtinTexture(source)) return builtin;
-    if (!installedLoader()) throw std::runtime_error("images are not read from files here");
+    if (!installedLoader()) throw std::runtime_error(tr("images are not read from files here"));
     return installedLoader()(source);
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/Quantise.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 
 #include <algorithm>
@@ -30,13 +31,14 @@ namespace {
 using core::ColourCells;
 using core::Quantised;
 using core::quantise;
+using core::fill;
 using core::rgbOf;
+using core::tr;
 
-std::string cannotWrite(const std::filesystem::path& path) {
-    return "cannot write " + core::quoted(path.string()) + ": ";
+// "cannot write 'PATH': WHY".
+std::string cannotWrite(const std::filesystem::path& path, const std::string& why) {
+    return fill(tr("cannot write %s: %s"), {core::quoted(path.string()), why});
 }
-
-std::string sizeText(int width, int height) { return std::to_string(width) + " x " + std::to_string(height); }
 
 std::string fpsText(double fps) {
     char text[32];
@@ -46,10 +48,10 @@ std::string fpsText(double fps) {
 
 // The failures writeFileAtomically would meet at finish(), found before the caller renders a frame.
 void checkWritable(const std::filesystem::path& path) {
-    if (path.filename().empty()) throw std::runtime_error(cannotWrite(path) + "the path names no file");
+    if (path.filename().empty()) throw std::runtime_error(cannotWrite(path, tr("the path names no file")));
     struct stat status {};
     if (stat(path.c_str(), &status) == 0 && S_ISDIR(status.st_mode))
-        throw std::runtime_error(cannotWrite(path) + writeFailureReason(EISDIR, path));
+        throw std::runtime_error(cannotWrite(path, writeFailureReason(EISDIR, path)));
     const std::filesystem::path folder = folderOf(path);
     int error = 0;
     if (stat(folder.c_str(), &status) != 0)
@@ -58,7 +60,7 @@ void checkWritable(const std::filesystem::path& path) {
         error = ENOTDIR;
     else if (access(folder.c_str(), W_OK | X_OK) != 0)
         error = errno;
-    if (error) throw std::runtime_error(cannotWrite(path) + writeFailureReason(error, path));
+    if (error) throw std::runtime_error(cannotWrite(path, writeFailureReason(error, path)));
 }
 
 // ---- GIF ---------------------------------------------------------------------------------------
@@ -169,16 +171,20 @@ std::string frameRateText(AnimationFormat format, double fps, std::size_t frames
     const double real = double(d.size()) * 1000.0 / total;
     const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
     const bool gif = format == AnimationFormat::Gif;
-    std::string text = fpsText(std::round(real * 1000.0) / 1000.0) + " fps";
+    const std::string text = fpsText(std::round(real * 1000.0) / 1000.0), asked = fpsText(fps);
+    const std::string low = std::to_string(*lo), high = std::to_string(*hi);
     if (*lo == shortest(format) * unitMs(format) && 1000.0 / fps < *lo)
-        return text.append(" (" + fpsText(fps) + " asked: a " + (gif ? "GIF" : "WebP") + "'s frame lasts " +
-                           std::to_string(*lo) + " ms at least)");
-    if (*lo != *hi) {
-        text.append(std::abs(real - fps) < 1e-6 * fps ? " on average (" : " (" + fpsText(fps) + " asked; ");
-        text.append("frames of " + std::to_string(*lo) + " and " + std::to_string(*hi) + " ms");
-        text.append(gif ? ": a GIF counts in hundredths of a second)" : ": WebP counts in milliseconds)");
-    }
-    return text;
+        return fill(gif ? tr("%s fps (%s asked: a GIF's frame lasts %s ms at least)")
+                        : tr("%s fps (%s asked: a WebP's frame lasts %s ms at least)"),
+                    {text, asked, low});
+    if (*lo == *hi) return text + " fps";
+    if (std::abs(real - fps) < 1e-6 * fps)
+        return fill(gif ? tr("%s fps on average (frames of %s and %s ms: a GIF counts in hundredths of a second)")
+                        : tr("%s fps on average (frames of %s and %s ms: WebP counts in milliseconds)"),
+                    {text, low, high});
+    return fill(gif ? tr("%s fps (%s asked; frames of %s and %s ms: a GIF counts in hundredths of a second)")
+                    : tr("%s fps (%s asked; frames of %s and %s ms: WebP counts in milliseconds)"),
+                {text, asked, low, high});
 }
 
 namespace {
@@ -204,9 +210,10 @@ void writeGif(std::FILE* file, const std::filesystem::path& path, GifFrames& gif
         &error));
     auto failed = [&](int code) {
         if (code == E_GIF_ERR_WRITE_FAILED || code == E_GIF_ERR_DISK_IS_FULL)  // a short write: say why
-            return std::runtime_error(cannotWrite(path) + writeFailureReason(errno ? errno : EIO, path));
+            return std::runtime_error(cannotWrite(path, writeFailureReason(errno ? errno : EIO, path)));
         const char* text = GifErrorString(code);
-        return std::runtime_error(cannotWrite(path) + "giflib failed: " + (text ? text : std::to_string(code)));
+        return std::runtime_error(
+            cannotWrite(path, fill(tr("giflib failed: %s"), {text ? text : std::to_string(code)})));
     };
     if (!out) throw failed(error);
     auto check = [&](int result) {
@@ -259,7 +266,7 @@ struct AnimEncoderDeleter {
 class Picture {
 public:
     Picture() {
-        if (!WebPPictureInit(&mPicture)) throw std::runtime_error("libwebp's version does not match its header");
+        if (!WebPPictureInit(&mPicture)) throw std::runtime_error(tr("libwebp's version does not match its header"));
     }
     ~Picture() { WebPPictureFree(&mPicture); }
     Picture(const Picture&) = delete;
@@ -295,7 +302,7 @@ constexpr float WEBP_QUALITY = 25;
 
 std::string webpError(WebPAnimEncoder* encoder) {
     const char* text = WebPAnimEncoderGetError(encoder);
-    return text && *text ? text : "libwebp failed";
+    return text && *text ? std::string(text) : tr("libwebp failed");
 }
 
 }  // namespace
@@ -318,16 +325,18 @@ AnimationWriter::AnimationWriter(std::filesystem::path path, AnimationFormat for
                                  bool alpha)
     : mPath(std::move(path)), mWidth(width), mHeight(height), mFps(fps), mAlpha(alpha) {
     if (width < 1 || height < 1)
-        throw std::invalid_argument(cannotWrite(mPath) + "an animation cannot be " + sizeText(width, height) +
-                                    " pixels");
+        throw std::invalid_argument(cannotWrite(mPath, fill(tr("an animation cannot be %s x %s pixels"),
+                                                            {std::to_string(width), std::to_string(height)})));
     if (!(fps >= 0.01 && fps <= 1000))
-        throw std::invalid_argument(cannotWrite(mPath) + "the frame rate must be from 0.01 to 1000 fps, not " +
-                                    fpsText(fps));
+        throw std::invalid_argument(
+            cannotWrite(mPath, fill(tr("the frame rate must be from 0.01 to 1000 fps, not %s"), {fpsText(fps)})));
     const bool gif = format == AnimationFormat::Gif;
     const int limit = gif ? 65535 : WEBP_MAX_DIMENSION;
     if (width > limit || height > limit)
-        throw std::runtime_error(cannotWrite(mPath) + (gif ? "GIF" : "WebP") + " frames are at most " +
-                                 sizeText(limit, limit) + " pixels, not " + sizeText(width, height));
+        throw std::runtime_error(cannotWrite(
+            mPath, fill(gif ? tr("GIF frames are at most %s x %s pixels, not %s x %s")
+                            : tr("WebP frames are at most %s x %s pixels, not %s x %s"),
+                        {std::to_string(limit), std::to_string(limit), std::to_string(width), std::to_string(height)})));
     checkWritable(mPath);
     if (gif) {
         mGif = std::make_unique<Gif>();
@@ -336,7 +345,7 @@ AnimationWriter::AnimationWriter(std::filesystem::path path, AnimationFormat for
     mWebp = std::make_unique<Webp>();
     WebPAnimEncoderOptions options;
     if (!WebPAnimEncoderOptionsInit(&options) || !WebPConfigInit(&mWebp->config))
-        throw std::runtime_error(cannotWrite(mPath) + "libwebp's version does not match its header");
+        throw std::runtime_error(cannotWrite(mPath, tr("libwebp's version does not match its header")));
     options.anim_params.loop_count = 0;  // forever
     options.anim_params.bgcolor = 0;     // transparent black
     options.allow_mixed = 0;
@@ -345,7 +354,7 @@ AnimationWriter::AnimationWriter(std::filesystem::path path, AnimationFormat for
     mWebp->config.quality = WEBP_QUALITY;
     mWebp->config.thread_level = 1;
     mWebp->encoder.reset(WebPAnimEncoderNew(width, height, &options));
-    if (!mWebp->encoder) throw std::runtime_error(cannotWrite(mPath) + "libwebp could not start (out of memory?)");
+    if (!mWebp->encoder) throw std::runtime_error(cannotWrite(mPath, tr("libwebp could not start (out of memory?)")));
 }
 
 AnimationWriter::~AnimationWriter() = default;
@@ -353,19 +362,20 @@ AnimationWriter::AnimationWriter(AnimationWriter&&) noexcept = default;
 AnimationWriter& AnimationWriter::operator=(AnimationWriter&&) noexcept = default;
 
 void AnimationWriter::add(const core::Image& frame) {
-    if (mFinished || (!mGif && !mWebp)) throw std::logic_error(cannotWrite(mPath) + "a frame was added after finish()");
+    if (mFinished || (!mGif && !mWebp)) throw std::logic_error(cannotWrite(mPath, tr("a frame was added after finish()")));
     const std::size_t pixels = std::size_t(mWidth) * std::size_t(mHeight);
     if (frame.width != mWidth || frame.height != mHeight || frame.pixels.size() != pixels * 4)
-        throw std::invalid_argument(cannotWrite(mPath) + "frame " + std::to_string(mFrames + 1) + " is " +
-                                    sizeText(frame.width, frame.height) + " pixels, the animation " +
-                                    sizeText(mWidth, mHeight));
+        throw std::invalid_argument(cannotWrite(
+            mPath, fill(tr("frame %s is %s x %s pixels, the animation %s x %s"),
+                        {std::to_string(mFrames + 1), std::to_string(frame.width), std::to_string(frame.height),
+                         std::to_string(mWidth), std::to_string(mHeight)})));
     try {
         if (mGif) {
             mGif->colours.add(frame.pixels.data(), pixels, mAlpha);
             mGif->frames.push_back(frame);
         } else {
             const double start = std::round(mFrames * 1000.0 / mFps);
-            if (start > INT_MAX - 2000000) throw std::runtime_error(cannotWrite(mPath) + "too many frames for WebP");
+            if (start > INT_MAX - 2000000) throw std::runtime_error(cannotWrite(mPath, tr("too many frames for WebP")));
             Picture picture;
             WebPPicture* p = picture.get();
             p->use_argb = 1;
@@ -376,21 +386,22 @@ void AnimationWriter::add(const core::Image& frame) {
                                         : WebPPictureImportRGBX(p, frame.pixels.data(), mWidth * 4);
             if (!imported) throw std::bad_alloc();
             if (!WebPAnimEncoderAdd(mWebp->encoder.get(), p, int(start), &mWebp->config))
-                throw std::runtime_error(cannotWrite(mPath) + webpError(mWebp->encoder.get()));
+                throw std::runtime_error(cannotWrite(mPath, webpError(mWebp->encoder.get())));
         }
     } catch (const std::bad_alloc&) {
-        throw std::runtime_error(cannotWrite(mPath) + "not enough memory for frame " + std::to_string(mFrames + 1));
+        throw std::runtime_error(
+            cannotWrite(mPath, fill(tr("not enough memory for frame %s"), {std::to_string(mFrames + 1)})));
     }
     ++mFrames;
 }
 
 void AnimationWriter::finish() {
-    if (mFinished || (!mGif && !mWebp)) throw std::logic_error(cannotWrite(mPath) + "finish() was called twice");
+    if (mFinished || (!mGif && !mWebp)) throw std::logic_error(cannotWrite(mPath, tr("finish() was called twice")));
     mFinished = true;
     // Whatever happens, the frames and encoders go when this returns.
     const std::unique_ptr<Gif> gif = std::move(mGif);
     const std::unique_ptr<Webp> webp = std::move(mWebp);
-    if (mFrames == 0) throw std::runtime_error(cannotWrite(mPath) + "the animation has no frames");
+    if (mFrames == 0) throw std::runtime_error(cannotWrite(mPath, tr("the animation has no frames")));
     try {
         if (gif) {
             writeFileAtomically(mPath,
@@ -399,16 +410,16 @@ void AnimationWriter::finish() {
         }
         WebPAnimEncoder* encoder = webp->encoder.get();
         if (!WebPAnimEncoderAdd(encoder, nullptr, int(std::round(mFrames * 1000.0 / mFps)), nullptr))
-            throw std::runtime_error(cannotWrite(mPath) + webpError(encoder));
+            throw std::runtime_error(cannotWrite(mPath, webpError(encoder)));
         Bytes bytes;
         if (!WebPAnimEncoderAssemble(encoder, bytes.get()))
-            throw std::runtime_error(cannotWrite(mPath) + webpError(encoder));
+            throw std::runtime_error(cannotWrite(mPath, webpError(encoder)));
         writeFileAtomically(mPath, [&](std::FILE* file) {
             if (std::fwrite(bytes.get()->bytes, 1, bytes.get()->size, file) != bytes.get()->size)
-                throw std::runtime_error(cannotWrite(mPath) + writeFailureReason(errno ? errno : EIO, mPath));
+                throw std::runtime_error(cannotWrite(mPath, writeFailureReason(errno ? errno : EIO, mPath)));
         });
     } catch (const std::bad_alloc&) {
-        throw std::runtime_error(cannotWrite(mPath) + "not enough memory");
+        throw std::runtime_error(cannotWrite(mPath, tr("not enough memory")));
     }
 }
 

@@ -1,6 +1,7 @@
 #include "io/AtomicFile.h"
 
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <atomic>
 #include <cerrno>
@@ -128,20 +129,22 @@ std::string writeFailureReason(int error, const std::filesystem::path& target) {
         case ENOENT: {
             std::error_code e;
             if (std::filesystem::is_directory(folderOf(target), e))  // /proc, /sys: no file can be made there
-                return "the folder " + folder + " takes no new files (a special file system): write elsewhere";
-            return "the folder " + folder + " does not exist: create it first, or write elsewhere";
+                return core::fill(core::tr("the folder %s takes no new files (a special file system): write elsewhere"),
+                                  {folder});
+            return core::fill(core::tr("the folder %s does not exist: create it first, or write elsewhere"), {folder});
         }
-        case ENOTDIR: return "a part of " + folder + " is not a folder: write elsewhere";
+        case ENOTDIR: return core::fill(core::tr("a part of %s is not a folder: write elsewhere"), {folder});
         case EACCES:
-        case EPERM: return "permission denied in the folder " + folder + ": write into a folder of your own";
-        case EROFS: return "the folder " + folder + " is on a read-only file system: write elsewhere";
+        case EPERM:
+            return core::fill(core::tr("permission denied in the folder %s: write into a folder of your own"), {folder});
+        case EROFS: return core::fill(core::tr("the folder %s is on a read-only file system: write elsewhere"), {folder});
         case ENOSPC:
-        case EDQUOT: return "the disk is full: free some space, or write elsewhere";
-        case EISDIR: return "it is a folder: name a file";
-        case ENAMETOOLONG: return "the name is too long for the file system: choose a shorter one";
-        case EFBIG: return "the file is larger than the file-size limit (ulimit -f) or the file system allows: raise the "
-                           "limit, write elsewhere, or make it smaller";
-        case EIO: return "an input/output error on the disk: write elsewhere";
+        case EDQUOT: return core::tr("the disk is full: free some space, or write elsewhere");
+        case EISDIR: return core::tr("it is a folder: name a file");
+        case ENAMETOOLONG: return core::tr("the name is too long for the file system: choose a shorter one");
+        case EFBIG: return core::tr("the file is larger than the file-size limit (ulimit -f) or the file system allows: raise the "
+                                    "limit, write elsewhere, or make it smaller");
+        case EIO: return core::tr("an input/output error on the disk: write elsewhere");
         default: return std::strerror(error);
     }
 }
@@ -160,9 +163,12 @@ std::filesystem::path linkTarget(const std::filesystem::path& file) {
 
 void writeFileAtomically(const std::filesystem::path& named, const std::function<void(std::FILE*)>& write) {
     auto failure = [&](int error) {
-        return std::runtime_error("cannot write " + core::quoted(named.string()) + ": " + writeFailureReason(error, named));
+        const std::string why = writeFailureReason(error, named);
+        return std::runtime_error(core::fill(core::tr("cannot write %s: %s"), {core::quoted(named.string()), why}));
     };
-    if (named.filename().empty()) throw std::runtime_error("cannot write " + core::quoted(named.string()) + ": the path names no file");
+    if (named.filename().empty())
+        throw std::runtime_error(core::fill(core::tr("cannot write %s: %s"),
+                                            {core::quoted(named.string()), core::tr("the path names no file")}));
     // A symbolic link is written through: the file it names is replaced, the link stays a link.
     const std::filesystem::path target = linkTarget(named);
     const std::filesystem::path dir = folderOf(target);

@@ -1,6 +1,7 @@
 #include "io/InputFile.h"
 
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <cerrno>
 #include <cstring>
@@ -12,20 +13,20 @@ namespace lightlab::io {
 namespace {
 
 std::string kindOfFile(mode_t mode) {
-    if (S_ISDIR(mode)) return "a folder";
-    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-    if (S_ISSOCK(mode)) return "a socket";
-    return "not a regular file";
+    if (S_ISDIR(mode)) return core::tr("a folder");
+    if (S_ISFIFO(mode)) return core::tr("a FIFO (named pipe)");
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return core::tr("a device");
+    if (S_ISSOCK(mode)) return core::tr("a socket");
+    return core::tr("not a regular file");
 }
 
 FileError refused(const std::string& path, const std::string& why) {
-    return FileError("cannot read " + core::quoted(path) + ": " + why);
+    return FileError(core::fill(core::tr("cannot read %s: %s"), {core::quoted(path), why}));
 }
 
 FileError tooLarge(const std::string& path, std::uintmax_t size, std::size_t limit, const std::string& kind) {
-    return refused(path, "it is " + std::to_string(size) + " bytes; " + kind + " may be at most " + std::to_string(limit) +
-                             " bytes");
+    return refused(path, core::fill(core::tr("it is %s bytes; %s may be at most %s bytes"),
+                                    {std::to_string(size), kind, std::to_string(limit)}));
 }
 
 }  // namespace
@@ -34,18 +35,18 @@ int openRegularFile(const std::string& path, std::size_t limit, const std::strin
     struct stat st {};
     if (stat(path.c_str(), &st) != 0) {
         const int e = errno;
-        if (e == ENOENT) throw refused(path, "there is no such file");
-        if (e == EACCES) throw refused(path, "permission denied");
+        if (e == ENOENT) throw refused(path, core::tr("there is no such file"));
+        if (e == EACCES) throw refused(path, core::tr("permission denied"));
         throw refused(path, std::strerror(e));
     }
-    if (!S_ISREG(st.st_mode)) throw refused(path, "it is " + kindOfFile(st.st_mode) + ", not " + kind);
+    if (!S_ISREG(st.st_mode)) throw refused(path, core::fill(core::tr("it is %s, not %s"), {kindOfFile(st.st_mode), kind}));
     if (std::uintmax_t(st.st_size) > limit) throw tooLarge(path, std::uintmax_t(st.st_size), limit, kind);
     // O_NONBLOCK: a file swapped for a FIFO between stat and open does not hang the program.
     const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) throw refused(path, errno == EACCES ? std::string("permission denied") : std::strerror(errno));
+    if (fd < 0) throw refused(path, errno == EACCES ? core::tr("permission denied") : std::string(std::strerror(errno)));
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
-        throw refused(path, "it changed into something that is not a regular file");
+        throw refused(path, core::tr("it changed into something that is not a regular file"));
     }
     return fd;
 }

@@ -2,6 +2,7 @@
 
 #include "core/Lighting.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/Png.h"
 
@@ -80,9 +81,10 @@ private:
 
     void put(const void* data, std::size_t size) {
         // Stop at the first short write rather than pushing the rest of a large mesh at a full disk.
-        if (size > 0 && std::fwrite(data, 1, size, mFile) != size)
-            throw std::runtime_error("cannot write " + core::quoted(mPath.string()) + ": " +
-                                     writeFailureReason(errno ? errno : EIO, mPath));
+        if (size > 0 && std::fwrite(data, 1, size, mFile) != size) {
+            const std::string why = writeFailureReason(errno ? errno : EIO, mPath);
+            throw std::runtime_error(core::fill(core::tr("cannot write %s: %s"), {core::quoted(mPath.string()), why}));
+        }
     }
 
     std::FILE* mFile;
@@ -93,17 +95,17 @@ private:
 
 // Every format stores triangles only, and the binary ones would otherwise read past the vertices.
 void checkTriangles(const core::Mesh& mesh, MeshFormat format) {
-    const std::string what = std::string(meshFormatExtension(format)) + " export";
+    const std::string_view extension = meshFormatExtension(format);
     if (mesh.primitive != core::Primitive::Triangles)
-        throw std::invalid_argument(what + " takes a triangle mesh, got lines");
+        throw std::invalid_argument(core::fill(core::tr("%s export takes a triangle mesh, got lines"), {extension}));
     if (mesh.indices.size() % 3 != 0)
-        throw std::invalid_argument(what + " takes whole triangles, got " + std::to_string(mesh.indices.size()) +
-                                    " indices");
+        throw std::invalid_argument(core::fill(core::tr("%s export takes whole triangles, got %s indices"),
+                                               {extension, std::to_string(mesh.indices.size())}));
     for (std::size_t i = 0; i < mesh.indices.size(); ++i)
         if (mesh.indices[i] >= mesh.vertices.size())
-            throw std::invalid_argument(what + ": index " + std::to_string(i) + " is " +
-                                        std::to_string(mesh.indices[i]) + ", past the " +
-                                        std::to_string(mesh.vertices.size()) + " vertices");
+            throw std::invalid_argument(core::fill(core::tr("%s export: index %s is %s, past the %s vertices"),
+                                                   {extension, std::to_string(i), std::to_string(mesh.indices[i]),
+                                                    std::to_string(mesh.vertices.size())}));
 }
 
 // The position as every format writes it: scaled in double, rounded once to float.
@@ -212,8 +214,8 @@ void writePlyBody(ChunkWriter& out, const core::Mesh& mesh, double scale) {
 void writeStlBody(ChunkWriter& out, const core::Mesh& mesh, double scale) {
     // Binary STL counts its facets in 32 bits.
     if (mesh.triangleCount() > std::numeric_limits<std::uint32_t>::max())
-        throw std::invalid_argument("binary STL holds at most 2^32 - 1 triangles, got " +
-                                    std::to_string(mesh.triangleCount()));
+        throw std::invalid_argument(core::fill(core::tr("binary STL holds at most 2^32 - 1 triangles, got %s"),
+                                               {std::to_string(mesh.triangleCount())}));
     // The header must not begin with "solid", which readers take for an ASCII STL.
     std::array<char, 80> header{};
     const std::string_view title = "lightlab binary STL, counter-clockwise outward";
@@ -334,7 +336,7 @@ std::string glbJson(const core::Mesh& mesh, const GlbLayout& layout, glm::vec3 m
 
 void writeGlbBody(ChunkWriter& out, const core::Mesh& mesh, const MeshFileOptions& options) {
     // glTF accessors count at least one element, and POSITION needs a min and max.
-    if (mesh.indices.empty()) throw std::invalid_argument(".glb export needs at least one triangle, got none");
+    if (mesh.indices.empty()) throw std::invalid_argument(core::tr(".glb export needs at least one triangle, got none"));
     // One pass ahead of the data: the JSON, which comes first, states the bounds of the positions.
     glm::vec3 min(std::numeric_limits<float>::infinity()), max(-std::numeric_limits<float>::infinity());
     for (const core::Vertex& v : mesh.vertices) {
@@ -349,8 +351,8 @@ void writeGlbBody(ChunkWriter& out, const core::Mesh& mesh, const MeshFileOption
     json.resize((json.size() + 3) / 4 * 4, ' ');
     const std::uint64_t total = 12 + 8 + json.size() + 8 + layout.binBytes();
     if (total > std::numeric_limits<std::uint32_t>::max())
-        throw std::invalid_argument(".glb export holds at most 4 GiB, this mesh needs " + std::to_string(total) +
-                                    " bytes");
+        throw std::invalid_argument(
+            core::fill(core::tr(".glb export holds at most 4 GiB, this mesh needs %s bytes"), {std::to_string(total)}));
     for (std::uint32_t word : {GLB_MAGIC, 2u, std::uint32_t(total), std::uint32_t(json.size()), GLB_CHUNK_JSON})
         out.value(word);
     out.text(json);
@@ -381,7 +383,8 @@ void writeMesh(const std::filesystem::path& path, const core::Mesh& mesh, MeshFo
                const MeshFileOptions& options) {
     checkTriangles(mesh, format);
     if (!(std::isfinite(options.scale) && options.scale > 0.0))
-        throw std::invalid_argument("mesh scale must be a finite number > 0, got " + std::to_string(options.scale));
+        throw std::invalid_argument(
+            core::fill(core::tr("mesh scale must be a finite number > 0, got %s"), {std::to_string(options.scale)}));
     writeFileAtomically(path, [&](std::FILE* file) {
         ChunkWriter out(file, path);
         switch (format) {

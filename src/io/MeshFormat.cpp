@@ -1,6 +1,7 @@
 #include "io/MeshFormat.h"
 
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,7 @@ std::string_view meshFormatExtension(MeshFormat format) {
         case MeshFormat::Stl: return ".stl";
         case MeshFormat::Glb: return ".glb";
     }
-    throw std::invalid_argument("unknown mesh format " + std::to_string(int(format)));
+    throw std::invalid_argument(core::fill(core::tr("unknown mesh format %s"), {std::to_string(int(format))}));
 }
 
 }  // namespace lightlab::io

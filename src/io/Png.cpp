@@ -2,6 +2,7 @@
 
 #include "core/SceneState.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/InputFile.h"
 
@@ -22,15 +23,15 @@ std::vector<std::uint8_t> encodePng(const core::Image& image, bool alpha, double
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) {
         png_destroy_write_struct(&png, nullptr);
-        throw std::runtime_error("libpng could not start");
+        throw std::runtime_error(core::tr("libpng could not start"));
     }
     const std::size_t channels = alpha ? 4 : 3;
     std::vector<png_byte> row(std::size_t(image.width) * channels);
     // libpng reports errors by longjmp; nothing with a destructor is created after this point.
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        throw std::runtime_error("libpng failed to encode a " + std::to_string(image.width) + " x " +
-                                 std::to_string(image.height) + " PNG");
+        throw std::runtime_error(core::fill(core::tr("libpng failed to encode a %s x %s PNG"),
+                                            {std::to_string(image.width), std::to_string(image.height)}));
     }
     png_set_write_fn(
         png, &bytes,
@@ -62,12 +63,13 @@ void writePng(const std::filesystem::path& path, const core::Image& image, bool 
     try {
         bytes = encodePng(image, alpha, dpi);
     } catch (const std::exception& e) {
-        throw std::runtime_error("cannot write " + core::quoted(path.string()) + ": " + e.what());
+        throw std::runtime_error(core::fill(core::tr("cannot write %s: %s"), {core::quoted(path.string()), e.what()}));
     }
     writeFileAtomically(path, [&](std::FILE* file) {
-        if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size())
-            throw std::runtime_error("cannot write " + core::quoted(path.string()) + ": " +
-                                     writeFailureReason(errno ? errno : EIO, path));
+        if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size()) {
+            const std::string why = writeFailureReason(errno ? errno : EIO, path);
+            throw std::runtime_error(core::fill(core::tr("cannot write %s: %s"), {core::quoted(path.string()), why}));
+        }
     });
 }
 
@@ -86,7 +88,10 @@ struct Decoding {
     core::Image image;
     std::vector<png_byte> row;          // a 16-bit row
     std::vector<std::uint8_t> table;    // a 16-bit value to its 8-bit sRGB value
-    char message[256] = {};
+    char message[256] = {};             // libpng's words
+    bool starting = false;              // libpng could not start
+    bool outsized = false;              // the size below is not read
+    png_uint_32 width = 0, height = 0;
     ~Decoding() {
         png_destroy_read_struct(&png, &info, nullptr);
         if (file) std::fclose(file);
@@ -105,7 +110,7 @@ bool decode(Decoding& d) {
         [](png_structp, png_const_charp) {});
     d.info = d.png ? png_create_info_struct(d.png) : nullptr;
     if (!d.info) {
-        std::snprintf(d.message, sizeof d.message, "libpng could not start");
+        d.starting = true;
         return false;
     }
     if (setjmp(png_jmpbuf(d.png))) return false;
@@ -114,8 +119,7 @@ bool decode(Decoding& d) {
     png_read_info(d.png, d.info);
     const png_uint_32 width = png_get_image_width(d.png, d.info), height = png_get_image_height(d.png, d.info);
     if (width > png_uint_32(core::MAX_SIZE) || height > png_uint_32(core::MAX_SIZE) || width == 0 || height == 0) {
-        std::snprintf(d.message, sizeof d.message, "it is %u x %u pixels: at most %d a side are read", unsigned(width),
-                      unsigned(height), core::MAX_SIZE);
+        d.outsized = true, d.width = width, d.height = height;
         return false;
     }
     // As a viewer shows it, in 8-bit sRGB: palette, grey and fewer bits expanded, transparency as
@@ -175,18 +179,23 @@ bool decode(Decoding& d) {
 core::Image readPng(const std::filesystem::path& path) {
     const std::string name = core::quoted(path.string());
     Decoding d;
-    const int fd = openRegularFile(path.string(), MAX_PNG_BYTES, "a picture");
+    const int fd = openRegularFile(path.string(), MAX_PNG_BYTES, core::tr("a picture"));
     d.file = fdopen(fd, "rb");
     if (!d.file) {
+        const std::string why = std::strerror(errno);
         ::close(fd);
-        throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
+        throw std::runtime_error(core::fill(core::tr("cannot read %s: %s"), {name, why}));
     }
     png_byte signature[8] = {};
     if (std::fread(signature, 1, 8, d.file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-        throw std::runtime_error("cannot read " + name + ": it is not a PNG file");
+        throw std::runtime_error(core::fill(core::tr("cannot read %s: it is not a PNG file"), {name}));
     if (!decode(d)) {
-        if (std::string_view(d.message).starts_with("it is ")) throw std::runtime_error(name + std::string(d.message).substr(2));
-        throw std::runtime_error("cannot read " + name + " as a PNG: " + d.message);
+        if (d.outsized)
+            throw std::runtime_error(core::fill(core::tr("%s is %s x %s pixels: at most %s a side are read"),
+                                                {name, std::to_string(d.width), std::to_string(d.height),
+                                                 std::to_string(core::MAX_SIZE)}));
+        throw std::runtime_error(core::fill(core::tr("cannot read %s as a PNG: %s"),
+                                            {name, d.starting ? core::tr("libpng could not start") : std::string(d.message)}));
     }
     return std::move(d.image);
 }

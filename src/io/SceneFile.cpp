@@ -3,6 +3,7 @@
 #include "core/Texture.h"
 
 #include "core/Text.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/Toml.h"
 #include "core/LightSpec.h"
@@ -17,6 +18,11 @@ namespace {
 
 using core::ParameterType;
 using core::ParameterValue;
+using core::fill;
+using core::tr;
+
+// ", got WHAT": what a message that says what a value must be adds of what was written.
+std::string got(const std::string& what) { return fill(tr(", got %s"), {what}); }
 
 class Reader : TomlReader<SceneError> {
 public:
@@ -38,16 +44,18 @@ public:
             }
             if (name == "compare") {  // --compare's value, checked by the command line
                 const auto* text = node.as_string();
-                if (!text) fail(key.source(), "'compare' must be a string \"NAME=A,B\" (shading=vertex,fragment), got " + describe(node));
+                if (!text)
+                    fail(key.source(),
+                         fill(tr("'compare' must be a string \"NAME=A,B\" (shading=vertex,fragment), got %s"), {describe(node)}));
                 input.compare = text->get();
                 input.compareOrigin = place(key.source()) + ": compare";
                 continue;
             }
             const core::Parameter* p = core::findParameter(name);
             if (!p)
-                fail(key.source(), "unknown key " + core::quoted(name) + suggestion(name, known) +
-                                       ", expected a parameter of lightlab's options (lightlab render --help) or "
-                                       "[[light]] tables");
+                fail(key.source(), fill(tr("unknown key %s%s, expected a parameter of lightlab's options (lightlab render "
+                                           "--help) or [[light]] tables"),
+                                        {core::quoted(name), suggestion(name, known)}));
             ParameterValue value = read(*p, node);
             const std::string written = p->type == ParameterType::Path ? "" : describe(node);
             input.add({p, std::move(value), place(key.source()) + ": " + name, written});
@@ -104,7 +112,7 @@ private:
 
     ParameterValue read(const core::Parameter& p, const toml::node& node) const {
         std::string must(" ");  // appended piece by piece: GCC 12's -Wrestrict misfires on " " + std::string
-        must.append(core::allowedText(p, true)).append(", got ").append(describe(node));
+        must.append(core::allowedText(p, true)).append(got(describe(node)));
         auto value = shaped(p.type, node);
         if (const auto* word = node.as_string(); word && !p.word.empty() && word->get() == p.word) value = word->get();
         if (!value) fail(node.source(), std::string(p.name) + must);
@@ -135,22 +143,24 @@ private:
 
     std::vector<core::LightSource> lights(const toml::node& node) const {
         if (node.is_table())
-            fail(node.source(), "'[light]' is a single table: write [[light]], with two brackets, for each light");
+            fail(node.source(), tr("'[light]' is a single table: write [[light]], with two brackets, for each light"));
         const toml::array* array = node.as_array();
         if (!array || array->empty() || !array->is_array_of_tables())
-            fail(node.source(), "'light' must be [[light]] tables, 1 to " + std::to_string(core::MAX_LIGHTS) + " of them");
+            fail(node.source(),
+                 fill(tr("'light' must be [[light]] tables, 1 to %s of them"), {std::to_string(core::MAX_LIGHTS)}));
         std::vector<core::LightSource> out;
         for (const toml::node& item : *array) {
             if (out.size() == std::size_t(core::MAX_LIGHTS))
-                fail(item.source(), "too many lights: a scene has at most " + std::to_string(core::MAX_LIGHTS) +
-                                        " (GL_MAX_LIGHTS of the fixed-function model)");
+                fail(item.source(),
+                     fill(tr("too many lights: a scene has at most %s (GL_MAX_LIGHTS of the fixed-function model)"),
+                          {std::to_string(core::MAX_LIGHTS)}));
             out.push_back(light(*item.as_table(), int(out.size())));
         }
         return out;
     }
 
     core::LightSource light(const toml::table& t, int index) const {
-        std::string where = "light " + std::to_string(index);
+        const std::string where = fill(tr("light %s"), {std::to_string(index)});
         std::vector<std::string_view> known;
         std::string names;
         for (const core::LightField& f : core::lightFields()) {
@@ -159,8 +169,8 @@ private:
         }
         for (const auto& [key, value] : t)
             if (!core::findLightField(key.str()))
-                fail(key.source(), where + ": unknown key " + core::quoted(key.str()) + suggestion(key.str(), known) +
-                                       ", expected " + names);
+                fail(key.source(), fill(tr("%s: unknown key %s%s, expected %s"),
+                                        {where, core::quoted(key.str()), suggestion(key.str(), known), names}));
         // core::buildLight's rules; here only where each problem is in the file, and TOML's words.
         try {
             return core::buildLight([&](const core::LightField& f) -> std::optional<ParameterValue> {
@@ -179,10 +189,9 @@ private:
             if (f.name == "angles" && value && value->index() == 3 && std::get<std::vector<double>>(*value).size() == 2) {
                 const auto& a = std::get<std::vector<double>>(*value);
                 if (a[0] > a[1] && a[0] >= 0 && a[1] < 90)
-                    fail(node->source(), here + ": 'angles': inner must be <= outer, got " + describe(*node));
+                    fail(node->source(), fill(tr("%s: 'angles': inner must be <= outer, got %s"), {here, describe(*node)}));
             }
-            fail(node->source(), here + ": '" + std::string(f.name) + "' " + core::allowedText(f, true) +
-                                     ", got " + describe(*node));
+            fail(node->source(), fill("%s: '%s' %s", {here, f.name, core::allowedText(f, true)}) + got(describe(*node)));
         }
     }
 
@@ -224,12 +233,13 @@ core::SceneInput parseScene(std::string_view text, const std::string& source, co
 }
 
 core::SceneInput loadScene(const std::string& path) {
-    if (!core::endsWithIgnoringCase(path, ".toml")) throw SceneError("--scene must name a .toml file, got " + core::quoted(path));
+    if (!core::endsWithIgnoringCase(path, ".toml"))
+        throw SceneError(fill(tr("--scene must name a .toml file, got %s"), {core::quoted(path)}));
     std::string text;
     try {
-        text = readSmallFile(path, MAX_SCENE_BYTES, "a scene file");
+        text = readSmallFile(path, MAX_SCENE_BYTES, tr("a scene file"));
     } catch (const FileError& e) {
-        throw SceneError(std::string("--scene ") + e.what());
+        throw SceneError(fill(tr("--scene %s"), {e.what()}));
     }
     return parseScene(text, path, folderOf(path));
 }

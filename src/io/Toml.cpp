@@ -2,6 +2,7 @@
 
 #include "core/NumberText.h"
 #include "core/Text.h"
+#include "core/Translate.h"
 
 #include <charconv>
 #include <cstdio>
@@ -110,13 +111,13 @@ AsciiToml::AsciiToml(std::string_view text) {
     mText.reserve(text.size());
     Nesting nesting;
     scanToml(text, [&](const TomlChar& c) {
-        if (!c.utf8) return problem(c.line, c.column, "a byte that is not UTF-8: the file must be UTF-8 text");
+        if (!c.utf8) return problem(c.line, c.column, core::tr("a byte that is not UTF-8: the file must be UTF-8 text"));
         const bool code = c.context == Context::Code || (c.context == Context::Comment && c.bytes == "\n");  // a comment's end
         if (code && c.bytes.size() == 1 && nesting.step(c.bytes[0]) > MAX_TOML_NESTING)
             return problem(c.line, c.column,
-                           "nested more than " + std::to_string(MAX_TOML_NESTING) +
-                               " levels deep (tables, dotted keys, arrays and inline tables inside each other): lightlab's "
-                               "files need a few");
+                           core::fill(core::tr("nested more than %s levels deep (tables, dotted keys, arrays and inline "
+                                               "tables inside each other): lightlab's files need a few"),
+                                      {std::to_string(MAX_TOML_NESTING)}));
         if (static_cast<unsigned char>(c.bytes[0]) < 0x80) {
             mText.append(c.bytes);
             return true;
@@ -127,9 +128,9 @@ AsciiToml::AsciiToml(std::string_view text) {
         }
         if (c.context != Context::BasicString || c.escaped)
             return problem(c.line, c.column, c.context == Context::LiteralString
-                                  ? "a character beyond ASCII in a 'literal' string: write it in a \"basic\" string"
-                                  : "a character beyond ASCII outside a string or comment: TOML allows them only "
-                                    "inside quotes");
+                                  ? core::tr("a character beyond ASCII in a 'literal' string: write it in a \"basic\" string")
+                                  : core::tr("a character beyond ASCII outside a string or comment: TOML allows them only "
+                                             "inside quotes"));
         char escape[16];
         std::snprintf(escape, sizeof escape, c.code > 0xFFFF ? "\\U%08X" : "\\u%04X", unsigned(c.code));
         mText += escape;
@@ -143,25 +144,25 @@ std::string describe(const toml::node& node) {
     if (const auto v = node.value<double>(); v && node.is_number()) {
         return core::shortestNumber(*v, true);  // reads back as the same double: 1.0000000001 stays so
     }
-    if (const auto* text = node.as_string()) return "the string " + core::quoted(text->get());
+    if (const auto* text = node.as_string()) return core::fill(core::tr("the string %s"), {core::quoted(text->get())});
     if (node.is_boolean()) return node.value_or(false) ? "true" : "false";
     if (const auto* array = node.as_array()) {
         // A short array of numbers as written ("[30, 20]"), any other by its size.
         bool numbers = array->size() <= 8;
         for (const toml::node& item : *array) numbers = numbers && item.is_number();
-        if (!numbers || array->empty()) return "an array of " + std::to_string(array->size()) + " values";
+        if (!numbers || array->empty()) return core::fill(core::tr("an array of %s values"), {std::to_string(array->size())});
         std::string out = "[";
         for (const toml::node& item : *array) out.append(out.size() > 1 ? ", " : "").append(describe(item));
         return out + "]";
     }
-    if (node.is_table()) return "a table";
-    return "a date or time";
+    if (node.is_table()) return core::tr("a table");
+    return core::tr("a date or time");
 }
 
 // ", did you mean 'x'?" when a known word is close to what was written.
 std::string suggestion(std::string_view written, const std::vector<std::string_view>& known) {
     const std::string best = core::closest(written, known);
-    return best.empty() ? "" : " (did you mean '" + best + "'?)";
+    return best.empty() ? "" : core::fill(core::tr(" (did you mean %s?)"), {std::string("'").append(best).append("'")});
 }
 
 
@@ -177,8 +178,8 @@ std::string unclosedBracketHint(const AsciiToml& ascii, const toml::source_regio
     });
     if (open.empty() || open.back().line >= where.begin.line) return "";
     const toml::source_position at = ascii.original(open.back());
-    return " (the '[' at line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
-           " is not closed: a ']' is missing)";
+    return core::fill(core::tr(" (the '[' at line %s, column %s is not closed: a ']' is missing)"),
+                      {std::to_string(at.line), std::to_string(at.column)});
 }
 
 

@@ -1,5 +1,6 @@
 #include "platform/EglContext.h"
 
+#include "core/Translate.h"
 #include "platform/MemoryLimit.h"
 
 #include <cstring>
@@ -10,8 +11,11 @@
 namespace lightlab::platform {
 namespace {
 
-const char* const HINT =
-    " (install Mesa's EGL and its software renderer: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)";
+// The end of the messages a missing EGL gives: what to install.
+std::string hint() {
+    return core::fill(core::tr(" (install Mesa's EGL and its software renderer: %s)"),
+                      {"apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri"});
+}
 
 bool hasExtension(const char* list, const char* name) {
     if (!list) return false;
@@ -39,23 +43,23 @@ EGLDisplay openDisplay() {
 EglContext::EglContext() {
     checkAddressSpaceForGl();
     EGLDisplay display = openDisplay();
-    if (display == EGL_NO_DISPLAY) throw std::runtime_error(std::string("no EGL display") + HINT);
+    if (display == EGL_NO_DISPLAY) throw std::runtime_error(core::fill(core::tr("no EGL display%s"), {hint()}));
     EGLint major = 0, minor = 0;
     if (!eglInitialize(display, &major, &minor))
-        throw std::runtime_error(std::string("eglInitialize failed") + HINT);
+        throw std::runtime_error(core::fill(core::tr("eglInitialize failed%s"), {hint()}));
     mDisplay = display;
     auto fail = [this](const std::string& what) {
         eglTerminate(mDisplay);
         throw std::runtime_error(what);
     };
-    if (!eglBindAPI(EGL_OPENGL_API)) fail(std::string("this EGL has no desktop OpenGL") + HINT);
+    if (!eglBindAPI(EGL_OPENGL_API)) fail(core::fill(core::tr("this EGL has no desktop OpenGL%s"), {hint()}));
 
     const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     const bool noConfig = hasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
     if (!eglChooseConfig(display, configAttributes, &config, 1, &count) || count == 0) {
-        if (!noConfig) fail(std::string("no EGL configuration for desktop OpenGL") + HINT);
+        if (!noConfig) fail(core::fill(core::tr("no EGL configuration for desktop OpenGL%s"), {hint()}));
         config = EGL_NO_CONFIG_KHR;
     }
     const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
@@ -63,11 +67,11 @@ EglContext::EglContext() {
                                         EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
     if (context == EGL_NO_CONTEXT)
-        fail("this driver has no OpenGL 3.3 core profile through EGL (lightlab needs OpenGL 3.3)");
+        fail(core::tr("this driver has no OpenGL 3.3 core profile through EGL (lightlab needs OpenGL 3.3)"));
     mContext = context;
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
         eglDestroyContext(display, context);
-        fail("eglMakeCurrent without a surface failed (the driver lacks EGL_KHR_surfaceless_context)");
+        fail(core::tr("eglMakeCurrent without a surface failed (the driver lacks EGL_KHR_surfaceless_context)"));
     }
 }
 

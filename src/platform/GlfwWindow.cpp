@@ -1,5 +1,6 @@
 #include "platform/GlfwWindow.h"
 
+#include "core/Translate.h"
 #include "platform/MemoryLimit.h"
 
 #define GLFW_INCLUDE_NONE
@@ -76,8 +77,9 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     checkAddressSpaceForGl();
     glfwSetErrorCallback([](int, const char* description) { gLastError = description; });
     if (!glfwInit())
-        throw std::runtime_error("cannot open a window: no display (" + gLastError +
-                                 "); set DISPLAY, or draw headless with 'lightlab render -o FILE.png'");
+        throw std::runtime_error(core::fill(
+            core::tr("cannot open a window: no display (%s); set DISPLAY, or draw headless with 'lightlab render -o FILE.png'"),
+            {gLastError}));
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -86,8 +88,9 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     mWindow = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!mWindow) {
         glfwTerminate();
-        throw std::runtime_error("cannot open an OpenGL 3.3 core window (" + gLastError +
-                                 "); lightlab needs OpenGL 3.3 (Mesa's llvmpipe provides it)");
+        throw std::runtime_error(core::fill(
+            core::tr("cannot open an OpenGL 3.3 core window (%s); lightlab needs OpenGL 3.3 (Mesa's llvmpipe provides it)"),
+            {gLastError}));
     }
     glfwSetWindowUserPointer(mWindow, this);
     glfwMakeContextCurrent(mWindow);
@@ -208,7 +211,7 @@ void GlfwWindow::keyEvent(GLFWwindow* w, int key, int, int action, int mods) {
 
 GlfwImGui::GlfwImGui(GlfwWindow& window) : mWindow(window) {
     if (!ImGui_ImplGlfw_InitForOpenGL(window.mWindow, true))
-        throw std::runtime_error("cannot connect the panel (Dear ImGui) to the window");
+        throw std::runtime_error(core::tr("cannot connect the panel (Dear ImGui) to the window"));
     // The backend's own key handler sets io.KeysDown as the events come: a key pressed and
     // released between two frames (a quick tap, xdotool's 12 ms) would never be seen down. The
     // window's handler queues them instead, and each frame takes them up to the release of a key

@@ -1,5 +1,7 @@
 #include "platform/MemoryLimit.h"
 
+#include "core/Translate.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -18,11 +20,10 @@ void checkAddressSpaceForGl() {
     // draws the same pixels within the limit. (Only when ulimit -v is set; else untouched.)
     if (limit.rlim_cur < (std::uint64_t(16) << 30)) setenv("LP_NUM_THREADS", "1", 1);
     if (limit.rlim_cur >= MIN_GL_ADDRESS_SPACE) return;
-    throw std::runtime_error("out of memory: the address-space limit (ulimit -v) is " +
-                             std::to_string(limit.rlim_cur >> 20) + " MiB, and OpenGL through Mesa needs at least " +
-                             std::to_string(MIN_GL_ADDRESS_SPACE >> 20) +
-                             " MiB; raise it (ulimit -v " + std::to_string(MIN_GL_ADDRESS_SPACE >> 10) +
-                             " or more) and run again");
+    throw std::runtime_error(core::fill(core::tr("out of memory: the address-space limit (ulimit -v) is %s MiB, and OpenGL "
+                                                 "through Mesa needs at least %s MiB; raise it (ulimit -v %s or more) and run again"),
+                                        {std::to_string(limit.rlim_cur >> 20), std::to_string(MIN_GL_ADDRESS_SPACE >> 20),
+                                         std::to_string(MIN_GL_ADDRESS_SPACE >> 10)}));
 }
 
 std::uint64_t memoryAvailable() {

@@ -1,5 +1,7 @@
 #include "render/Framebuffer.h"
 
+#include "core/Translate.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -61,11 +63,15 @@ Framebuffer::Framebuffer(int width, int height, int samples)
     const std::size_t mib = (std::size_t(width) * std::size_t(height) * (8 + 8 * std::size_t(mSamples > 1 ? mSamples : 0))) >> 20;
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", unsigned(error != GL_NO_ERROR ? error : status));
-    throw std::runtime_error("out of memory: the driver cannot make the " + std::to_string(width) + " x " +
-                             std::to_string(height) + " offscreen picture" +
-                             (mSamples > 1 ? " with " + std::to_string(mSamples) + " samples a pixel" : std::string()) +
-                             " (about " + std::to_string(mib) + " MiB; GL " + code + "); try a smaller --width and --height" +
-                             (mSamples > 1 ? " or fewer --samples" : ""));
+    if (mSamples > 1)
+        throw std::runtime_error(core::fill(core::tr("out of memory: the driver cannot make the %s x %s offscreen picture with %s "
+                                                     "samples a pixel (about %s MiB; GL %s); try a smaller --width and --height "
+                                                     "or fewer --samples"),
+                                            {std::to_string(width), std::to_string(height), std::to_string(mSamples),
+                                             std::to_string(mib), code}));
+    throw std::runtime_error(core::fill(core::tr("out of memory: the driver cannot make the %s x %s offscreen picture (about %s "
+                                                 "MiB; GL %s); try a smaller --width and --height"),
+                                        {std::to_string(width), std::to_string(height), std::to_string(mib), code}));
 }
 
 void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, mSamples > 1 ? mMultisampled.id() : mFramebuffer.id()); }

@@ -1,5 +1,7 @@
 #include "render/MapTexture.h"
 
+#include "core/Translate.h"
+
 #include <cmath>
 #include <algorithm>
 #include <cstring>
@@ -125,8 +127,9 @@ void MapTexture::prepare(const core::TextureMap& map, core::TextureFilter filter
         GLint largest = 0;
         glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
         if (image.width > largest || image.height > largest)
-            throw std::runtime_error("the image " + std::to_string(image.width) + " x " + std::to_string(image.height) +
-                                     " is larger than this driver's textures (" + std::to_string(largest) + " a side)");
+            throw std::runtime_error(core::fill(core::tr("the image %s x %s is larger than this driver's textures (%s a side)"),
+                                                {std::to_string(image.width), std::to_string(image.height),
+                                                 std::to_string(largest)}));
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         uploadLevels(image, gamma, mipmapped);
         mImage = map.image;

@@ -1,5 +1,6 @@
 #include "render/ShaderProgram.h"
 
+#include "core/Translate.h"
 #include "render/EmbeddedShaders.h"
 
 #include <atomic>
@@ -43,7 +44,7 @@ Shader compile(GLenum type, std::initializer_list<std::string_view> files, std::
     int number = 1;
     for (std::string_view file : files) {
         const char* source = embeddedShader(file);
-        if (!source) throw std::runtime_error("no embedded shader named " + std::string(file));
+        if (!source) throw std::runtime_error(core::fill(core::tr("no embedded shader named %s"), {file}));
         pieces.push_back("#line 1 " + std::to_string(number) + "\n" + source + "\n");
         // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string.
         legend.append(" ").append(std::to_string(number++)).append(" = ").append(file).append(";");
@@ -61,7 +62,7 @@ Shader compile(GLenum type, std::initializer_list<std::string_view> files, std::
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE)
-        throw std::runtime_error("GLSL compile error (source numbers:" + legend + ")\n" + infoLog(shader.id(), false));
+        throw std::runtime_error(core::fill(core::tr("GLSL compile error (source numbers:%s)\n%s"), {legend, infoLog(shader.id(), false)}));
     return shader;
 }
 
@@ -78,7 +79,7 @@ ShaderProgram::ShaderProgram(std::initializer_list<std::string_view> vertexFiles
     glLinkProgram(mProgram.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(mProgram.id(), GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) throw std::runtime_error("GLSL link error\n" + infoLog(mProgram.id(), true));
+    if (ok != GL_TRUE) throw std::runtime_error(core::fill(core::tr("GLSL link error\n%s"), {infoLog(mProgram.id(), true)}));
     glDetachShader(mProgram.id(), vertex.id());
     glDetachShader(mProgram.id(), fragment.id());
     for (std::string_view name : uniforms) {
@@ -93,7 +94,7 @@ std::size_t ShaderProgram::uniformLookups() { return gUniformLookups.load(); }
 GLint ShaderProgram::location(std::string_view name) const {
     for (const auto& [key, location] : mLocations)
         if (key == name) return location;
-    throw std::logic_error("uniform " + std::string(name) + " was not declared to ShaderProgram");
+    throw std::logic_error(core::fill(core::tr("uniform %s was not declared to ShaderProgram"), {name}));
 }
 
 void ShaderProgram::set(std::string_view name, int value) const { glUniform1i(location(name), value); }

@@ -1,5 +1,8 @@
 #include "ui/ImGuiLayer.h"
 
+#include "core/Translate.h"
+#include "ui/Fonts.h"
+
 #include <algorithm>
 #include <backends/imgui_impl_opengl3.h>
 #include <cmath>
@@ -22,7 +25,7 @@ ImGuiLayer::ImGuiLayer(float scale) {
     applyScale(scale);
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
         ImGui::DestroyContext();
-        throw std::runtime_error("cannot start the panel's OpenGL renderer (Dear ImGui)");
+        throw std::runtime_error(core::tr("cannot start the panel's OpenGL renderer (Dear ImGui)"));
     }
 }
 
@@ -30,9 +33,7 @@ void ImGuiLayer::applyScale(float scale) {
     mScale = scale;
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
-    ImFontConfig font;
-    font.SizePixels = std::round(13.0f * scale);
-    io.Fonts->AddFontDefault(&font);
+    addFont(*io.Fonts, std::round(13.0f * scale), false);
     ImGuiStyle& style = ImGui::GetStyle();
     style = ImGuiStyle();
     ImGui::StyleColorsDark();

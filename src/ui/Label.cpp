@@ -1,8 +1,12 @@
 #include "ui/Label.h"
 
+#include "core/Text.h"
+#include "ui/Fonts.h"
+
 #include <algorithm>
 #include <cmath>
 #include <imgui.h>
+#include <vector>
 
 namespace lightlab::ui {
 namespace {
@@ -14,7 +18,7 @@ struct Font {
     unsigned char* pixels = nullptr;
     int width = 0, height = 0;
     Font() {
-        font = atlas.AddFontDefault();
+        font = addFont(atlas, 13.0f, true);
         atlas.GetTexDataAsAlpha8(&pixels, &width, &height);
     }
 };
@@ -23,9 +27,18 @@ const Font& font() {
     return f;
 }
 
-const ImFontGlyph* glyph(char c) {
-    const ImWchar code = (unsigned char)c >= 32 && (unsigned char)c < 127 ? ImWchar(c) : ImWchar('?');
-    return font().font->FindGlyph(code);
+// The glyphs of a UTF-8 text, one a character; '?' for a byte that is no UTF-8 or a control
+// character, the font's fallback (U+FFFD) for a character it lacks.
+std::vector<const ImFontGlyph*> glyphs(std::string_view text) {
+    std::vector<const ImFontGlyph*> out;
+    for (std::size_t i = 0; i < text.size();) {
+        char32_t code = 0;
+        const std::size_t length = core::utf8Character(text, i, code);
+        if (length == 0 || code < 32 || (code >= 127 && code < 160) || code > 0xFFFF) code = '?';
+        out.push_back(font().font->FindGlyph(ImWchar(code)));
+        i += length == 0 ? 1 : length;
+    }
+    return out;
 }
 
 }  // namespace
@@ -34,7 +47,7 @@ int labelHeight(int scale) { return int(std::ceil(font().font->FontSize)) * scal
 
 int labelWidth(std::string_view text, int scale) {
     float width = 0.0f;
-    for (char c : text) width += glyph(c)->AdvanceX;
+    for (const ImFontGlyph* g : glyphs(text)) width += g->AdvanceX;
     return int(std::ceil(width)) * scale;
 }
 
@@ -44,8 +57,7 @@ void drawLabel(core::Image& image, int x, int y, std::string_view text, int scal
     clipRight = std::min(clipRight, image.width);
     const Font& f = font();
     float pen = 0.0f;
-    for (char c : text) {
-        const ImFontGlyph* g = glyph(c);
+    for (const ImFontGlyph* g : glyphs(text)) {
         // The glyph's texels in the atlas, and where they go (font pixels, from the pen).
         const int u0 = int(std::lround(g->U0 * f.width)), v0 = int(std::lround(g->V0 * f.height));
         const int u1 = int(std::lround(g->U1 * f.width)), v1 = int(std::lround(g->V1 * f.height));

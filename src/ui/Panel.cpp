@@ -1,5 +1,7 @@
 #include "ui/Panel.h"
 
+#include "core/Translate.h"
+
 #include "core/Presentation.h"
 
 #include "core/Input.h"
@@ -13,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <imgui.h>
 #include <sstream>
 
@@ -54,6 +57,10 @@ std::pair<double, double> sliderRange(const Row& r) {
 }
 
 // The widget of a value of this shape; true when the user changed it (value updated).
+// A parameter's label in the panel, in the language of the messages ("etap" for stage), with its
+// name as ImGui's id (the same widget whatever the language).
+std::string shownLabel(std::string_view name) { return core::trc("parameter", name) + "##" + std::string(name); }
+
 bool valueWidget(const char* label, ParameterType type, std::span<const std::string_view> choices, double lo,
                  double hi, bool colour, const std::string& unset, ParameterValue& value) {
     switch (type) {
@@ -105,7 +112,7 @@ bool valueWidget(const char* label, ParameterType type, std::span<const std::str
                 std::holds_alternative<std::vector<std::string>>(value) ? std::get<std::vector<std::string>>(value)
                                                                         : std::vector<std::string>{};
             bool edited = false;
-            ImGui::TextUnformatted(label);
+            ImGui::TextUnformatted(label, std::strstr(label, "##"));
             for (std::string_view choice : choices) {
                 const std::string name(choice);
                 bool on = std::find(kept.begin(), kept.end(), name) != kept.end();
@@ -165,8 +172,10 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
         }
         if (word) return;
     }
-    if (!valueWidget(label.c_str(), p->type, choices, sliderRange(*p).first, sliderRange(*p).second, isColour(name), "the stage's", value)) {
-        if (ImGui::IsItemHovered() && !p->help.empty()) ImGui::SetTooltip("%s", std::string(p->help).c_str());
+    if (!valueWidget(shownLabel(name).c_str(), p->type, choices, sliderRange(*p).first, sliderRange(*p).second, isColour(name),
+                     core::tr("the stage's").c_str(), value)) {
+        if (ImGui::IsItemHovered() && !p->help.empty())
+            ImGui::SetTooltip("%s", core::fill(core::tr("--%s: %s"), {name, core::tr(p->help)}).c_str());
         return;
     }
     changed |= tryEdit(state, label, [&](core::SceneState& next) {
@@ -188,7 +197,7 @@ bool Panel::tryEdit(core::SceneState& state, const std::string& what,
         core::SceneState next = state;
         edit(next);
         if (auto problem = core::sceneProblem(next)) {
-            mProblem = problem->parameter.empty() ? problem->message : problem->parameter + ": " + problem->message;
+            mProblem = problem->parameter.empty() ? problem->message : core::fill(core::tr("%s: %s"), {problem->parameter, problem->message});
             return false;
         }
         state = std::move(next);
@@ -205,8 +214,9 @@ void Panel::lights(core::SceneState& state, bool& changed) {
     for (std::size_t i = 0; i < state.lights.size(); ++i) {
         core::LightSource& light = state.lights[i];
         ImGui::PushID(int(i));
-        const std::string title = "light " + std::to_string(i) + ": " + std::string(core::lightKindName(light.kind)) +
-                                  (i == 0 ? " (the sheet's)" : "");
+        const std::string title = core::fill(i == 0 ? core::tr("light %s: %s (the sheet's)") : core::tr("light %s: %s"),
+                                             {std::to_string(i), core::trc("light kind", core::lightKindName(light.kind))}) +
+                                  "###light";  // one tree node whatever its title says
         if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
             for (const core::LightField& f : core::lightFields()) {
                 if (!(f.kinds >> int(light.kind) & 1u)) continue;
@@ -214,13 +224,15 @@ void Panel::lights(core::SceneState& state, bool& changed) {
                     if (const core::Parameter* p = core::lightZeroParameter(f.name, light.kind)) mShown.emplace_back(p->name);
                 ParameterValue value = f.get(light);
                 const std::string label(f.name);
-                if (!valueWidget(label.c_str(), f.type, f.choices, sliderRange(f).first, sliderRange(f).second, f.name == "color", "", value)) continue;
+                if (!valueWidget(shownLabel(f.name).c_str(), f.type, f.choices, sliderRange(f).first, sliderRange(f).second,
+                                 f.name == "color", "", value))
+                    continue;
                 changed |= tryEdit(state, "light " + std::to_string(i) + " " + label, [&](core::SceneState& next) {
                     core::checkLightField(f, value);
                     f.set(next.lights[i], value);
                 });
             }
-            if (state.lights.size() > 1 && ImGui::SmallButton("remove this light")) remove = int(i);
+            if (state.lights.size() > 1 && ImGui::SmallButton(core::tr("remove this light").c_str())) remove = int(i);
             ImGui::TreePop();
         }
         ImGui::PopID();
@@ -229,7 +241,7 @@ void Panel::lights(core::SceneState& state, bool& changed) {
         state.lights.erase(state.lights.begin() + remove);
         changed = true;
     }
-    if (state.lights.size() < std::size_t(core::MAX_LIGHTS) && ImGui::Button("add a light")) {
+    if (state.lights.size() < std::size_t(core::MAX_LIGHTS) && ImGui::Button(core::tr("add a light").c_str())) {
         state.lights.push_back(core::SceneState::addedLight());
         changed = true;
     }
@@ -264,28 +276,29 @@ bool Panel::draw(core::SceneState& state) {
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 8);
     std::vector<bool> grouped(core::parameters().size());
     for (const core::ParameterGroup& g : core::parameterGroups()) {
-        const bool open = ImGui::CollapsingHeader(g.title, ImGuiTreeNodeFlags_DefaultOpen);
+        const bool open = ImGui::CollapsingHeader((core::tr(g.title) + "##" + g.title).c_str(), ImGuiTreeNodeFlags_DefaultOpen);
         for (std::string_view name : g.names) {
             const core::Parameter* p = core::findParameter(name);
             if (p) grouped[std::size_t(p - core::parameters().data())] = true;
             if (open) parameter(state, name, changed);
         }
     }
-    if (!mProbe.empty() && ImGui::CollapsingHeader("Probe (Ctrl+click; on the background: none)", ImGuiTreeNodeFlags_DefaultOpen))
+    if (!mProbe.empty() && ImGui::CollapsingHeader((core::tr("Probe (Ctrl+click; on the background: none)") + "##probe").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
         wrappedText(mProbe);
-    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::TextUnformatted("drawn over the picture (L):");
-        const char* names[] = {"directional", "point", "spot"};
+    if (ImGui::CollapsingHeader((core::tr("Lights") + "##lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextUnformatted(core::tr("drawn over the picture (L):").c_str());
+        const std::string names[] = {core::trc("light kind", "directional") + "##gizmo", core::trc("light kind", "point") + "##gizmo",
+                                     core::trc("light kind", "spot") + "##gizmo"};
         for (unsigned kind = 0; kind < 3; ++kind) {
             bool on = lightGizmos >> kind & 1u;
             ImGui::SameLine();
-            if (ImGui::Checkbox(names[kind], &on)) lightGizmos = on ? lightGizmos | 1u << kind : lightGizmos & ~(1u << kind);
+            if (ImGui::Checkbox(names[kind].c_str(), &on)) lightGizmos = on ? lightGizmos | 1u << kind : lightGizmos & ~(1u << kind);
         }
         lights(state, changed);
     }
     bool more = false;
     for (std::size_t i = 0; i < grouped.size(); ++i) more = more || (!grouped[i] && !core::parameters()[i].lightZero);
-    if (more && ImGui::CollapsingHeader("More", ImGuiTreeNodeFlags_DefaultOpen))
+    if (more && ImGui::CollapsingHeader((core::tr("More") + "##more").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
         for (std::size_t i = 0; i < grouped.size(); ++i)
             if (!grouped[i]) parameter(state, core::parameters()[i].name, changed);
     ImGui::PopItemWidth();
@@ -297,13 +310,13 @@ void drawKeyHelp() {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
-    ImGui::Begin("keys (H hides this)", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Begin((core::tr("keys (H hides this)") + "###keys").c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
     if (ImGui::BeginTable("keys", 2)) {
         for (const core::KeyHelp& k : core::keyHelp()) {
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(k.keys);
+            ImGui::TextUnformatted(core::tr(k.keys).c_str());
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(k.does);
+            ImGui::TextUnformatted(core::tr(k.does).c_str());
         }
         ImGui::EndTable();
     }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 #include <tiny_obj_loader.h>
@@ -22,7 +23,13 @@ class Cli : public lightlab::test::BinaryTest {};
 struct BadInput {
     std::vector<std::string> args;
     std::string mentions;  // the option the message must name
+    std::string polish;    // what the Polish message says, where the file gives it ("pl")
 };
+
+// The case's arguments in a test's name and message, not its bytes.
+[[maybe_unused]] void PrintTo(const BadInput& c, std::ostream* out) {
+    for (const std::string& a : c.args) *out << (&a == c.args.data() ? "" : " ") << a;
+}
 
 class CliBadInput : public Cli, public ::testing::WithParamInterface<BadInput> {};
 
@@ -40,13 +47,40 @@ TEST_P(CliBadInput, ExitsTwoWithOneLineAndNoFile) {
     EXPECT_EQ(filesLeft(), 0u) << "a failed run left a file";
 }
 
+// The same in Polish (--lang pl): one line, exit 2, no file, the option named, the values the
+// English message quotes quoted too, and the words translated.
+TEST_P(CliBadInput, InPolishToo) {
+    const BadInput& c = GetParam();
+    const lightlab::test::Result english = lightlab(c.args);
+    std::vector<std::string> args = c.args;
+    args.insert(args.begin(), {"--lang", "pl"});
+    const lightlab::test::Result r = lightlab(args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("lightlab: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err, english.err) << "not translated: " << r.err;
+    const std::string option = c.mentions.substr(0, c.mentions.find(' '));
+    if (option.rfind("-", 0) == 0) {
+        EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+    }
+    // The values it echoes: 'x' after a space, a bracket or a sign, before one (not "light 0's").
+    static const std::regex value(R"((?:^|[\s(=,])('[^']*')(?=$|[\s),;:.?]))");
+    for (std::sregex_iterator v(english.err.begin(), english.err.end(), value), end; v != end; ++v)
+        EXPECT_NE(r.err.find((*v)[1].str()), std::string::npos) << (*v)[1].str() << " is not in " << r.err;
+    if (!c.polish.empty()) {
+        EXPECT_NE(r.err.find(c.polish), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(filesLeft(), 0u) << "a failed run left a file";
+}
+
 // The bad inputs and what their messages must name: tests/cli/bad-input.json, which the web
 // page's test (tests/web/web_test.py) reads too, as query parameters.
 std::vector<BadInput> badInputs() {
     std::ifstream in(LIGHTLAB_SOURCE_DIR "/tests/cli/bad-input.json");
     std::vector<BadInput> out;
     for (const auto& entry : nlohmann::json::parse(in))
-        out.push_back({entry.at("args").get<std::vector<std::string>>(), entry.at("mentions").get<std::string>()});
+        out.push_back({entry.at("args").get<std::vector<std::string>>(), entry.at("mentions").get<std::string>(),
+                       entry.value("pl", std::string())});
     return out;
 }
 

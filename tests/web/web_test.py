@@ -333,6 +333,52 @@ def own_images(browser, native):
           'a file that is not an image, picked with Open image, is refused: %s' % browser.messages())
 
 
+def polish(browser, native):
+    """?lang=pl: the page's words, the panel, the title, the equation and the messages in Polish, the
+    same picture as in English, lang= kept in the address; the browser's own language otherwise."""
+    scene = 'stage=diffuse&rotate-x=20&rotate-y=30&width=320&height=240'
+    browser.open(scene)
+    english = browser.picture()
+    js = browser.driver.execute_script
+    check(js('return document.documentElement.lang') == 'en' and js("return document.getElementById('keys-button').textContent") == 'Keys',
+          'without ?lang= the page of an English browser is English')
+    browser.open('lang=pl&' + scene)
+    check(js('return document.documentElement.lang') == 'pl', '?lang=pl: <html lang="pl">')
+    words = js("return ['keys-button', 'open-scene-button', 'add-light', 'lights-title'].map(id => document.getElementById(id).textContent)")
+    check(words == ['Klawisze', 'Otwórz scenę…', 'dodaj źródło światła', 'Źródła światła'] or
+          (all(w and w[0] for w in words) and words[0] != 'Keys'), "?lang=pl: the page's buttons in Polish: %r" % (words,))
+    check(js("return document.getElementById('language-menu').value") == 'pl' and
+          js("return [...document.getElementById('language-menu').options].map(o => o.value)") == ['en', 'pl'],
+          '?lang=pl: the language menu shows polski, and offers English and polski')
+    compared, left, worst, where = compare(browser.picture(), english)
+    check(worst == 0 and left == 0, '?lang=pl draws the English picture, pixel for pixel (worst %d/255)' % worst)
+    title = js('return document.title')
+    check('otoczenie 0.5' in title and 'rotacja 20, 30' in title, '?lang=pl: the title in Polish: %r' % title)
+    check('lang=pl' in browser.query(), '?lang=pl stays in the address as the state changes: ?%s' % browser.query())
+    js("document.getElementById('panel-button').click()")
+    browser.settle()
+    label = js("return document.querySelector('#fields [data-name=\"stage\"]').parentElement.querySelector('span').textContent")
+    equation = js("return document.getElementById('equation').textContent")
+    check(label == 'etap' and '(równ. 3)' in equation, "?lang=pl: the panel's labels and equation in Polish: %r, %r" % (label, equation[:80]))
+    js("document.getElementById('panel-button').click()")
+    # A bad value: the Polish message the command line gives with --lang pl.
+    expected = native.message(['--lang', 'pl', '--ambient', '11'])
+    browser.driver.execute_script('window.lightlab.open(arguments[0])', 'lang=pl&width=320&height=240&ambient=11')
+    shown = browser.messages()
+    check(expected is not None and 'podano' in expected and expected in shown,
+          '?lang=pl&ambient=11 shows the command line\'s Polish message %r: %r' % (expected, shown))
+    # A Polish browser, no ?lang=: Polish, and no lang= added to the address.
+    polish_browser = Browser(width=480, height=400, language='pl-PL')
+    try:
+        polish_browser.open(scene)
+        pjs = polish_browser.driver.execute_script
+        check(pjs('return document.documentElement.lang') == 'pl' and 'lang=' not in polish_browser.query() and
+              pjs("return document.getElementById('keys-button').textContent") == words[0],
+              "a browser whose language is pl-PL gets the page in Polish without ?lang= (%r)" % polish_browser.query())
+    finally:
+        polish_browser.close()
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -340,7 +386,7 @@ def main():
     browser = Browser()
     started = time.time()
     try:
-        for test in (whole_pictures, random_states, keys_and_mouse, bad_inputs, scene_files, panel_edits, own_images):
+        for test in (whole_pictures, random_states, keys_and_mouse, bad_inputs, scene_files, panel_edits, own_images, polish):
             try:
                 test(browser, native)
             except Exception as e:  # a test that cannot finish is a failure, and the others still run

@@ -139,7 +139,7 @@ def kill(pid):
 class Browser:
     """build/web served on 127.0.0.1, and headless Chromium on it (WebGL 2 on SwiftShader)."""
 
-    def __init__(self, width=1100, height=900):
+    def __init__(self, width=1100, height=900, language='en-US'):
         if not os.path.exists(os.path.join(WEB, 'lightlab.wasm')):
             sys.exit('no web page in %s: bash scripts/web.sh --build-only builds it' % WEB)
         self.port = free_port()
@@ -154,8 +154,9 @@ class Browser:
         options = webdriver.ChromeOptions()
         options.binary_location = '/usr/bin/chromium'
         for a in ('--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-                  '--window-size=%d,%d' % (width, height), '--disable-gpu-vsync'):
+                  '--window-size=%d,%d' % (width, height), '--disable-gpu-vsync', '--lang=' + language):
             options.add_argument(a)
+        options.add_experimental_option('prefs', {'intl.accept_languages': language})  # navigator.languages
         options.set_capability('goog:loggingPrefs', {'browser': 'ALL'})
         self.service = Service('/usr/bin/chromedriver')
         try:

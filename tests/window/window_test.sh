@@ -73,8 +73,9 @@ key_shot() {
     n=$(find "$2" -maxdepth 1 -name 'lightlab-screenshot-*.png' | wc -l)
     shot=$(printf '%s/lightlab-screenshot-%03d.png' "$2" $((n + 1)))
     xdotool key "$1"
-    for _ in $(seq 100); do grep -q "saved screenshot $shot" "$work/app.log" && break; sleep 0.1; done
-    grep -q "saved screenshot $shot" "$work/app.log" || fail "$1 did not report saving $shot"
+    # "saved screenshot PATH", in the window's language
+    for _ in $(seq 100); do grep -qF " $shot" "$work/app.log" && break; sleep 0.1; done
+    grep -qF " $shot" "$work/app.log" || fail "$1 did not report saving $shot"
 }
 # screenshot_matches RENDER-OPTIONS...: F12, then compare with lightlab render.
 screenshot_matches() {
@@ -573,5 +574,24 @@ larger=$(line_pitch "$shot")
 [ "$larger" -gt "$plain" ] || fail "] did not make the panel's text larger ($larger rows apart, $plain before)"
 echo "ok: presentation mode: the panel's lines $presented rows apart at 1000 rows, the probe's arrow $thick pixels wide, F12 lightlab render --line-width 6; F9 back to $plain, ] to $larger"
 quit_window
+
+# In Polish (--lang pl): the title and the panel in the sheet's language, with its letters (the
+# font's coverage of every catalogue's character is tests/ui/FontsTest.cpp's); the picture the same.
+for language in en pl; do
+    mkdir "$work/$language"
+    start_window --lang "$language" --panel show --stage diffuse --screenshot-dir "$work/$language"
+    [ "$language" = en ] || expect_title "lightlab | diffuse | otoczenie 0.5 | rotacja 0, 0"
+    press l
+    key_shot shift+F12 "$work/$language"
+    cp "$shot" "$work/$language-panel.png"
+    key_shot F12 "$work/$language"
+    cp "$shot" "$work/$language-picture.png"
+    quit_window
+done
+[ "$(differing "$work/en-picture.png" "$work/pl-picture.png")" = "0" ] || fail "in Polish F12 draws another picture"
+n=$(differing "$work/en-panel.png" "$work/pl-panel.png")
+[ "$n" -gt 2000 ] || fail "the Polish panel differs from the English one in only $n pixels: is it translated?"
+[ -z "${LIGHTLAB_KEEP_SCREENSHOTS:-}" ] || cp "$work/pl-panel.png" "$LIGHTLAB_KEEP_SCREENSHOTS/window-panel-pl.png"
+echo "ok: in Polish the title is Polish, the panel differs from the English one in $n pixels, F12's picture is the same"
 
 echo "window test passed: $shots screenshots equal to lightlab render, two numbered after -o, $saves Ctrl+S scenes equal to F12's screenshots, and the panel"
