@@ -28,10 +28,13 @@ std::string fixed(double v, int digits) {
     return text;
 }
 
+// 45,500: the thousands apart, as the language writes them.
 std::string thousands(std::size_t n) {
     std::string digits = std::to_string(n), out;
+    // TRANSLATORS: between a number's thousands; Polish writes 45 500 (45,500 would read as 45.5).
+    const std::string separator = core::trc("thousands separator", ",");
     for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += separator;
         out += digits[i];
     }
     return out;

@@ -31,8 +31,10 @@ ImFont* addFont(ImFontAtlas& atlas, float pixels, bool wholePixels) {
     merged.FontDataOwnedByAtlas = false;  // the embedded bytes stay where they are
     merged.PixelSnapH = true;
     merged.OversampleH = 1;
-    // DejaVu's letters on ProggyClean's base line (ProggyClean's 13 pixels hold a 10-pixel ascent).
-    merged.GlyphOffset.y = std::round(-1.0f * pixels / 13.0f);
+    // DejaVu's letters on ProggyClean's base line (11 pixels down of its 13, DejaVu's 10), each as
+    // wide as ProggyClean's (7 of 13 pixels, a monospaced font), centred in it.
+    merged.GlyphOffset.y = std::round(pixels / 13.0f);
+    merged.GlyphMinAdvanceX = merged.GlyphMaxAdvanceX = std::round(7.0f * pixels / 13.0f);
     const std::span<const unsigned char> ttf = embeddedFont();
     atlas.AddFontFromMemoryTTF(const_cast<unsigned char*>(ttf.data()), int(ttf.size()), std::round(pixels), &merged, mergedRanges());
     return font;

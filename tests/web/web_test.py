@@ -350,8 +350,7 @@ def polish(browser, native):
     check(js("return document.getElementById('language-menu').value") == 'pl' and
           js("return [...document.getElementById('language-menu').options].map(o => o.value)") == ['en', 'pl'],
           '?lang=pl: the language menu shows polski, and offers English and polski')
-    compared, left, worst, where = compare(browser.picture(), english)
-    check(worst == 0 and left == 0, '?lang=pl draws the English picture, pixel for pixel (worst %d/255)' % worst)
+    check(browser.picture() == english, '?lang=pl draws the English picture, byte for byte')
     title = js('return document.title')
     check('otoczenie 0.5' in title and 'rotacja 20, 30' in title, '?lang=pl: the title in Polish: %r' % title)
     check('lang=pl' in browser.query(), '?lang=pl stays in the address as the state changes: ?%s' % browser.query())
