@@ -6,7 +6,10 @@
 // panel in presentation mode (F9: the interface scaled, the lines thick); required: within 1.2 x
 // BM_WindowFrameWithPanel. The *Probed pair: the same two with a probe pinned (its text followed
 // as the cube turns, its arrows drawn and labelled), what a probe costs in either mode.
+// BM_WindowFrameWithPanelPolish: the panel in Polish (--lang pl: every label, header and the
+// equation's words looked up in the catalogue each frame, Polish letters from the merged font).
 #include "app/WindowFrame.h"
+#include "core/Translate.h"
 #include "platform/EglContext.h"
 
 #include <benchmark/benchmark.h>
@@ -62,10 +65,16 @@ void BM_WindowFrameWithPanel(benchmark::State& state) { windowFrames(state, core
 void BM_WindowFramePresenting(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, true); }
 void BM_WindowFrameWithPanelProbed(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, false, true); }
 void BM_WindowFramePresentingProbed(benchmark::State& state) { windowFrames(state, core::SceneState{}, true, true, true); }
+void BM_WindowFrameWithPanelPolish(benchmark::State& state) {
+    core::setLanguage("pl");
+    windowFrames(state, core::SceneState{}, true);
+    core::setLanguage("en");
+}
 void BM_WindowFrameEllipsoid(benchmark::State& state) { windowFrames(state, ellipsoid(), false); }
 void BM_WindowFrameEllipsoidWithPanel(benchmark::State& state) { windowFrames(state, ellipsoid(), true); }
 BENCHMARK(BM_WindowFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameWithPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowFrameWithPanelPolish)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFramePresenting)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFrameWithPanelProbed)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowFramePresentingProbed)->Unit(benchmark::kMillisecond)->UseRealTime();

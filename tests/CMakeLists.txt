@@ -58,7 +58,7 @@ gtest_discover_tests(lightlab_gl_tests PROPERTIES LABELS gl ENVIRONMENT "${LIGHT
 # (stb_image for PNG, tinyobjloader for OBJ).
 add_executable(lightlab_cli_tests cli/CliTest.cpp cli/HostileTest.cpp cli/ProbeCliTest.cpp cli/SceneCliTest.cpp
                cli/CompareCliTest.cpp cli/EggsCliTest.cpp cli/FigureCliTest.cpp cli/CheckCliTest.cpp
-               cli/HostileSecondTest.cpp cli/SameRulesTest.cpp)
+               cli/HostileSecondTest.cpp cli/SameRulesTest.cpp cli/PolishCliTest.cpp)
 target_include_directories(lightlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
