@@ -152,7 +152,8 @@ void Panel::parameter(core::SceneState& state, std::string_view name, bool& chan
     mShown.emplace_back(name);
     std::optional<ParameterValue> current = p->get(state);
     if (!current && p->effective) current = p->effective(state);
-    ParameterValue value = current.value_or(ParameterValue{});
+    ParameterValue value;  // (not value_or: GCC 12 at -O1 with the sanitizers warns, falsely, of an uninitialised vector)
+    if (current) value = std::move(*current);
     std::vector<std::string> presetNames;
     std::vector<std::string_view> choices(p->choices.begin(), p->choices.end());
     if (p->type == ParameterType::Path) {  // the pattern: the presets (a file stays as loaded)

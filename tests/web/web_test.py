@@ -352,7 +352,7 @@ def polish(browser, native):
           '?lang=pl: the language menu shows polski, and offers English and polski')
     check(browser.picture() == english, '?lang=pl draws the English picture, byte for byte')
     title = js('return document.title')
-    check('otoczenie 0.5' in title and 'rotacja 20, 30' in title, '?lang=pl: the title in Polish: %r' % title)
+    check('otaczające 0.5' in title and 'rotacja 20, 30' in title, '?lang=pl: the title in Polish: %r' % title)
     check('lang=pl' in browser.query(), '?lang=pl stays in the address as the state changes: ?%s' % browser.query())
     js("document.getElementById('panel-button').click()")
     browser.settle()

@@ -580,7 +580,7 @@ quit_window
 for language in en pl; do
     mkdir "$work/$language"
     start_window --lang "$language" --panel show --stage diffuse --screenshot-dir "$work/$language"
-    [ "$language" = en ] || expect_title "lightlab | diffuse | otoczenie 0.5 | rotacja 0, 0"
+    [ "$language" = en ] || expect_title "lightlab | diffuse | otaczające 0.5 | rotacja 0, 0"
     press l
     key_shot shift+F12 "$work/$language"
     cp "$shot" "$work/$language-panel.png"
