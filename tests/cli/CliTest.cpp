@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <regex>
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 #include <tiny_obj_loader.h>
@@ -64,9 +63,18 @@ TEST_P(CliBadInput, InPolishToo) {
         EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
     }
     // The values it echoes: 'x' after a space, a bracket or a sign, before one (not "light 0's").
-    static const std::regex value(R"((?:^|[\s(=,])('[^']*')(?=$|[\s),;:.?]))");
-    for (std::sregex_iterator v(english.err.begin(), english.err.end(), value), end; v != end; ++v)
-        EXPECT_NE(r.err.find((*v)[1].str()), std::string::npos) << (*v)[1].str() << " is not in " << r.err;
+    const std::string& e = english.err;
+    const auto opens = [&](std::size_t i) { return i == 0 || std::string_view(" (=,").find(e[i - 1]) != std::string_view::npos; };
+    const auto closes = [&](std::size_t i) { return i + 1 >= e.size() || std::string_view(" \n),;:.?").find(e[i + 1]) != std::string_view::npos; };
+    for (std::size_t open = e.find('\''); open != std::string::npos; open = e.find('\'', open + 1)) {
+        if (!opens(open)) continue;
+        std::size_t close = e.find('\'', open + 1);
+        while (close != std::string::npos && !closes(close)) close = e.find('\'', close + 1);
+        if (close == std::string::npos) break;
+        const std::string value = e.substr(open, close - open + 1);
+        EXPECT_NE(r.err.find(value), std::string::npos) << value << " is not in " << r.err;
+        open = close;
+    }
     if (!c.polish.empty()) {
         EXPECT_NE(r.err.find(c.polish), std::string::npos) << r.err;
     }
