@@ -238,7 +238,7 @@ function downloadScene() {
 
 function copyLink() {
   const address = location.origin + location.pathname + '?' + withLanguage(ll.query());  // with the picture's size
-  const done = () => showMessages(['copied: ' + address]);
+  const done = () => showMessages([tr('copied: %s').replace('%s', address)]);
   if (navigator.clipboard && window.isSecureContext) {
     navigator.clipboard.writeText(address).then(done, () => prompt(tr('the address of this picture'), address));
   } else {
@@ -351,7 +351,7 @@ function connect() {
 }
 
 function useImage(file) {
-  if (file.size > (256 << 20)) return showMessages([file.name + ': larger than 256 MiB, not an image lightlab takes']);
+  if (file.size > (256 << 20)) return showMessages([tr('%s: larger than 256 MiB, not an image lightlab takes').replace('%s', file.name)]);
   file.arrayBuffer().then((buffer) => {
     const bytes = new Uint8Array(buffer);
     const at = Module._malloc(Math.max(1, bytes.length));
@@ -367,7 +367,7 @@ function readPicked(input, use) {
   const file = input.files[0];
   input.value = '';
   if (!file) return;
-  if (file.size > (1 << 20)) return showMessages([file.name + ': larger than 1 MiB, not a lightlab file']);
+  if (file.size > (1 << 20)) return showMessages([tr('%s: larger than 1 MiB, not a lightlab file').replace('%s', file.name)]);
   file.text().then((text) => use(file.name, text));
 }
 
@@ -406,7 +406,7 @@ function control(p) {
     field = document.createElement('select');
     for (const c of p.choices) field.add(new Option(c, c));
     if (p.type === 'path' && value && !p.choices.includes(value)) field.add(new Option(value, value));
-    if (value === '') field.add(new Option('the stage\'s', ''));
+    if (value === '') field.add(new Option(tr('the stage\'s'), ''));
     field.value = value;
     field.onchange = () => set(p.name, field.value, field);
   } else if (p.type === 'number' || p.type === 'integer') {
@@ -418,7 +418,7 @@ function control(p) {
     slider.max = p.hi;
     slider.step = p.type === 'integer' ? 1 : (p.hi - p.lo) / 1000;
     box.type = 'text';
-    box.placeholder = 'the stage\'s';
+    box.placeholder = tr('the stage\'s');
     slider.value = box.value = value;
     slider.oninput = () => { box.value = slider.value; set(p.name, slider.value, box); };
     box.onchange = () => { slider.value = box.value; set(p.name, box.value, box); };
