@@ -115,7 +115,7 @@ function chooseLanguage() {
     params.set('lang', menu.value);
     location.search = params.toString();  // the page again, in that language
   };
-  // The page's own words (index.html holds the English, for a page whose script never ran).
+  // The page's own words (index.html holds only the ids).
   const words = {
     'panel-button': [tr('Panel'), tr('the parameter panel (Tab)')],
     'link-button': [tr('Link'), tr('copy the address of this picture (U or Ctrl+L)')],

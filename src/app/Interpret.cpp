@@ -6,6 +6,7 @@
 #include "core/LightSpec.h"
 #include "core/NumberText.h"
 #include "core/Parameters.h"
+#include "core/ValueCheck.h"
 #include "core/SceneBuild.h"
 #include "core/Shapes.h"
 #include "core/Species.h"
@@ -197,7 +198,7 @@ std::pair<int, int> printSize(const std::string& text, double dpi) {
 
 }  // namespace
 
-std::string got(const std::string& text) { return core::fill(core::tr(", got %s"), {core::quoted(text)}); }
+std::string got(const std::string& text) { return core::values::got(core::quoted(text)); }
 
 CommandLine interpret(Command command, const Given& o) {
     for (const OptionSpec& spec : commandOptions())  // an empty value (--scene '') is none

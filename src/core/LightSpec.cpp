@@ -101,7 +101,7 @@ LightSource parseLightSpec(const std::string& spec, int index) {
         const std::string& text = *find(*e.field);
         const Value value = parseText(e.field->type, text);
         const auto* parts = e.field->name == "color" ? std::get_if<std::vector<double>>(&value) : nullptr;
-        throw ParameterError(std::string(e.what()) + fill(tr(", got %s"), {quoted(text)}) +
+        throw ParameterError(std::string(e.what()) + values::got(quoted(text)) +
                              (parts ? colourHint(*parts) : std::string()));
     }
 }
@@ -113,9 +113,9 @@ std::vector<LightSource> parseLightSpecs(const std::vector<std::string>& specs) 
             lights.push_back(parseLightSpec(spec, int(lights.size())));
         } catch (const ParameterError& e) {
             const std::string what = e.what();  // where it names the value, not the whole SPEC again
-            const bool named = what.find(fill(tr(", got %s"), {""})) != std::string::npos;
+            const bool named = what.find(values::got("")) != std::string::npos;
             throw ParameterError("--light " + std::to_string(lights.size()) + ": " + what +
-                                 (named ? std::string() : fill(tr(", got %s"), {quoted(spec)})));
+                                 (named ? std::string() : values::got(quoted(spec))));
         }
     }
     return lights;

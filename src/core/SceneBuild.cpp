@@ -12,12 +12,8 @@ namespace {
 using T = ParameterType;
 using values::text;
 
-// Whether a setter's message says what the value must be ("must be ...", in the reader's language):
-// the value written is added to it.
-bool saysMustBe(const std::string& what) { return what.starts_with(fill(tr("must be %s"), {""})); }
-
-// ", got WHAT".
-std::string got(const std::string& what) { return fill(tr(", got %s"), {what}); }
+using values::got;
+using values::saysMustBe;
 }  // namespace
 
 void SceneInput::add(Setting setting) {

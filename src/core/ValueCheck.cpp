@@ -93,11 +93,19 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
     return fill(tr("must be %s"), {allowedValue(type, valueName, rangeText, lo, hi, choices, nonZero, ordered, upperOpen, arrays)});
 }
 
+namespace {
+std::string mustBePrefix() { return fill(tr("must be %s"), {""}); }
+}  // namespace
+
 std::string afterMustBe(const std::string& allowed) {
-    const std::string mustBe = fill(tr("must be %s"), {""});
+    const std::string mustBe = mustBePrefix();
     const std::size_t at = allowed.find(mustBe);
     return at == std::string::npos ? allowed : allowed.substr(at + mustBe.size());
 }
+
+bool saysMustBe(std::string_view message) { return message.starts_with(mustBePrefix()); }
+
+std::string got(std::string_view shown) { return fill(tr(", got %s"), {shown}); }
 
 // Checks a number against a range.
 bool inRange(double v, double lo, double hi, bool upperOpen) {

@@ -46,6 +46,12 @@ std::string allowed(ParameterType type, std::string_view valueName, std::string_
                     std::span<const std::string_view> choices, bool nonZero, bool ordered, bool upperOpen, bool arrays = false);
 // What allowed() says after its "must be" (in the language of the messages): "a number in [0, 1]".
 std::string afterMustBe(const std::string& allowed);
+// Whether a message starts as allowed()'s do, with what the value must be (in the language of the
+// messages): the value written is then added to it with got().
+bool saysMustBe(std::string_view message);
+// ", got SHOWN" in the language of the messages: what a message adds of the value written, shown
+// as the caller shows it (quoted, or described: "a string 'x'").
+std::string got(std::string_view shown);
 // Checks a value against its type and range (a float field as that float: the value becomes
 // it); throws ParameterError(message).
 void check(ParameterType type, double lo, double hi, std::span<const std::string_view> choices, bool nonZero,

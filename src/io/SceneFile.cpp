@@ -4,6 +4,7 @@
 
 #include "core/Text.h"
 #include "core/Translate.h"
+#include "core/ValueCheck.h"
 #include "io/AtomicFile.h"
 #include "io/Toml.h"
 #include "core/LightSpec.h"
@@ -20,9 +21,7 @@ using core::ParameterType;
 using core::ParameterValue;
 using core::fill;
 using core::tr;
-
-// ", got WHAT": what a message that says what a value must be adds of what was written.
-std::string got(const std::string& what) { return fill(tr(", got %s"), {what}); }
+using core::values::got;
 
 class Reader : TomlReader<SceneError> {
 public:
